@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.25)
+project(ps1x VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(PS1X_WERROR "Treat warnings as errors" OFF)
+option(PS1X_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PS1X_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+option(PS1X_BUILD_TESTS "Build the tests" ON)
+option(PS1X_BUILD_BENCH "Build the benchmarks" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(Ps1xWarnings)
+include(Ps1xSanitizers)
+include(Ps1xDependencies)
+
+add_subdirectory(frontend)
+add_subdirectory(runtime)
+add_subdirectory(backend)
+add_subdirectory(runtime/cli)
+
+if(PS1X_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(PS1X_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+include(Ps1xInstall)

@@ -1,0 +1,113 @@
+#include "frontend/diagnostics.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace ps1x {
+namespace {
+
+const char* SeverityName(Severity s) {
+  switch (s) {
+    case Severity::kError:
+      return "error";
+    case Severity::kWarning:
+      return "warning";
+    case Severity::kNote:
+      return "note";
+  }
+  return "error";
+}
+
+// Replaces bytes that would garble a terminal (control characters, NUL) by '?'.
+std::string Printable(std::string_view s) {
+  std::string out;
+  out.reserve(s.size());
+  for (char c : s) {
+    auto u = static_cast<unsigned char>(c);
+    out += (u < 0x20 && c != '\t') || u == 0x7f ? '?' : c;
+  }
+  return out;
+}
+
+void FormatOne(std::string& out, const SourceFile& file, Severity sev, Span span,
+               const std::string& message, const std::string& code) {
+  LineCol lc = file.Locate(span.begin);
+  out += file.name() + ":" + std::to_string(lc.line) + ":" + std::to_string(lc.column) + ": " +
+         SeverityName(sev) + ": " + message;
+  if (!code.empty()) out += " [" + code + "]";
+  out += "\n";
+  std::string_view line = file.Line(lc.line);
+  if (line.size() > 400) return;  // do not echo huge lines
+  std::string gutter = std::to_string(lc.line);
+  out += " " + gutter + " | " + Printable(line) + "\n";
+  out += " " + std::string(gutter.size(), ' ') + " | ";
+  for (uint32_t i = 1; i < lc.column && i <= line.size(); ++i)
+    out += line[i - 1] == '\t' ? '\t' : ' ';
+  out += '^';
+  uint32_t len = span.end > span.begin ? span.end - span.begin : 1;
+  uint32_t room = lc.column <= line.size() ? uint32_t(line.size()) - (lc.column - 1) : 1;
+  len = std::min(len, room);
+  if (len > 1) out += std::string(len - 1, '~');
+  out += "\n";
+}
+
+}  // namespace
+
+std::string CodeName(const Diagnostic& d) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "%c%04u", d.severity == Severity::kWarning ? 'W' : 'E',
+                unsigned(d.code));
+  return buf;
+}
+
+Diagnostic& Diagnostics::AddError(Span span, uint16_t code, std::string message) {
+  if (error_count_ >= max_errors_) {
+    overflow_ = {};
+    return overflow_;
+  }
+  ++error_count_;
+  list_.push_back({Severity::kError, code, span, std::move(message), {}});
+  return list_.back();
+}
+
+Diagnostic& Diagnostics::AddWarning(Span span, uint16_t code, std::string message) {
+  if (error_count_ >= max_errors_) {
+    overflow_ = {};
+    return overflow_;
+  }
+  ++warning_count_;
+  list_.push_back({Severity::kWarning, code, span, std::move(message), {}});
+  return list_.back();
+}
+
+void Diagnostics::Append(const Diagnostics& other) {
+  for (const Diagnostic& d : other.list_) {
+    if (d.severity == Severity::kError) {
+      if (error_count_ >= max_errors_) continue;
+      ++error_count_;
+    } else {
+      ++warning_count_;
+    }
+    list_.push_back(d);
+  }
+}
+
+std::string Diagnostics::Format(const SourceFile& file) const {
+  std::vector<const Diagnostic*> sorted;
+  for (const Diagnostic& d : list_) sorted.push_back(&d);
+  std::stable_sort(sorted.begin(), sorted.end(), [](const Diagnostic* a, const Diagnostic* b) {
+    return a->span.begin < b->span.begin;
+  });
+  std::string out;
+  for (const Diagnostic* d : sorted) {
+    FormatOne(out, file, d->severity, d->span, d->message, CodeName(*d));
+    for (const DiagnosticNote& n : d->notes)
+      FormatOne(out, file, Severity::kNote, n.span, n.message, "");
+  }
+  if (error_count_ >= max_errors_)
+    out += file.name() + ": note: too many errors, stopping after " + std::to_string(max_errors_) +
+           "\n";
+  return out;
+}
+
+}  // namespace ps1x

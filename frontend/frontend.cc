@@ -1,0 +1,29 @@
+#include "frontend/frontend.h"
+
+#include "frontend/parser.h"
+#include "frontend/parser_codes.h"
+
+namespace ps1x {
+namespace {
+
+// Spans are 32-bit byte offsets; a pixel shader is at most a few kilobytes, so anything past
+// this limit is not a shader.
+constexpr size_t kMaxSourceBytes = 64u << 20;
+
+}  // namespace
+
+FrontendResult CompileText(const SourceFile& file, const FrontendOptions& options) {
+  FrontendResult result;
+  if (file.text().size() > kMaxSourceBytes) {
+    result.diagnostics.AddError({0, 0}, parse_codes::kSourceTooLarge,
+                                "the shader source is larger than 64 MiB");
+    return result;
+  }
+  ir::Program program = Parse(file, result.diagnostics);
+  if (result.diagnostics.HasErrors()) return result;
+  if (!options.skip_validation) Validate(program, options.validate, result.diagnostics);
+  if (!result.diagnostics.HasErrors()) result.program = std::move(program);
+  return result;
+}
+
+}  // namespace ps1x

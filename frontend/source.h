@@ -1,0 +1,46 @@
+// Source files and byte-offset spans. Line and column are computed only when a diagnostic is
+// formatted (naga/Tint style), so spans stay two integers.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace ps1x {
+
+/// A half-open byte range [begin, end) into one SourceFile's text.
+struct Span {
+  uint32_t begin = 0;
+  uint32_t end = 0;
+
+  bool operator==(const Span&) const = default;
+  bool empty() const { return begin == end; }
+};
+
+/// 1-based line and column (column counts bytes).
+struct LineCol {
+  uint32_t line = 1;
+  uint32_t column = 1;
+};
+
+/// The text of one shader file together with its display name.
+class SourceFile {
+ public:
+  SourceFile(std::string name, std::string text);
+
+  const std::string& name() const { return name_; }
+  const std::string& text() const { return text_; }
+
+  /// Line and column of byte offset `offset` (clamped to the end of the text).
+  LineCol Locate(uint32_t offset) const;
+  /// The text of 1-based line `line`, without its line terminator.
+  std::string_view Line(uint32_t line) const;
+
+ private:
+  std::string name_;
+  std::string text_;
+  std::vector<uint32_t> line_starts_;  // byte offset of the start of each line
+};
+
+}  // namespace ps1x

@@ -1,0 +1,6 @@
+# Each component of the runtime lives in its own folder with its own CMakeLists.txt.
+foreach(dir numeric interpreter geometry scene vulkan compare pow api)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

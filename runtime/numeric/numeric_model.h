@@ -1,0 +1,68 @@
+// The NumericModel: one definition of the ps.1.x number format, executed by both the reference
+// interpreter (runtime/interpreter) and the generated GLSL (backend/glsl).
+//
+// Contract shared by both executors (float32 throughout, no contraction):
+//
+//   Clamp(x)    = min(max(x, range_min), range_max)          (when `clamp_range`)
+//   Quantize(x) = Round(x * scale) / scale                    (when scale > 0)
+//   Store(x)    = Quantize(Clamp(x))                          (a register write)
+//
+// where Round is the model's rounding rule applied to a float32 value. `scale` is 1/step and
+// is an exactly representable float (255, 4096, ...), so `x * scale` and `/ scale` are single
+// correctly-rounded float32 operations on the CPU and on the GPU.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace ps1x {
+
+enum class Rounding : uint8_t {
+  kNearestEven,  ///< roundEven: ties to even (default)
+  kNearestUp,    ///< floor(v + 0.5): ties toward +infinity
+  kTowardZero,   ///< trunc(v)
+  kFloor,        ///< floor(v)
+};
+
+struct NumericModel {
+  std::string name = "float";  ///< profile name, or "custom"
+
+  bool clamp_range = false;
+  float range_min = -std::numeric_limits<float>::infinity();
+  float range_max = std::numeric_limits<float>::infinity();
+
+  float scale = 0;  ///< 1/step; 0 = no quantization
+  Rounding rounding = Rounding::kNearestEven;
+
+  // Which values pass through Store() (or Quantize() for inputs already in range).
+  bool quantize_register_writes = false;  ///< every arithmetic and texture-op result
+  bool quantize_constants = false;        ///< c# after the [-1, 1] clamp
+  bool quantize_color_inputs = false;     ///< v# after the [0, 1] saturate
+  bool quantize_texture_fetches = false;  ///< sampled texels
+  bool quantize_texcoords = false;        ///< texcoord / texcrd results
+
+  // Quirks, each a documented hardware or runtime behaviour:
+  /// ps.1.0-1.3: a co-issued `cnd` with a colour-only mask selects src1 regardless of r0.a
+  /// (Wine dlls/d3d8/tests/visual.c cnd_test; reference §8.3).
+  bool quirk_coissued_cnd_selects_src1 = false;
+  /// texbeml: clamp the luminance factor (t(n).b * LSCALE + LOFFSET) to [0, 1]
+  /// (DXVK dxso/dxbc-spirv; Wine does not clamp; reference §8.2).
+  bool quirk_texbeml_clamp_luminance = false;
+
+  bool quantizes() const { return scale > 0; }
+};
+
+/// Resolves a `--precision` value for a shader of the given version (10..14):
+/// a profile name (`float`, `clamp`, `fixed8`, `fixed12`), `default` (the per-version
+/// hardware-like default), or a custom list such as `range=8,step=1/4096,round=even`.
+/// On failure returns nullopt and sets `error` to a one-sentence message.
+std::optional<NumericModel> ResolveNumericModel(std::string_view spec, int version_code,
+                                                std::string* error);
+
+/// Canonical text of a model (its profile name, or the custom key list).
+std::string Describe(const NumericModel& m);
+
+}  // namespace ps1x

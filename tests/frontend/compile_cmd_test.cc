@@ -1,0 +1,120 @@
+// `ps1x compile`, run as a child process.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RunResult {
+  int exit_code;
+  std::string out;
+  std::string err;
+};
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class CompileCmdTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("ps1x_compile_cmd_test_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  void Write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name, std::ios::binary) << text;
+  }
+  // Runs `ps1x ARGS` in the temporary folder, with `input` on stdin.
+  RunResult Ps1x(const std::string& args, const std::string& input = "") {
+    Write("stdin.txt", input);
+    std::string cmd = "cd '" + dir_.string() + "' && '" PS1X_EXE "' " + args +
+                      " <stdin.txt >stdout.txt 2>stderr.txt";
+    int status = std::system(cmd.c_str());
+    RunResult r;
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = Slurp(dir_ / "stdout.txt");
+    r.err = Slurp(dir_ / "stderr.txt");
+    return r;
+  }
+
+  fs::path dir_;
+};
+
+constexpr char kShader[] = "PS.1.1\ntex t0\nMUL_X2 r0, t0, v0_BX2 ; comment\n";
+constexpr char kCanonical[] = "ps.1.1\ntex t0\nmul_x2 r0, t0, v0_bx2\n";
+
+TEST_F(CompileCmdTest, PrintsCanonicalIr) {
+  Write("a.psh", kShader);
+  RunResult r = Ps1x("compile a.psh");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, kCanonical);
+  EXPECT_EQ(r.err, "");
+  RunResult explicit_ir = Ps1x("compile a.psh --emit ir");
+  EXPECT_EQ(explicit_ir.exit_code, 0);
+  EXPECT_EQ(explicit_ir.out, kCanonical);
+}
+
+TEST_F(CompileCmdTest, ReadsStandardInput) {
+  RunResult r = Ps1x("compile -", kShader);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, kCanonical);
+}
+
+TEST_F(CompileCmdTest, WritesOutputFile) {
+  Write("a.psh", kShader);
+  RunResult r = Ps1x("compile a.psh -o out.txt");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(Slurp(dir_ / "out.txt"), kCanonical);
+}
+
+TEST_F(CompileCmdTest, ErrorsExitOneWithDiagnosticsOnStderr) {
+  RunResult r = Ps1x("compile -", "ps.1.1\nfoo r0\nmov r0, r1_abs\n");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.out, "");
+  EXPECT_NE(r.err.find("<stdin>:2:1: error: unknown instruction 'foo' [E1007]"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("<stdin>:3:11: error: unknown source modifier"), std::string::npos) << r.err;
+}
+
+TEST_F(CompileCmdTest, UnreadableShaderIsUsageError) {
+  RunResult r = Ps1x("compile missing.psh");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "ps1x: error: cannot read 'missing.psh': No such file or directory\n");
+  fs::create_directory(dir_ / "folder");
+  RunResult d = Ps1x("compile folder");
+  EXPECT_EQ(d.exit_code, 2);
+  EXPECT_EQ(d.err.rfind("ps1x: error: cannot read 'folder': ", 0), 0u) << d.err;
+}
+
+TEST_F(CompileCmdTest, UnwritableOutputIsUsageError) {
+  Write("a.psh", kShader);
+  RunResult r = Ps1x("compile a.psh -o no/such/dir/out.txt");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err.rfind("ps1x: error: cannot write 'no/such/dir/out.txt': ", 0), 0u) << r.err;
+}
+
+TEST_F(CompileCmdTest, BadOptionsAreUsageErrors) {
+  Write("a.psh", kShader);
+  EXPECT_EQ(Ps1x("compile a.psh --emit hlsl").exit_code, 2);
+  EXPECT_EQ(Ps1x("compile").exit_code, 2);
+  RunResult p = Ps1x("compile a.psh --precision nonsense");
+  EXPECT_EQ(p.exit_code, 2);
+  EXPECT_NE(p.err.find("--precision"), std::string::npos) << p.err;
+}
+
+}  // namespace

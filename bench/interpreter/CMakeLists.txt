@@ -1,0 +1,3 @@
+add_executable(ps1x_bench_interp bench_interp.cc)
+target_link_libraries(ps1x_bench_interp PRIVATE ps1x_interp benchmark::benchmark)
+ps1x_target_warnings(ps1x_bench_interp)

@@ -1,0 +1,99 @@
+// Throughput of the reference interpreter in megapixels per second ("Mpix/s"), for a few
+// shaders under the float and fixed8 profiles, on a 512x512 image with per-pixel inputs.
+//   ps1x_bench_interp [--benchmark_filter=...]
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+
+#include "frontend/frontend.h"
+#include "runtime/interpreter/interpreter.h"
+
+namespace {
+
+using namespace ps1x;
+
+constexpr int kSize = 512;
+
+const char* const kShaders[] = {
+    // 0: one mov
+    "ps.1.1\nmov r0, v0\n",
+    // 1: eight arithmetic instructions with modifiers, shifts and a co-issued pair
+    "ps.1.1\n"
+    "def c0, 0.3, 0.6, 0.9, 0.5\n"
+    "def c1, 0.25, 0.5, 0.75, 1\n"
+    "mul r0, v0, c0\n"
+    "mad r1, v1_bx2, c1, r0\n"
+    "dp3_sat r1.rgb, r1, v0_bx2\n"
+    "+mov r1.a, v1.a\n"
+    "lrp r0, r1.a, r0, r1\n"
+    "add_x2 r0, r0, -r1_bias\n"
+    "sub r1, 1 - r0, c1\n"
+    "cnd r0, r0.a, r0, r1\n",
+    // 2: a bilinear texture fetch modulated by the diffuse colour
+    "ps.1.1\ntex t0\nmul_x2 r0, t0, v0\n",
+};
+const char* const kNames[] = {"mov", "arith8", "tex"};
+
+struct Scene {
+  std::vector<interp::Float4> colors0, colors1, coords;
+  interp::Inputs inputs;
+  Scene() {
+    for (int y = 0; y < kSize; ++y) {
+      for (int x = 0; x < kSize; ++x) {
+        float u = (x + 0.5f) / kSize, v = (y + 0.5f) / kSize;
+        colors0.push_back({u, v, 0.5f, 1});
+        colors1.push_back({1 - u, v * 0.5f, u * v, 0.75f});
+        coords.push_back({u * 3, v * 3, 0, 1});
+      }
+    }
+    inputs.width = inputs.height = kSize;
+    inputs.colors[0].pixels = colors0;
+    inputs.colors[1].pixels = colors1;
+    inputs.texcoords[0].pixels = coords;
+    std::vector<double> codes;
+    for (int i = 0; i < 64 * 64; ++i)
+      codes.insert(codes.end(), {double(i % 256), double((i * 7) % 256), double(i / 64 * 4), 255});
+    inputs.stages[0].texture = std::make_shared<const interp::Texture>(*interp::MakeTexture(
+        interp::TextureType::k2D, 64, 64, 1, interp::TexelFormat::kRgba8, codes));
+    inputs.stages[0].sampler.filter = interp::Filter::kLinear;
+  }
+};
+
+void BM_Interpret(benchmark::State& state) {
+  static const Scene scene;
+  const int shader = static_cast<int>(state.range(0));
+  const bool fixed8 = state.range(1) != 0;
+  FrontendOptions options;
+  options.skip_validation = true;
+  FrontendResult compiled = CompileText(SourceFile("bench.psh", kShaders[shader]), options);
+  if (!compiled.program) {
+    state.SkipWithError("the benchmark shader does not parse");
+    return;
+  }
+  std::string error;
+  NumericModel model = *ResolveNumericModel(fixed8 ? "fixed8" : "float", 11, &error);
+  interp::Options run_options;
+  run_options.threads = static_cast<int>(state.range(2));
+  interp::Output out;
+  for (auto _ : state) {
+    std::string err = interp::Run(*compiled.program, model, scene.inputs, &out, run_options);
+    if (!err.empty()) state.SkipWithError(err.c_str());
+    benchmark::DoNotOptimize(out.rgba8.data());
+  }
+  state.SetLabel(std::string(kNames[shader]) + (fixed8 ? "/fixed8" : "/float") +
+                 "/threads:" + std::to_string(state.range(2)));
+  state.counters["Mpix/s"] = benchmark::Counter(double(kSize) * kSize / 1e6,
+                                                benchmark::Counter::kIsIterationInvariantRate);
+}
+
+BENCHMARK(BM_Interpret)
+    ->ArgsProduct({{0, 1, 2}, {0, 1}, {1, 2}})
+    ->ArgNames({"shader", "fixed8", "threads"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();

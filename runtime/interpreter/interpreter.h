@@ -1,0 +1,113 @@
+// The reference interpreter: runs one ir::Program under a NumericModel over a W x H image on
+// the CPU, with the exact float32 semantics of semantics.h. Pixels are executed in batches
+// (structure of arrays: one instruction over a batch of pixels at a time) and large images are
+// split across threads; the result does not depend on the batch size or the thread count.
+//
+// Inputs are explicit per-pixel arrays, so a cross-check can feed the interpolated values the
+// GPU captured; an absent array reads a constant value everywhere.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "frontend/ir/program.h"
+#include "runtime/interpreter/texture.h"
+#include "runtime/numeric/numeric_model.h"
+
+namespace ps1x::interp {
+
+/// One interpolated input: W*H values in row-major order (pixel (x, y) at y * W + x), or,
+/// when `pixels` is empty, `value` at every pixel.
+struct PixelInput {
+  std::span<const Float4> pixels;
+  Float4 value{0, 0, 0, 1};
+};
+
+inline constexpr int kNumColors = 2;     ///< v0, v1
+inline constexpr int kNumTexcoords = 6;  ///< TC(0) .. TC(5)
+inline constexpr int kNumConstants = 8;  ///< c0 .. c7
+
+struct Inputs {
+  int width = 1;
+  int height = 1;
+  /// v0 and v1. Defaults are Direct3D's for a vertex without colours: diffuse (1, 1, 1, 1),
+  /// specular (0, 0, 0, 0). Saturated (and quantized) on load, see semantics.h.
+  std::array<PixelInput, kNumColors> colors{PixelInput{{}, {1, 1, 1, 1}},
+                                            PixelInput{{}, {0, 0, 0, 0}}};
+  /// Texture-coordinate sets TC(0)..TC(5). Default (0, 0, 0, 1): missing components take the
+  /// D3D defaults z = 0, w = 1 (callers fill partial coordinates the same way).
+  std::array<PixelInput, kNumTexcoords> texcoords{};
+  /// API constants c0..c7 (SetPixelShaderConstant); the program's `def`s override them.
+  std::array<Float4, kNumConstants> constants{};
+  StageArray stages{};
+  /// The colour a discarded (texkill) pixel keeps.
+  Float4 clear{0, 0, 0, 0};
+};
+
+struct Options {
+  /// Threads to split the image over; 0 = std::thread::hardware_concurrency().
+  int threads = 0;
+};
+
+struct Output {
+  int width = 0;
+  int height = 0;
+  /// r0 after the last instruction, unclamped (the clear colour for a discarded pixel).
+  std::vector<Float4> color;
+  /// The UNORM8 render-target value: semantics.h OUTPUT (the clear colour, converted the same
+  /// way, for a discarded pixel).
+  std::vector<std::array<uint8_t, 4>> rgba8;
+  /// 1 where texkill discarded the pixel.
+  std::vector<uint8_t> discarded;
+  /// Whether the program writes depth (texdepth, texm3x2depth); `depth` is empty otherwise.
+  bool depth_written = false;
+  std::vector<float> depth;
+};
+
+/// Runs `program` over the image. Returns an empty string on success, else a one-sentence
+/// message (an input array of the wrong size, a program the interpreter cannot run such as an
+/// out-of-range register); `out` is then left empty.
+std::string Run(const ir::Program& program, const NumericModel& model, const Inputs& inputs,
+                Output* out, const Options& options = {});
+
+/// The register file of one pixel.
+struct RegisterFile {
+  std::array<Float4, 6> r{};  ///< r0..r5
+  std::array<Float4, 6> t{};  ///< t0..t5 (ps.1.0-1.3 texture registers; TC(n) in ps.1.4)
+  std::array<Float4, 2> v{};  ///< v0, v1 after the load rules
+  std::array<Float4, 8> c{};  ///< c0..c7 after def, clamp and quantization
+};
+
+/// One step of a trace: the state after instruction `index` of the program. For the first
+/// half of a co-issued pair the registers are shown after the whole pair has been written
+/// (both halves read the state before the pair).
+struct TraceStep {
+  size_t index = 0;
+  RegisterFile registers;
+  bool discarded = false;
+  bool depth_written = false;
+  float depth = 0;
+};
+
+struct Trace {
+  RegisterFile initial;          ///< after loading the inputs, before the first instruction
+  std::vector<TraceStep> steps;  ///< one per instruction, in program order
+  Float4 color{};                ///< final r0
+  std::array<uint8_t, 4> rgba8{};
+  bool discarded = false;
+  bool depth_written = false;
+  float depth = 0;
+};
+
+/// Runs the program for the single pixel (x, y) of `inputs` and records the register file
+/// after every instruction. The values are bit-identical to those of Run for that pixel.
+std::string TracePixel(const ir::Program& program, const NumericModel& model, const Inputs& inputs,
+                       int x, int y, Trace* trace);
+
+/// Whether the program writes depth (contains texdepth or texm3x2depth).
+bool WritesDepth(const ir::Program& program);
+
+}  // namespace ps1x::interp

@@ -1,0 +1,197 @@
+// The CPU sampler against Vulkan's formulas (sampler.h): point and linear filtering, every
+// address mode, weight precision, volumes and cube face selection.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "runtime/interpreter/sampler.h"
+
+namespace ps1x::interp {
+namespace {
+
+// A w x 1 rgba32f texture whose texel i holds (i, 0, 0, 1).
+Texture Ramp(int w) {
+  std::vector<Float4> texels;
+  for (int i = 0; i < w; ++i) texels.push_back({float(i), 0, 0, 1});
+  return *MakeFloatTexture(TextureType::k2D, w, 1, 1, texels);
+}
+
+float SampleR(const Texture& t, const SamplerState& s, float u, float v = 0.5f) {
+  const float coord[4] = {u, v, 0, 1};
+  return SampleTexture(t, s, coord)[0];
+}
+
+TEST(SamplerTest, PointPicksFloorOfUTimesWidth) {
+  Texture t = Ramp(2);
+  SamplerState s;
+  EXPECT_EQ(SampleR(t, s, 0.49f), 0);  // floor(0.98) = 0
+  EXPECT_EQ(SampleR(t, s, 0.5f), 1);   // floor(1.0) = 1
+  EXPECT_EQ(SampleR(t, s, 0.999f), 1);
+}
+
+TEST(SamplerTest, PointAddressModes) {
+  // Width 4. u = -0.125 -> x = -0.5 -> i = -1; u = 1.125 -> i = 4; u = 1.375 -> i = 5.
+  Texture t = Ramp(4);
+  SamplerState s;
+  s.border = {9, 9, 9, 9};
+  struct Case {
+    AddressMode mode;
+    float at_m1, at_4, at_5;
+  };
+  // wrap: i mod 4 -> 3, 0, 1. clamp: 0, 3, 3. mirror: t = i mod 8 -> 7, 4, 5 -> 2*4-1-t =
+  // 0, 3, 2. border: the border colour outside [0, 3].
+  const Case cases[] = {{AddressMode::kWrap, 3, 0, 1},
+                        {AddressMode::kClamp, 0, 3, 3},
+                        {AddressMode::kMirror, 0, 3, 2},
+                        {AddressMode::kBorder, 9, 9, 9}};
+  for (const Case& c : cases) {
+    s.SetAddress(c.mode);
+    EXPECT_EQ(SampleR(t, s, -0.125f), c.at_m1) << int(c.mode);
+    EXPECT_EQ(SampleR(t, s, 1.125f), c.at_4) << int(c.mode);
+    EXPECT_EQ(SampleR(t, s, 1.375f), c.at_5) << int(c.mode);
+    EXPECT_EQ(SampleR(t, s, 0.375f), 1) << int(c.mode);  // inside: floor(1.5) = 1
+  }
+}
+
+TEST(SamplerTest, AddressModesPerAxis) {
+  // 2x2 texture; u wraps, v clamps: (u, v) = (1.25, 1.25) -> x = floor(2.5) = 2 -> 0,
+  // y = 2 -> 1. Texel (x, y) holds R = x + 2y, so R = 2.
+  auto t = *MakeFloatTexture(TextureType::k2D, 2, 2, 1,
+                             {{0, 0, 0, 1}, {1, 0, 0, 1}, {2, 0, 0, 1}, {3, 0, 0, 1}});
+  SamplerState s;
+  s.address = {AddressMode::kWrap, AddressMode::kClamp, AddressMode::kWrap};
+  EXPECT_EQ(SampleR(t, s, 1.25f, 1.25f), 2);
+}
+
+TEST(SamplerTest, Linear) {
+  // Width 2, texels 0 and 1. x = u*2 - 0.5.
+  Texture t = Ramp(2);
+  SamplerState s;
+  s.filter = Filter::kLinear;
+  s.SetAddress(AddressMode::kClamp);
+  EXPECT_EQ(SampleR(t, s, 0.5f), 0.5f);     // x = 0.5: half of each
+  EXPECT_EQ(SampleR(t, s, 0.25f), 0.0f);    // x = 0: texel 0 only
+  EXPECT_EQ(SampleR(t, s, 0.375f), 0.25f);  // x = 0.25
+  EXPECT_EQ(SampleR(t, s, 0.0f), 0.0f);     // x = -0.5: i0 = -1 clamps to 0: 0.5*0 + 0.5*0
+  // wrap at the left edge: i0 = -1 -> 1: 0.5*1 + 0.5*0 = 0.5
+  s.SetAddress(AddressMode::kWrap);
+  EXPECT_EQ(SampleR(t, s, 0.0f), 0.5f);
+  // border 4: 0.5*4 + 0.5*0 = 2
+  s.SetAddress(AddressMode::kBorder);
+  s.border = {4, 4, 4, 4};
+  EXPECT_EQ(SampleR(t, s, 0.0f), 2.0f);
+}
+
+TEST(SamplerTest, BilinearWeights) {
+  // 2x2, R = x + 2y; at (0.5, 0.375): a = 0.5, b = 0.25 (x' = 0.5, y' = 0.25).
+  // w00 = 0.375, w10 = 0.375, w01 = 0.125, w11 = 0.125:
+  // 0.375*0 + 0.375*1 + 0.125*2 + 0.125*3 = 1.0
+  auto t = *MakeFloatTexture(TextureType::k2D, 2, 2, 1,
+                             {{0, 0, 0, 1}, {1, 0, 0, 1}, {2, 0, 0, 1}, {3, 0, 0, 1}});
+  SamplerState s;
+  s.filter = Filter::kLinear;
+  s.SetAddress(AddressMode::kClamp);
+  EXPECT_EQ(SampleR(t, s, 0.5f, 0.375f), 1.0f);
+}
+
+TEST(SamplerTest, WeightBits) {
+  // u = 0.3: x' = 0.6f - 0.5 = 0.100000024; 8 bits: floor(25.6) / 256 = 25/256.
+  Texture t = Ramp(2);
+  SamplerState s;
+  s.filter = Filter::kLinear;
+  s.SetAddress(AddressMode::kClamp);
+  s.weight_bits = 8;
+  EXPECT_EQ(SampleR(t, s, 0.3f), 25.0f / 256.0f);
+}
+
+TEST(SamplerTest, TrilinearVolume) {
+  // 2x2x2, R = x + 2y + 4z; the centre weighs each texel 1/8: (0 + ... + 7) / 8 = 3.5.
+  std::vector<Float4> texels;
+  for (int i = 0; i < 8; ++i) texels.push_back({float(i), 0, 0, 1});
+  auto t = *MakeFloatTexture(TextureType::k3D, 2, 2, 2, texels);
+  SamplerState s;
+  s.filter = Filter::kLinear;
+  const float centre[4] = {0.5f, 0.5f, 0.5f, 1};
+  EXPECT_EQ(SampleTexture(t, s, centre)[0], 3.5f);
+  // Point: (0.75, 0.25, 0.75) -> (1, 0, 1) -> 1 + 4 = 5.
+  s.filter = Filter::kPoint;
+  const float p[4] = {0.75f, 0.25f, 0.75f, 1};
+  EXPECT_EQ(SampleTexture(t, s, p)[0], 5.0f);
+}
+
+TEST(SamplerTest, OneDimensionalIgnoresV) {
+  Texture t = *MakeFloatTexture(TextureType::k1D, 4, 1, 1,
+                                {{0, 0, 0, 1}, {1, 0, 0, 1}, {2, 0, 0, 1}, {3, 0, 0, 1}});
+  SamplerState s;
+  EXPECT_EQ(SampleR(t, s, 0.6f, 123.0f), 2);  // floor(2.4)
+}
+
+TEST(SamplerTest, CubeFaceSelection) {
+  // Major axis and sign pick the face, Vulkan order +X -X +Y -Y +Z -Z.
+  EXPECT_EQ(SelectCubeFace(1, 0.5f, -0.5f).face, 0);
+  EXPECT_EQ(SelectCubeFace(-1, 0.5f, -0.5f).face, 1);
+  EXPECT_EQ(SelectCubeFace(0.5f, 1, -0.5f).face, 2);
+  EXPECT_EQ(SelectCubeFace(0.5f, -1, -0.5f).face, 3);
+  EXPECT_EQ(SelectCubeFace(0.5f, -0.5f, 1).face, 4);
+  EXPECT_EQ(SelectCubeFace(0.5f, -0.5f, -1).face, 5);
+  // Ties prefer X, then Y.
+  EXPECT_EQ(SelectCubeFace(1, 1, 1).face, 0);
+  EXPECT_EQ(SelectCubeFace(0, -1, 1).face, 3);
+}
+
+TEST(SamplerTest, CubeFaceCoordinates) {
+  // Direction (x, y, z) = (0.5, -0.25, ...) scaled so |major| = 1; s = 0.5*sc + 0.5.
+  struct Case {
+    float x, y, z;
+    int face;
+    float s, t;
+  };
+  // +X: sc = -z, tc = -y     -X: sc = z, tc = -y     +Y: sc = x, tc = z
+  // -Y: sc = x, tc = -z      +Z: sc = x, tc = -y     -Z: sc = -x, tc = -y
+  const Case cases[] = {
+      {1, -0.25f, 0.5f, 0, 0.25f, 0.625f},   // sc = -0.5, tc = 0.25
+      {-1, -0.25f, 0.5f, 1, 0.75f, 0.625f},  // sc = 0.5, tc = 0.25
+      {0.5f, 1, -0.25f, 2, 0.75f, 0.375f},   // sc = 0.5, tc = -0.25
+      {0.5f, -1, -0.25f, 3, 0.75f, 0.625f},  // sc = 0.5, tc = 0.25
+      {0.5f, -0.25f, 1, 4, 0.75f, 0.625f},   // sc = 0.5, tc = 0.25
+      {0.5f, -0.25f, -1, 5, 0.25f, 0.625f},  // sc = -0.5, tc = 0.25
+  };
+  for (const Case& c : cases) {
+    CubeFaceCoord fc = SelectCubeFace(c.x, c.y, c.z);
+    EXPECT_EQ(fc.face, c.face);
+    EXPECT_EQ(fc.s, c.s) << "face " << c.face;
+    EXPECT_EQ(fc.t, c.t) << "face " << c.face;
+  }
+  // The magnitude of the direction does not matter: (4, -1, 2) = 4 * (1, -0.25, 0.5).
+  CubeFaceCoord scaled = SelectCubeFace(4, -1, 2);
+  EXPECT_EQ(scaled.s, 0.25f);
+  EXPECT_EQ(scaled.t, 0.625f);
+}
+
+TEST(SamplerTest, CubeSamplesTheSelectedFace) {
+  // Six 1x1 faces holding their face number.
+  std::vector<Float4> texels;
+  for (int f = 0; f < 6; ++f) texels.push_back({float(f), 0, 0, 1});
+  auto t = *MakeFloatTexture(TextureType::kCube, 1, 1, 1, texels);
+  SamplerState s;
+  const float dirs[6][4] = {{2, 0, 0, 1},  {-2, 0, 0, 1}, {0, 2, 0, 1},
+                            {0, -2, 0, 1}, {0, 0, 2, 1},  {0, 0, -2, 1}};
+  for (int f = 0; f < 6; ++f) EXPECT_EQ(SampleTexture(t, s, dirs[f])[0], float(f));
+}
+
+TEST(SamplerTest, UnboundStageAndBadCoordinates) {
+  StageState stage;
+  const float c[4] = {0.5f, 0.5f, 0, 1};
+  EXPECT_EQ(Sample(stage, c), (Float4{0, 0, 0, 1}));
+  // NaN and infinite coordinates never crash: NaN reads as 0, inf clamps.
+  Texture t = Ramp(4);
+  stage.texture = std::make_shared<const Texture>(t);
+  const float nan_c[4] = {std::nanf(""), 0, 0, 1};
+  EXPECT_EQ(Sample(stage, nan_c)[0], 0);
+  const float inf_c[4] = {INFINITY, -INFINITY, 0, 1};
+  stage.sampler.SetAddress(AddressMode::kClamp);
+  EXPECT_EQ(Sample(stage, inf_c)[0], 3);
+}
+
+}  // namespace
+}  // namespace ps1x::interp

@@ -1,0 +1,153 @@
+#include "runtime/scene/json_locator.h"
+
+#include <cctype>
+#include <cstddef>
+#include <iterator>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+namespace ps1x::scene {
+namespace {
+
+// A char iterator that stores the address of every character the lexer reads.
+class TrackingIterator {
+ public:
+  using iterator_category = std::input_iterator_tag;
+  using value_type = char;
+  using difference_type = std::ptrdiff_t;
+  using pointer = const char*;
+  using reference = const char&;
+
+  TrackingIterator() = default;
+  TrackingIterator(const char* p, const char** last_read) : p_(p), last_read_(last_read) {}
+
+  reference operator*() const {
+    *last_read_ = p_;
+    return *p_;
+  }
+  TrackingIterator& operator++() {
+    ++p_;
+    return *this;
+  }
+  TrackingIterator operator++(int) {
+    TrackingIterator t = *this;
+    ++p_;
+    return t;
+  }
+  bool operator==(const TrackingIterator& o) const { return p_ == o.p_; }
+  bool operator!=(const TrackingIterator& o) const { return p_ != o.p_; }
+
+ private:
+  const char* p_ = nullptr;
+  const char** last_read_ = nullptr;
+};
+
+bool IsScalarChar(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '+';
+}
+
+class Sax : public nlohmann::json_sax<nlohmann::json> {
+ public:
+  Sax(std::string_view text, const char** last_read, std::unordered_map<std::string, uint32_t>* out)
+      : text_(text), last_read_(last_read), out_(out) {}
+
+  bool null() override { return Scalar(); }
+  bool boolean(bool) override { return Scalar(); }
+  bool number_integer(number_integer_t) override { return Scalar(); }
+  bool number_unsigned(number_unsigned_t) override { return Scalar(); }
+  bool number_float(number_float_t, const string_t&) override { return Scalar(); }
+  bool string(string_t&) override { return Record(StringStart()); }
+  bool binary(binary_t&) override { return Scalar(); }
+  bool start_object(std::size_t) override {
+    Record(Cursor(), /*scalar=*/false);
+    stack_.push_back({true, "", 0});
+    return true;
+  }
+  bool key(string_t& k) override {
+    if (!stack_.empty()) stack_.back().key = k;
+    return true;
+  }
+  bool end_object() override { return Pop(); }
+  bool start_array(std::size_t) override {
+    Record(Cursor(), /*scalar=*/false);
+    stack_.push_back({false, "", 0});
+    return true;
+  }
+  bool end_array() override { return Pop(); }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override {
+    return false;
+  }
+
+ private:
+  struct Level {
+    bool object;
+    std::string key;
+    size_t index;
+  };
+
+  size_t Cursor() const { return *last_read_ ? size_t(*last_read_ - text_.data()) : 0; }
+  // Start of a string token whose closing quote was the last character read.
+  size_t StringStart() const {
+    size_t p = Cursor();
+    while (p > 0) {
+      --p;
+      if (text_[p] == '"') {
+        size_t backslashes = 0;
+        while (p > backslashes && text_[p - 1 - backslashes] == '\\') ++backslashes;
+        if (backslashes % 2 == 0) return p;
+      }
+    }
+    return 0;
+  }
+  // Numbers are followed by one character of lookahead; literals end at their last letter.
+  bool Scalar() {
+    size_t p = Cursor();
+    if (p < text_.size() && !IsScalarChar(text_[p]) && p > 0) --p;
+    while (p > 0 && IsScalarChar(text_[p - 1])) --p;
+    return Record(p);
+  }
+  // Containers advance their parent's index when they end (Pop), scalars at once.
+  bool Record(size_t offset, bool scalar = true) {
+    std::string path;
+    for (const Level& l : stack_) {
+      if (!path.empty()) path += '.';
+      path += l.object ? l.key : std::to_string(l.index);
+    }
+    out_->emplace(path, uint32_t(offset));
+    if (scalar && !stack_.empty() && !stack_.back().object) ++stack_.back().index;
+    return true;
+  }
+  bool Pop() {
+    stack_.pop_back();
+    if (!stack_.empty() && !stack_.back().object) ++stack_.back().index;
+    return true;
+  }
+
+  std::string_view text_;
+  const char** last_read_;
+  std::unordered_map<std::string, uint32_t>* out_;
+  std::vector<Level> stack_;
+};
+
+}  // namespace
+
+JsonLocator::JsonLocator(std::string_view text) {
+  const char* last_read = nullptr;
+  Sax sax(text, &last_read, &offsets_);
+  TrackingIterator first(text.data(), &last_read), last(text.data() + text.size(), &last_read);
+  nlohmann::json::sax_parse(first, last, &sax, nlohmann::json::input_format_t::json,
+                            /*strict=*/true, /*ignore_comments=*/false);
+}
+
+uint32_t JsonLocator::Find(const std::string& path) const {
+  std::string p = path;
+  while (true) {
+    auto it = offsets_.find(p);
+    if (it != offsets_.end()) return it->second;
+    if (p.empty()) return 0;
+    size_t dot = p.rfind('.');
+    p = dot == std::string::npos ? std::string() : p.substr(0, dot);
+  }
+}
+
+}  // namespace ps1x::scene

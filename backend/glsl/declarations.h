@@ -1,0 +1,25 @@
+// Print: the declarations of a generated shader (inputs, samplers, the uniform block, the
+// output) from its Reflection, and the prologue of main() that loads colours and constants
+// and declares the register variables (semantics.h INPUTS).
+#pragma once
+
+#include <string>
+
+#include "backend/glsl/lower.h"
+#include "backend/glsl/numeric_helpers.h"
+#include "backend/reflection.h"
+
+namespace ps1x::glsl {
+
+/// `layout(...)` declarations at global scope, each line ending in '\n'.
+std::string PrintDeclarations(const backend::Reflection& reflection);
+
+/// The first statements of main(): loaded colours and constants, zeroed registers, the
+/// texkill flag.
+std::string PrintPrologue(const LoweredProgram& lowered, const backend::Reflection& reflection,
+                          NumericEmitter& numeric);
+
+/// The last statements of main(): the deferred discard and the RGBA8 output write.
+std::string PrintEpilogue(const backend::Reflection& reflection, NumericEmitter& numeric);
+
+}  // namespace ps1x::glsl

@@ -1,0 +1,37 @@
+// Lower: the shape the GLSL printer needs, computed once from a checked program.
+//
+//  - issue groups: a co-issued pair is one group (both halves read before either writes);
+//  - `def` constants folded to their loaded value (semantics.h LoadConstant: clamped to
+//    [-1, 1], quantized when the model quantizes constants), the last definition winning;
+//  - the register variables the body touches, so only those are declared.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "frontend/ir/program.h"
+#include "runtime/numeric/numeric_model.h"
+
+namespace ps1x::glsl {
+
+struct IssueGroup {
+  size_t first = 0;  ///< index into Program::instructions
+  size_t count = 1;  ///< 1, or 2 for a co-issued pair
+};
+
+struct LoweredProgram {
+  std::vector<IssueGroup> groups;
+  /// Loaded value of each c# defined by `def`.
+  std::array<std::optional<std::array<float, 4>>, 8> defs;
+  /// Register variables read or written, bit n = register n.
+  uint8_t temps = 0;      ///< R#
+  uint8_t textures = 0;   ///< T# (ps.1.0-1.3 texture registers)
+  uint8_t colors = 0;     ///< V#
+  uint8_t constants = 0;  ///< C#
+};
+
+LoweredProgram Lower(const ir::Program& program, const NumericModel& model);
+
+}  // namespace ps1x::glsl

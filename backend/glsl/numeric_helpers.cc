@@ -1,0 +1,184 @@
+#include "backend/glsl/numeric_helpers.h"
+
+#include <bit>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "frontend/ir/printer.h"
+
+namespace ps1x::glsl {
+namespace {
+
+std::string Vec4(float value) {
+  return "vec4(" + FloatLiteral(value) + ")";
+}
+
+// The rounding rule applied to `v`, as GLSL (semantics.h: Round).
+std::string RoundExpr(Rounding r, std::string_view v) {
+  std::string arg(v);
+  switch (r) {
+    case Rounding::kNearestEven:
+      return "roundEven(" + arg + ")";
+    case Rounding::kNearestUp:
+      return "floor(" + arg + " + 0.5)";
+    case Rounding::kTowardZero:
+      return "trunc(" + arg + ")";
+    case Rounding::kFloor:
+      return "floor(" + arg + ")";
+  }
+  return "roundEven(" + arg + ")";
+}
+
+const char* RoundName(Rounding r) {
+  switch (r) {
+    case Rounding::kNearestEven:
+      return "round half to even";
+    case Rounding::kNearestUp:
+      return "round half up, floor(v + 0.5)";
+    case Rounding::kTowardZero:
+      return "round toward zero";
+    case Rounding::kFloor:
+      return "round down";
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string FloatLiteral(float value) {
+  if (!std::isfinite(value)) {
+    // GLSL has no infinity or NaN literal: spell the bits.
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "uintBitsToFloat(0x%08Xu)", std::bit_cast<uint32_t>(value));
+    return buf;
+  }
+  std::string s = ir::PrintFloat(value);
+  if (s.find_first_of(".e") == std::string::npos) s += ".0";
+  // glslang reads a literal as a double and then narrows it; make sure that path gives back
+  // the same float, else spell the bits.
+  if (static_cast<float>(std::strtod(s.c_str(), nullptr)) != value ||
+      std::signbit(static_cast<float>(std::strtod(s.c_str(), nullptr))) != std::signbit(value)) {
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "uintBitsToFloat(0x%08Xu)", std::bit_cast<uint32_t>(value));
+    return buf;
+  }
+  return s;
+}
+
+std::string NumericEmitter::Call(bool* used, std::string_view name, std::string_view arg) {
+  *used = true;
+  return std::string(name) + "(" + std::string(arg) + ")";
+}
+
+std::string NumericEmitter::Store(std::string_view x) {
+  const bool quantize = QuantizeFor(model_.quantize_register_writes);
+  if (!model_.clamp_range && !quantize) return std::string(x);
+  if (quantize) use_quantize_ = true;
+  return Call(&use_store_, "ps1x_store", x);
+}
+
+std::string NumericEmitter::LoadConstant(std::string_view x) {
+  if (QuantizeFor(model_.quantize_constants)) use_quantize_ = true;
+  return Call(&use_constant_, "ps1x_constant", x);
+}
+
+std::string NumericEmitter::LoadColor(std::string_view x) {
+  if (QuantizeFor(model_.quantize_color_inputs)) use_quantize_ = true;
+  use_saturate_ = true;
+  return Call(&use_color_, "ps1x_color", x);
+}
+
+std::string NumericEmitter::Fetched(std::string_view x) {
+  if (!QuantizeFor(model_.quantize_texture_fetches)) return std::string(x);
+  return Call(&use_quantize_, "ps1x_quantize", x);
+}
+
+std::string NumericEmitter::TexcoordValue(std::string_view x) {
+  if (!QuantizeFor(model_.quantize_texcoords)) return std::string(x);
+  return Call(&use_quantize_, "ps1x_quantize", x);
+}
+
+std::string NumericEmitter::Saturate(std::string_view x) {
+  return Call(&use_saturate_, "ps1x_saturate", x);
+}
+
+std::string NumericEmitter::SaturateScalar(std::string_view x) {
+  return Call(&use_saturate_scalar_, "ps1x_saturate1", x);
+}
+
+std::string NumericEmitter::Helpers() const {
+  std::string out;
+  const std::string scale = FloatLiteral(model_.scale);
+  if (use_saturate_) {
+    out +=
+        "// Saturate(x) = min(max(x, 0), 1)\n"
+        "vec4 ps1x_saturate(vec4 x) {\n"
+        "  precise vec4 y = min(max(x, vec4(0.0)), vec4(1.0));\n"
+        "  return y;\n"
+        "}\n";
+  }
+  if (use_saturate_scalar_) {
+    out +=
+        "float ps1x_saturate1(float x) {\n"
+        "  precise float y = min(max(x, 0.0), 1.0);\n"
+        "  return y;\n"
+        "}\n";
+  }
+  if (use_quantize_) {
+    out += "// Quantize(x) = Round(x * " + scale + ") / " + scale + ", " +
+           RoundName(model_.rounding) + " (a division, not a multiply by the step)\n";
+    out +=
+        "vec4 ps1x_quantize(vec4 x) {\n"
+        "  precise vec4 v = x * " +
+        scale +
+        ";\n"
+        "  precise vec4 r = " +
+        RoundExpr(model_.rounding, "v") +
+        ";\n"
+        "  precise vec4 q = r / vec4(" +
+        scale +
+        ");\n"
+        "  return q;\n"
+        "}\n";
+  }
+  if (use_store_) {
+    const bool quantize = QuantizeFor(model_.quantize_register_writes);
+    out += "// Store(x): every register write";
+    if (model_.clamp_range)
+      out += ", clamped to [" + FloatLiteral(model_.range_min) + ", " +
+             FloatLiteral(model_.range_max) + "]";
+    if (quantize) out += ", then quantized";
+    out += "\nvec4 ps1x_store(vec4 x) {\n";
+    std::string v = "x";
+    if (model_.clamp_range) {
+      out += "  precise vec4 c = min(max(x, " + Vec4(model_.range_min) + "), " +
+             Vec4(model_.range_max) + ");\n";
+      v = "c";
+    }
+    if (quantize) {
+      out += "  precise vec4 q = ps1x_quantize(" + v + ");\n";
+      v = "q";
+    }
+    out += "  return " + v + ";\n}\n";
+  }
+  if (use_constant_) {
+    const bool quantize = QuantizeFor(model_.quantize_constants);
+    out += "// c#: clamped to [-1, 1]";
+    out += quantize ? ", then quantized\n" : "\n";
+    out += "vec4 ps1x_constant(vec4 x) {\n";
+    out += "  precise vec4 c = min(max(x, vec4(-1.0)), vec4(1.0));\n";
+    out += quantize ? "  precise vec4 q = ps1x_quantize(c);\n  return q;\n}\n" : "  return c;\n}\n";
+  }
+  if (use_color_) {
+    const bool quantize = QuantizeFor(model_.quantize_color_inputs);
+    out += "// v#: saturated";
+    out += quantize ? ", then quantized\n" : "\n";
+    out += "vec4 ps1x_color(vec4 x) {\n";
+    out += "  precise vec4 c = ps1x_saturate(x);\n";
+    out += quantize ? "  precise vec4 q = ps1x_quantize(c);\n  return q;\n}\n" : "  return c;\n}\n";
+  }
+  return out;
+}
+
+}  // namespace ps1x::glsl

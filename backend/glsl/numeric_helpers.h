@@ -1,0 +1,57 @@
+// GLSL for the NumericModel: the value pipeline of runtime/interpreter/semantics.h (Store,
+// LoadConstant, LoadColor, Fetched, TexcoordValue, Saturate) as GLSL expressions and the
+// helper functions they call. Only the helpers a shader calls are emitted, and a step the
+// model disables emits nothing (in `float` a register write is a plain assignment).
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "runtime/numeric/numeric_model.h"
+
+namespace ps1x::glsl {
+
+/// A GLSL float literal that reads back as exactly `value` (finite values only):
+/// `0.5`, `-1.0`, `0.00392156886`, `1e-05`, `-0.0`.
+std::string FloatLiteral(float value);
+
+/// Builds the expressions of one shader and remembers which helper functions they use.
+class NumericEmitter {
+ public:
+  explicit NumericEmitter(const NumericModel& model) : model_(model) {}
+
+  /// Register write: Quantize(RangeClamp(x)) as far as the model enables each part.
+  std::string Store(std::string_view vec4_expr);
+  /// c#: Clamp(c, -1, 1), then Quantize when the model quantizes constants.
+  std::string LoadConstant(std::string_view vec4_expr);
+  /// v#: Saturate(v), then Quantize when the model quantizes colour inputs.
+  std::string LoadColor(std::string_view vec4_expr);
+  /// A sampled texel: Quantize when the model quantizes texture fetches.
+  std::string Fetched(std::string_view vec4_expr);
+  /// texcoord / texcrd results: Quantize when the model quantizes texture coordinates.
+  std::string TexcoordValue(std::string_view vec4_expr);
+  /// Clamp to [0, 1] of a vec4 (`_sat`, colour inputs, texcoord, the output).
+  std::string Saturate(std::string_view vec4_expr);
+  /// Clamp to [0, 1] of a float (depth, texbeml luminance).
+  std::string SaturateScalar(std::string_view float_expr);
+
+  /// The helper function definitions used so far, in a fixed order, each preceded by a
+  /// comment stating its contract. Empty when none is used.
+  std::string Helpers() const;
+
+  const NumericModel& model() const { return model_; }
+
+ private:
+  bool QuantizeFor(bool which) const { return which && model_.quantizes(); }
+  std::string Call(bool* used, std::string_view name, std::string_view arg);
+
+  NumericModel model_;
+  bool use_store_ = false;
+  bool use_quantize_ = false;
+  bool use_saturate_ = false;
+  bool use_saturate_scalar_ = false;
+  bool use_constant_ = false;
+  bool use_color_ = false;
+};
+
+}  // namespace ps1x::glsl

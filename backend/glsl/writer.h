@@ -1,0 +1,48 @@
+// The GLSL 450 writer: a valid ir::Program, a NumericModel and a sampler variant to a Vulkan
+// GLSL fragment shader that evaluates exactly the float32 operations of the reference
+// interpreter (runtime/interpreter/semantics.h), plus the Reflection of what it uses.
+//
+// Each ps.1.x instruction becomes one commented block (the comment is the instruction in the
+// IR printer's canonical text). Register variables keep stable names: R0..R5, T0..T3 (ps.1.0-1.3
+// texture registers), V0/V1 (loaded colours), C0..C7 (loaded constants).
+//
+// Generate() runs three steps: Check (reject what cannot be generated, with a diagnostic),
+// Lower (issue groups for co-issued pairs, folded `def` constants, register use) and Print.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "backend/reflection.h"
+#include "frontend/diagnostics.h"
+#include "frontend/ir/program.h"
+#include "runtime/numeric/numeric_model.h"
+
+namespace ps1x::glsl {
+
+/// The traced variant: the same shader plus stores of its registers, after every
+/// instruction, into the trace buffer (backend/reflection.h kTraceBinding), made only by the
+/// fragment whose gl_FragCoord.xy is (x + 0.5, y + 0.5). The arithmetic is unchanged, so the
+/// traced draw produces the same image. Needs the device feature fragmentStoresAndAtomics.
+struct TraceOptions {
+  uint32_t x = 0;
+  uint32_t y = 0;
+};
+
+struct Options {
+  NumericModel model;
+  backend::SamplerVariant variant;
+  std::optional<TraceOptions> trace = std::nullopt;
+};
+
+struct Output {
+  std::string glsl;
+  backend::Reflection reflection;
+};
+
+/// Translates `program`. Errors (E30xx) are added to `diags` and nullopt is returned.
+std::optional<Output> Generate(const ir::Program& program, const Options& options,
+                               Diagnostics& diags);
+
+}  // namespace ps1x::glsl

@@ -1,0 +1,476 @@
+#include "backend/reflection.h"
+
+#include <algorithm>
+#include <cassert>
+#include <nlohmann/json.hpp>
+
+#include "frontend/ir/program.h"
+#include "runtime/numeric/numeric_model.h"
+
+namespace ps1x::backend {
+namespace {
+
+using ir::Opcode;
+using ir::RegFile;
+using Json = nlohmann::ordered_json;
+
+constexpr uint8_t kXyz = 0x7;
+constexpr uint8_t kXyw = 0xB;
+
+// Components of the source register read by operand `src` of an instruction writing
+// `channels` (bit i = output channel i): the swizzle maps each channel to its source
+// component.
+uint8_t SourceReadMask(const ir::SrcOperand& src, uint8_t channels) {
+  uint8_t mask = 0;
+  for (int ch = 0; ch < 4; ++ch)
+    if (channels & (1u << ch)) mask |= uint8_t(1u << ir::SwizzleComponent(src.swizzle, ch));
+  return mask;
+}
+
+// Output channels an arithmetic instruction computes (dp3/dp4 read fixed components).
+uint8_t ComputedChannels(const ir::Instruction& inst) {
+  if (inst.op == Opcode::kDp3) return kXyz;
+  if (inst.op == Opcode::kDp4) return 0xF;
+  return inst.has_dst ? inst.dst.mask : 0;
+}
+
+struct Collector {
+  const ir::Program& program;
+  const SamplerVariant& variant;
+  Reflection r;
+  std::array<bool, kMaxConstants> defined{};
+  std::array<uint8_t, 2> color_read{};
+  std::array<uint8_t, kMaxStages> coord_read{};
+  std::array<bool, kMaxStages> sampled{}, bump{}, lum{}, projected_use{};
+  std::array<bool, kMaxConstants> const_read{};
+
+  void Sample(int stage, bool projectable) {
+    sampled[stage] = true;
+    // ps.1.0-1.3: D3DTTFF_PROJECTED applies to tex and texbem's base coordinate, not to
+    // cube maps (reference §4.4, §8.2); ps.1.4 ignores it.
+    if (projectable && program.version.code() < 14 && variant.type[stage] != TextureType::kCube &&
+        variant.projected[stage] != 0)
+      projected_use[stage] = true;
+  }
+
+  void ReadCoord(int set, uint8_t mask) { coord_read[set] |= mask; }
+
+  // Coordinate components a projected fetch reads besides xy: the divisor.
+  uint8_t ProjectionMask(int stage) const {
+    if (!projected_use[stage]) return 0;
+    return uint8_t(1u << (variant.projected[stage] - 1));
+  }
+
+  void ReadArithSource(const ir::SrcOperand& src, uint8_t channels) {
+    if (src.reg.file == RegFile::kInput) {
+      color_read[src.reg.index] |= SourceReadMask(src, channels);
+    } else if (src.reg.file == RegFile::kConst) {
+      const_read[src.reg.index] = true;
+    }
+  }
+
+  // Coordinate components a 1.0-1.3 fetch of `type` reads from (u, v, w).
+  static uint8_t TypeMask(TextureType type) {
+    switch (type) {
+      case TextureType::k1d:
+        return 0x1;
+      case TextureType::k2d:
+        return 0x3;
+      case TextureType::k3d:
+      case TextureType::kCube:
+        return kXyz;
+    }
+    return kXyz;
+  }
+
+  void Legacy(const ir::Instruction& inst) {
+    const int m = inst.dst.reg.index;
+    switch (inst.op) {
+      case Opcode::kTex:
+        Sample(m, true);
+        ReadCoord(m, TypeMask(variant.type[m]) | ProjectionMask(m));
+        break;
+      case Opcode::kTexcoord:
+      case Opcode::kTexkill:
+        ReadCoord(m, kXyz);
+        if (inst.op == Opcode::kTexkill) r.discards = true;
+        break;
+      case Opcode::kTexbem:
+      case Opcode::kTexbeml:
+        Sample(m, true);
+        ReadCoord(m, 0x3 | ProjectionMask(m));
+        bump[m] = true;
+        if (inst.op == Opcode::kTexbeml) lum[m] = true;
+        break;
+      case Opcode::kTexreg2ar:
+      case Opcode::kTexreg2gb:
+      case Opcode::kTexreg2rgb:
+        Sample(m, false);
+        break;
+      case Opcode::kTexm3x2pad:
+      case Opcode::kTexm3x3pad:
+      case Opcode::kTexm3x3:
+      case Opcode::kTexdp3:
+        ReadCoord(m, kXyz);
+        break;
+      case Opcode::kTexm3x2depth:
+        ReadCoord(m, kXyz);
+        r.writes_depth = true;
+        break;
+      case Opcode::kTexm3x2tex:
+      case Opcode::kTexm3x3tex:
+      case Opcode::kTexdp3tex:
+        ReadCoord(m, kXyz);
+        Sample(m, false);
+        break;
+      case Opcode::kTexm3x3spec:
+        ReadCoord(m, kXyz);
+        Sample(m, false);
+        ReadArithSource(inst.src[1], kXyz);
+        break;
+      case Opcode::kTexm3x3vspec:
+        // The eye vector is the q of the three coordinate sets of the sequence.
+        Sample(m, false);
+        for (int k = 0; k < 3; ++k)
+          if (m - k >= 0) ReadCoord(m - k, k == 0 ? 0xF : 0x8);
+        break;
+      default:
+        assert(false && "not a ps.1.0-1.3 texture instruction");
+    }
+  }
+
+  void Ps14(const ir::Instruction& inst) {
+    const int m = inst.dst.reg.index;
+    switch (inst.op) {
+      case Opcode::kTexld:
+      case Opcode::kTexcrd: {
+        const ir::SrcOperand& src = inst.src[0];
+        if (inst.op == Opcode::kTexld) sampled[m] = true;
+        if (src.reg.file == RegFile::kTexture) {
+          bool xyw = src.swizzle == ir::kSwizzleXyw || src.mod == ir::SrcMod::kDw;
+          ReadCoord(src.reg.index, xyw ? kXyw : kXyz);
+        }
+        break;
+      }
+      case Opcode::kTexkill:
+        r.discards = true;
+        if (inst.dst.reg.file == RegFile::kTexture) ReadCoord(m, kXyz);
+        break;
+      case Opcode::kTexdepth:
+        r.writes_depth = true;
+        break;
+      default:
+        assert(false && "not a ps.1.4 texture instruction");
+    }
+  }
+
+  void Run() {
+    r.version_code = program.version.code();
+    r.variant = variant;
+    for (const ir::Constant& c : program.defs) defined[c.index] = true;
+    const bool ps14 = program.version.code() >= 14;
+    for (const ir::Instruction& inst : program.instructions) {
+      if (ir::IsTexture(inst.op)) {
+        ps14 ? Ps14(inst) : Legacy(inst);
+        // A colour or constant source of a texture instruction is read whole.
+        for (int i = 0; i < inst.num_src; ++i) ReadArithSource(inst.src[i], 0xF);
+        continue;
+      }
+      if (inst.op == Opcode::kNop) continue;
+      const uint8_t channels = ComputedChannels(inst);
+      if (inst.op == Opcode::kBem) {
+        bump[inst.dst.reg.index] = true;
+        for (int i = 0; i < inst.num_src; ++i) ReadArithSource(inst.src[i], 0x3);
+        continue;
+      }
+      for (int i = 0; i < inst.num_src; ++i) ReadArithSource(inst.src[i], channels);
+    }
+    Finish();
+  }
+
+  void Finish() {
+    for (int s = 0; s < kMaxStages; ++s) {
+      if (!sampled[s] && !bump[s]) continue;
+      StageUse use;
+      use.stage = s;
+      use.sampled = sampled[s];
+      use.binding = uint32_t(s);
+      use.type = variant.type[s];
+      use.projected = projected_use[s] ? variant.projected[s] : 0;
+      use.bump_matrix = bump[s];
+      use.bump_luminance = lum[s];
+      if (bump[s]) use.bump_matrix_offset = kBumpEnvOffset + 16 * uint32_t(s);
+      if (lum[s]) use.bump_luminance_offset = kBumpLumOffset + 16 * uint32_t(s);
+      r.stages.push_back(use);
+    }
+    bool any_bump = false;
+    for (int s = 0; s < kMaxStages; ++s) any_bump |= bump[s];
+    for (int i = 0; i < kMaxConstants; ++i)
+      if (const_read[i] && !defined[i])
+        r.constants.push_back({i, kConstantsOffset + 16 * uint32_t(i)});
+    for (int i = 0; i < 2; ++i)
+      if (color_read[i])
+        r.inputs.push_back(
+            {InputUse::Kind::kColor, i, kColorInputLocation + uint32_t(i), 4, color_read[i]});
+    for (int i = 0; i < kMaxStages; ++i)
+      if (coord_read[i])
+        r.inputs.push_back(
+            {InputUse::Kind::kTexcoord, i, kTexcoordInputLocation + uint32_t(i), 4, coord_read[i]});
+    r.has_uniform_block = any_bump || !r.constants.empty();
+    r.uniform_size = !r.has_uniform_block ? 0
+                     : any_bump           ? kUniformSizeWithBump
+                                          : kUniformSizeConstantsOnly;
+  }
+};
+
+std::string MaskText(uint8_t mask) {
+  std::string s;
+  for (int i = 0; i < 4; ++i)
+    if (mask & (1u << i)) s += "xyzw"[i];
+  return s;
+}
+
+std::optional<uint8_t> ParseMask(const std::string& s) {
+  uint8_t mask = 0;
+  for (char c : s) {
+    auto pos = std::string_view("xyzw").find(c);
+    if (pos == std::string_view::npos) return std::nullopt;
+    mask |= uint8_t(1u << pos);
+  }
+  return mask;
+}
+
+}  // namespace
+
+std::string_view TextureTypeName(TextureType t) {
+  switch (t) {
+    case TextureType::k1d:
+      return "1d";
+    case TextureType::k2d:
+      return "2d";
+    case TextureType::k3d:
+      return "3d";
+    case TextureType::kCube:
+      return "cube";
+  }
+  return "2d";
+}
+
+std::optional<TextureType> ParseTextureType(std::string_view name) {
+  if (name == "1d") return TextureType::k1d;
+  if (name == "2d") return TextureType::k2d;
+  if (name == "3d" || name == "volume") return TextureType::k3d;
+  if (name == "cube") return TextureType::kCube;
+  return std::nullopt;
+}
+
+std::string InputUse::Name() const {
+  return (kind == Kind::kColor ? "v" : "t") + std::to_string(index);
+}
+
+const StageUse* Reflection::FindStage(int s) const {
+  for (const StageUse& u : stages)
+    if (u.stage == s) return &u;
+  return nullptr;
+}
+
+const InputUse* Reflection::FindInput(InputUse::Kind kind, int index) const {
+  for (const InputUse& u : inputs)
+    if (u.kind == kind && u.index == index) return &u;
+  return nullptr;
+}
+
+bool Reflection::ReadsConstant(int index) const {
+  return std::any_of(constants.begin(), constants.end(),
+                     [&](const ConstantUse& c) { return c.index == index; });
+}
+
+Reflection Reflect(const ir::Program& program, const NumericModel& model,
+                   const SamplerVariant& variant) {
+  Collector c{program, variant, {}};
+  c.Run();
+  c.r.precision = Describe(model);
+  return c.r;
+}
+
+std::string ReflectionToJson(const Reflection& r) {
+  Json j;
+  j["version"] = "ps.1." + std::to_string(r.version_code - 10);
+  j["precision"] = r.precision;
+  Json inputs = Json::array();
+  for (const InputUse& in : r.inputs)
+    inputs.push_back({{"name", in.Name()},
+                      {"location", in.location},
+                      {"components", in.components},
+                      {"read", MaskText(in.read_mask)}});
+  j["inputs"] = inputs;
+  Json textures = Json::array();
+  Json bumpenv = Json::array(), luminance = Json::array();
+  for (const StageUse& s : r.stages) {
+    textures.push_back({{"stage", s.stage},
+                        {"sampled", s.sampled},
+                        {"set", s.set},
+                        {"binding", s.binding},
+                        {"type", std::string(TextureTypeName(s.type))},
+                        {"projected", s.projected},
+                        {"bumpenv", s.bump_matrix},
+                        {"luminance", s.bump_luminance}});
+    if (s.bump_matrix) bumpenv.push_back({{"stage", s.stage}, {"offset", s.bump_matrix_offset}});
+    if (s.bump_luminance)
+      luminance.push_back({{"stage", s.stage}, {"offset", s.bump_luminance_offset}});
+  }
+  j["textures"] = textures;
+  Json constants = Json::array();
+  for (const ConstantUse& c : r.constants)
+    constants.push_back({{"name", "c" + std::to_string(c.index)}, {"offset", c.offset}});
+  j["uniforms"] = {{"present", r.has_uniform_block}, {"set", r.uniform_set},
+                   {"binding", r.uniform_binding},   {"size", r.uniform_size},
+                   {"constants", constants},         {"bumpenv", bumpenv},
+                   {"luminance", luminance}};
+  j["output"] = {{"location", r.output_location}, {"format", "rgba8"}};
+  j["writes_depth"] = r.writes_depth;
+  j["discards"] = r.discards;
+  Json variant = Json::array();
+  for (int s = 0; s < kMaxStages; ++s)
+    variant.push_back({{"type", std::string(TextureTypeName(r.variant.type[s]))},
+                       {"projected", r.variant.projected[s]}});
+  j["variant"] = variant;
+  if (r.trace.present)
+    j["trace"] = {{"set", r.trace.set},   {"binding", r.trace.binding},
+                  {"size", r.trace.size}, {"instructions", r.trace.instructions},
+                  {"x", r.trace.x},       {"y", r.trace.y}};
+  return j.dump(2) + "\n";
+}
+
+std::optional<Reflection> ReflectionFromJson(std::string_view text, std::string* error) {
+  std::string scratch;
+  if (!error) error = &scratch;
+  Json j = Json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded() || !j.is_object()) {
+    *error = "reflection is not a JSON object";
+    return std::nullopt;
+  }
+  // Every access below is type-checked so that malformed input is an error, not a throw.
+  auto fail = [&](const std::string& what) {
+    *error = "reflection field '" + what + "' is missing or has the wrong type";
+    return std::nullopt;
+  };
+  auto get_uint = [](const Json& o, const char* key, uint32_t* out) {
+    if (!o.is_object() || !o.contains(key) || !o[key].is_number_unsigned()) return false;
+    *out = o[key].get<uint32_t>();
+    return true;
+  };
+  auto get_bool = [](const Json& o, const char* key, bool* out) {
+    if (!o.is_object() || !o.contains(key) || !o[key].is_boolean()) return false;
+    *out = o[key].get<bool>();
+    return true;
+  };
+  auto get_string = [](const Json& o, const char* key, std::string* out) {
+    if (!o.is_object() || !o.contains(key) || !o[key].is_string()) return false;
+    *out = o[key].get<std::string>();
+    return true;
+  };
+
+  Reflection r;
+  std::string version;
+  if (!get_string(j, "version", &version) || version.size() != 6 ||
+      version.rfind("ps.1.", 0) != 0 || version[5] < '0' || version[5] > '4')
+    return fail("version");
+  r.version_code = 10 + (version[5] - '0');
+  if (!get_string(j, "precision", &r.precision)) return fail("precision");
+
+  if (!j.contains("inputs") || !j["inputs"].is_array()) return fail("inputs");
+  for (const Json& in : j["inputs"]) {
+    InputUse u;
+    std::string name, read;
+    uint32_t components = 0;
+    if (!get_string(in, "name", &name) || name.size() != 2 || (name[0] != 'v' && name[0] != 't') ||
+        name[1] < '0' || name[1] > '5')
+      return fail("inputs.name");
+    u.kind = name[0] == 'v' ? InputUse::Kind::kColor : InputUse::Kind::kTexcoord;
+    u.index = name[1] - '0';
+    if (!get_uint(in, "location", &u.location)) return fail("inputs.location");
+    if (!get_uint(in, "components", &components) || components > 4)
+      return fail("inputs.components");
+    u.components = uint8_t(components);
+    auto mask = get_string(in, "read", &read) ? ParseMask(read) : std::nullopt;
+    if (!mask) return fail("inputs.read");
+    u.read_mask = *mask;
+    r.inputs.push_back(u);
+  }
+
+  if (!j.contains("textures") || !j["textures"].is_array()) return fail("textures");
+  for (const Json& t : j["textures"]) {
+    StageUse s;
+    uint32_t stage = 0, projected = 0;
+    std::string type;
+    if (!get_uint(t, "stage", &stage) || stage >= kMaxStages) return fail("textures.stage");
+    s.stage = int(stage);
+    if (!get_bool(t, "sampled", &s.sampled) || !get_uint(t, "set", &s.set) ||
+        !get_uint(t, "binding", &s.binding) || !get_uint(t, "projected", &projected) ||
+        !get_bool(t, "bumpenv", &s.bump_matrix) || !get_bool(t, "luminance", &s.bump_luminance))
+      return fail("textures");
+    s.projected = uint8_t(projected);
+    auto parsed = get_string(t, "type", &type) ? ParseTextureType(type) : std::nullopt;
+    if (!parsed) return fail("textures.type");
+    s.type = *parsed;
+    r.stages.push_back(s);
+  }
+
+  const Json& u = j.contains("uniforms") ? j["uniforms"] : Json();
+  if (!get_bool(u, "present", &r.has_uniform_block) || !get_uint(u, "set", &r.uniform_set) ||
+      !get_uint(u, "binding", &r.uniform_binding) || !get_uint(u, "size", &r.uniform_size))
+    return fail("uniforms");
+  for (const char* key : {"constants", "bumpenv", "luminance"})
+    if (!u.contains(key) || !u[key].is_array()) return fail(std::string("uniforms.") + key);
+  for (const Json& c : u["constants"]) {
+    ConstantUse cu;
+    std::string name;
+    if (!get_string(c, "name", &name) || name.size() != 2 || name[0] != 'c' || name[1] < '0' ||
+        name[1] > '7' || !get_uint(c, "offset", &cu.offset))
+      return fail("uniforms.constants");
+    cu.index = name[1] - '0';
+    r.constants.push_back(cu);
+  }
+  for (const char* key : {"bumpenv", "luminance"}) {
+    for (const Json& b : u[key]) {
+      uint32_t stage = 0, offset = 0;
+      if (!get_uint(b, "stage", &stage) || !get_uint(b, "offset", &offset))
+        return fail(std::string("uniforms.") + key);
+      auto it = std::find_if(r.stages.begin(), r.stages.end(),
+                             [&](const StageUse& s) { return s.stage == int(stage); });
+      if (it == r.stages.end()) return fail(std::string("uniforms.") + key + ".stage");
+      (std::string_view(key) == "bumpenv" ? it->bump_matrix_offset : it->bump_luminance_offset) =
+          offset;
+    }
+  }
+
+  const Json& out = j.contains("output") ? j["output"] : Json();
+  if (!get_uint(out, "location", &r.output_location)) return fail("output");
+  if (!get_bool(j, "writes_depth", &r.writes_depth)) return fail("writes_depth");
+  if (!get_bool(j, "discards", &r.discards)) return fail("discards");
+
+  if (!j.contains("variant") || !j["variant"].is_array() || j["variant"].size() != kMaxStages)
+    return fail("variant");
+  for (int s = 0; s < kMaxStages; ++s) {
+    const Json& v = j["variant"][s];
+    std::string type;
+    uint32_t projected = 0;
+    auto parsed = get_string(v, "type", &type) ? ParseTextureType(type) : std::nullopt;
+    if (!parsed || !get_uint(v, "projected", &projected) || projected > 4) return fail("variant");
+    r.variant.type[s] = *parsed;
+    r.variant.projected[s] = uint8_t(projected);
+  }
+  if (j.contains("trace")) {
+    const Json& t = j["trace"];
+    r.trace.present = true;
+    if (!get_uint(t, "set", &r.trace.set) || !get_uint(t, "binding", &r.trace.binding) ||
+        !get_uint(t, "size", &r.trace.size) ||
+        !get_uint(t, "instructions", &r.trace.instructions) || !get_uint(t, "x", &r.trace.x) ||
+        !get_uint(t, "y", &r.trace.y))
+      return fail("trace");
+  }
+  return r;
+}
+
+}  // namespace ps1x::backend

@@ -1,0 +1,199 @@
+// The GLSL writer's statements (backend/glsl/writer.h): the operation order of semantics.h,
+// co-issue, quirks, and the checks on unvalidated programs.
+#include "backend/glsl/writer.h"
+
+#include <gtest/gtest.h>
+
+#include "backend/glsl/codes.h"
+#include "backend/glsl/operands.h"
+#include "frontend/frontend.h"
+
+namespace ps1x::glsl {
+namespace {
+
+ir::Program ParseOk(const std::string& text) {
+  SourceFile file("test.psh", text);
+  FrontendResult r = CompileText(file);
+  EXPECT_TRUE(r.program) << r.diagnostics.Format(file);
+  return r.program.value_or(ir::Program{});
+}
+
+std::string Glsl(const std::string& text, const char* precision) {
+  ir::Program p = ParseOk(text);
+  Options options;
+  options.model = *ResolveNumericModel(precision, p.version.code(), nullptr);
+  Diagnostics diags;
+  auto out = Generate(p, options, diags);
+  EXPECT_TRUE(out) << diags.Format(SourceFile("test.psh", text));
+  return out ? out->glsl : "";
+}
+
+bool Has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+ir::SrcOperand Src(ir::RegFile file, int index, ir::SrcMod mod,
+                   ir::Swizzle swizzle = ir::kSwizzleIdentity) {
+  ir::SrcOperand s;
+  s.reg = {file, uint8_t(index)};
+  s.mod = mod;
+  s.swizzle = swizzle;
+  return s;
+}
+
+TEST(Operands, SourceModifiersInSemanticsOrder) {
+  using M = ir::SrcMod;
+  const auto r1 = ir::RegFile::kTemp;
+  EXPECT_EQ(SourceExpr(Src(r1, 1, M::kNone), 11), "R1");
+  EXPECT_EQ(SourceExpr(Src(r1, 1, M::kNeg), 11), "(-R1)");
+  EXPECT_EQ(SourceExpr(Src(r1, 1, M::kBias), 11), "(R1 - 0.5)");
+  EXPECT_EQ(SourceExpr(Src(r1, 1, M::kBiasNeg), 11), "(-(R1 - 0.5))");
+  EXPECT_EQ(SourceExpr(Src(r1, 1, M::kBx2), 11), "(2.0 * (R1 - 0.5))");
+  EXPECT_EQ(SourceExpr(Src(r1, 1, M::kBx2Neg), 11), "(-(2.0 * (R1 - 0.5)))");
+  EXPECT_EQ(SourceExpr(Src(r1, 1, M::kComp), 11), "(1.0 - R1)");
+  EXPECT_EQ(SourceExpr(Src(r1, 1, M::kX2), 14), "(2.0 * R1)");
+  EXPECT_EQ(SourceExpr(Src(r1, 1, M::kX2Neg), 14), "(-(2.0 * R1))");
+  // The swizzle applies to the register before the modifier.
+  EXPECT_EQ(SourceExpr(Src(r1, 0, M::kBx2, ir::kSwizzleA), 11), "(2.0 * (R0.wwww - 0.5))");
+  EXPECT_EQ(SourceExpr(Src(ir::RegFile::kTexture, 2, M::kNone, ir::kSwizzleXyw), 14),
+            "ps1x_tc2.xyww");
+  EXPECT_EQ(SourceExpr(Src(ir::RegFile::kTexture, 2, M::kNone), 11), "T2");
+  EXPECT_EQ(MaskSuffix(ir::kMaskRgb), ".xyz");
+  EXPECT_EQ(MaskSuffix(0x5), ".xz");
+  EXPECT_EQ(MaskSuffix(ir::kMaskAll), "");
+}
+
+TEST(Writer, ArithmeticFollowsTheSemanticsOrder) {
+  const std::string g = Glsl(
+      "ps.1.1\nmad r0, v0, v1, c0\nlrp r1, v0, v1, c1\ndp3 r1.rgb, r0, r1\n+mov r1.a, r0\n"
+      "mul r0, r0, r1\n",
+      "float");
+  EXPECT_TRUE(Has(g, "precise vec4 ra = ((V0 * V1) + C0);")) << g;
+  EXPECT_TRUE(Has(g, "precise vec4 ra = ((V0 * V1) + ((1.0 - V0) * C1));")) << g;
+  EXPECT_TRUE(Has(g, "precise vec4 ra = vec4(((R0.x * R1.x) + (R0.y * R1.y)) + (R0.z * R1.z));"))
+      << g;
+  // float: a register write is a plain assignment.
+  EXPECT_FALSE(Has(g, "ps1x_store")) << g;
+}
+
+TEST(Writer, ShiftThenSaturateThenStore) {
+  const std::string g = Glsl("ps.1.1\nadd_x4_sat r0, v0, v1\n", "fixed8");
+  const size_t shift = g.find("ra = ra * 4.0;");
+  const size_t sat = g.find("ra = ps1x_saturate(ra);");
+  const size_t store = g.find("ra = ps1x_store(ra);");
+  ASSERT_NE(shift, std::string::npos) << g;
+  ASSERT_NE(sat, std::string::npos) << g;
+  ASSERT_NE(store, std::string::npos) << g;
+  EXPECT_LT(shift, sat);
+  EXPECT_LT(sat, store);
+  EXPECT_TRUE(Has(Glsl("ps.1.4\nmul_d8 r0, v0, v1\n", "float"), "ra = ra * 0.125;"));
+}
+
+TEST(Writer, CoissuedHalvesReadBeforeEitherWrites) {
+  // mov r0.rgb, r0.a + mov r0.a, r0.b: the alpha half must read r0.b before the colour half
+  // replaces it.
+  const std::string g = Glsl("ps.1.1\nmov r0, v0\nmov r0.rgb, r0.a\n+mov r0.a, r0.b\n", "float");
+  const size_t rb = g.find("precise vec4 rb = R0.zzzz;");
+  const size_t write_rgb = g.find("R0.xyz = ra.xyz;");
+  const size_t write_a = g.find("R0.w = rb.w;");
+  ASSERT_NE(rb, std::string::npos) << g;
+  ASSERT_NE(write_rgb, std::string::npos) << g;
+  ASSERT_NE(write_a, std::string::npos) << g;
+  EXPECT_LT(rb, write_rgb);
+  EXPECT_LT(write_rgb, write_a);
+}
+
+TEST(Writer, CoissuedCndQuirkOnlyInQuirkProfiles) {
+  const std::string text =
+      "ps.1.1\nmov r0, v0\nmov r1.a, r0.a\n+cnd r1.rgb, r0.a, v0, v1\nmov r0, r1\n";
+  // fixed8 enables quirk_coissued_cnd_selects_src1: the colour cnd becomes a copy of src1.
+  const std::string quirk = Glsl(text, "fixed8");
+  EXPECT_TRUE(Has(quirk, "precise vec4 rb = V0;")) << quirk;
+  EXPECT_FALSE(Has(quirk, "greaterThan")) << quirk;
+  const std::string plain = Glsl(text, "float");
+  EXPECT_TRUE(Has(plain, "precise vec4 rb = mix(V1, V0, greaterThan(R0.wwww, vec4(0.5)));"))
+      << plain;
+}
+
+TEST(Writer, CmpSelectsOnGreaterOrEqualZero) {
+  const std::string g = Glsl("ps.1.2\ndef c0, 0, 0, 0, 0\ncmp r0, v0_bias, v0, c0\n", "float");
+  EXPECT_TRUE(Has(g, "precise vec4 ra = mix(C0, V0, greaterThanEqual((V0 - 0.5), vec4(0.0)));"))
+      << g;
+}
+
+TEST(Writer, Ps14DivideModifiersUseTheZeroRule) {
+  const std::string g = Glsl(
+      "ps.1.4\ntexld r0, t0_dw.xyw\ntexcrd r1.rgb, t1\n"
+      "phase\ntexld r2, r1_dz\ntexcrd r3.rg, t2_dw.xyw\n"
+      "mul r0, r2, r3.r\n",
+      "fixed12");
+  EXPECT_TRUE(Has(g, "precise vec4 v = ps1x_tc0.xyww;")) << g;
+  EXPECT_TRUE(Has(g, "precise float d = v.w;")) << g;
+  EXPECT_TRUE(Has(g, "precise float d = v.z;")) << g;
+  EXPECT_TRUE(Has(g, "v.xy = (d == 0.0) ? vec2(1.0) : (v.xy / vec2(d));")) << g;
+  // texcrd quantizes its coordinates in fixed12 and writes only .rg.
+  EXPECT_TRUE(Has(g, "precise vec4 r = ps1x_quantize(v);")) << g;
+  EXPECT_TRUE(Has(g, "R3.xy = r.xy;")) << g;
+}
+
+TEST(Writer, OutputIsQuantizedTo8BitsBeforeTheUnormWrite) {
+  const std::string g = Glsl("ps.1.1\nmov r0, v0\n", "float");
+  EXPECT_TRUE(Has(g,
+                  "precise vec4 o = ps1x_saturate(R0);\n"
+                  "  precise vec4 k = roundEven(o * 255.0);\n"
+                  "  ps1x_out = k / vec4(255.0);\n"))
+      << g;
+}
+
+TEST(Writer, TexkillDiscardsAfterTheLastInstruction) {
+  const std::string g = Glsl("ps.1.1\ntexkill t0\nmov r0, v0\n", "float");
+  const size_t flag = g.find("if (any(lessThan(ps1x_tc0.xyz, vec3(0.0)))) ps1x_killed = true;");
+  const size_t discard = g.find("if (ps1x_killed) discard;");
+  const size_t last = g.find("// mov r0, v0");
+  ASSERT_NE(flag, std::string::npos) << g;
+  ASSERT_NE(discard, std::string::npos) << g;
+  EXPECT_LT(last, discard);
+}
+
+TEST(Writer, EachInstructionIsCommentedWithItsCanonicalText) {
+  const std::string g = Glsl("ps.1.1\nTEX T0\n  MUL_x2  r0,t0,   V0_BX2\n", "float");
+  EXPECT_TRUE(Has(g, "  // tex t0\n")) << g;
+  EXPECT_TRUE(Has(g, "  // mul_x2 r0, t0, v0_bx2\n")) << g;
+}
+
+TEST(Writer, RejectsAnUnvalidatedProgram) {
+  ir::Program p;
+  p.version = {1, 1};
+  ir::Instruction mov;
+  mov.op = ir::Opcode::kMov;
+  mov.has_dst = true;
+  mov.num_src = 1;
+  mov.dst.reg = {ir::RegFile::kTemp, 0};
+  mov.src[0].reg = {ir::RegFile::kTemp, 9};  // no r9 in any version
+  mov.coissue = true;                        // and nothing to pair with
+  p.instructions.push_back(mov);
+  Diagnostics diags;
+  EXPECT_FALSE(Generate(p, Options{}, diags));
+  ASSERT_EQ(diags.error_count(), 2u);
+  for (const Diagnostic& d : diags.list()) EXPECT_EQ(d.code, kUnsupportedProgram);
+
+  // A terminator without its pads.
+  ir::Program q = ParseOk("ps.1.1\ntex t0\ntexm3x2pad t1, t0\ntexm3x2tex t2, t0\nmov r0, t2\n");
+  q.instructions.erase(q.instructions.begin() + 1);
+  Diagnostics diags2;
+  EXPECT_FALSE(Generate(q, Options{}, diags2));
+  EXPECT_EQ(diags2.error_count(), 1u);
+}
+
+TEST(Writer, RejectsAProjectionCountNoTextureHas) {
+  ir::Program p = ParseOk("ps.1.1\ntex t0\nmov r0, t0\n");
+  Options options;
+  options.variant.projected[0] = 5;
+  Diagnostics diags;
+  EXPECT_FALSE(Generate(p, options, diags));
+  ASSERT_EQ(diags.error_count(), 1u);
+  EXPECT_EQ(diags.list()[0].code, kInvalidVariant);
+}
+
+}  // namespace
+}  // namespace ps1x::glsl

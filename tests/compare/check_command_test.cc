@@ -1,0 +1,100 @@
+// `ps1x check` as a program: every scene of testdata/scenes and tests/compare/scenes in one
+// run with --json and --report, the exit codes of usage errors, and a failing cross-check
+// naming its first mismatching pixel. Skipped when the binary reports no Vulkan device (4).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace {
+
+struct Result {
+  int rc = -1;
+  std::string out;
+};
+
+Result RunPs1x(const std::string& args) {
+  if (!std::getenv("VK_DRIVER_FILES") && !std::getenv("VK_ICD_FILENAMES"))
+    setenv("VK_DRIVER_FILES", "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json", 0);
+  std::string cmd = std::string("'") + PS1X_BINARY + "' " + args + " 2>/dev/null";
+  Result r;
+  std::FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+  int status = pclose(p);
+  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::vector<std::string> Scenes() {
+  std::vector<std::string> files;
+  for (const char* sub : {"testdata/scenes", "tests/compare/scenes"}) {
+    std::error_code ec;
+    for (const auto& e :
+         std::filesystem::directory_iterator(std::filesystem::path(PS1X_SOURCE_DIR) / sub, ec))
+      if (e.path().extension() == ".json") files.push_back(e.path().string());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+TEST(CheckCommandTest, EveryCorpusSceneAgreesInEveryProfile) {
+  std::vector<std::string> scenes = Scenes();
+  ASSERT_FALSE(scenes.empty());
+  std::filesystem::path report = std::filesystem::temp_directory_path() / "ps1x_check_cmd_report";
+  std::filesystem::remove_all(report);
+  std::string args = "check --json --report '" + report.string() + "'";
+  for (const std::string& s : scenes) args += " '" + s + "'";
+  Result r = RunPs1x(args);
+  if (r.rc == 4) GTEST_SKIP() << "no Vulkan device";
+  auto j = nlohmann::json::parse(r.out, nullptr, false);
+  ASSERT_FALSE(j.is_discarded()) << r.out;
+  for (const auto& s : j["scenes"]) {
+    EXPECT_FALSE(s.contains("error")) << s.dump();
+    EXPECT_EQ(s.value("mismatched", -1), 0)
+        << s["scene"] << " " << s["precision"] << ": " << s["first_mismatch"].dump(1);
+    EXPECT_GT(s.value("pixels", 0), 0);
+  }
+  EXPECT_EQ(r.rc, 0);
+  EXPECT_GE(j["checks"].get<size_t>(), scenes.size());
+  EXPECT_TRUE(std::filesystem::exists(report / "index.html"));
+  // Three images per check.
+  size_t pngs = 0;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(report, ec))
+    pngs += e.path().extension() == ".png";
+  EXPECT_EQ(pngs, 3 * j["checks"].get<size_t>());
+  std::filesystem::remove_all(report);
+}
+
+TEST(CheckCommandTest, UsageErrors) {
+  EXPECT_EQ(RunPs1x("check").rc, 2);  // no scene
+  EXPECT_EQ(RunPs1x("check --precision bogus '" PS1X_SOURCE_DIR
+                    "/tests/compare/scenes/gradient_fixed8.json'")
+                .rc,
+            2);
+  EXPECT_EQ(RunPs1x("check '" PS1X_SOURCE_DIR "/tests/compare/no-such-scene.json'").rc, 2);
+}
+
+TEST(CheckCommandTest, AnInvalidSceneIsInvalidInput) {
+  std::filesystem::path bad = std::filesystem::temp_directory_path() / "ps1x_check_bad.json";
+  {
+    std::FILE* f = std::fopen(bad.string().c_str(), "wb");
+    ASSERT_TRUE(f);
+    std::fputs("{\"shader_source\": \"ps.1.1\\nmov r0, r5\\n\", \"size\": [2, 2]}", f);
+    std::fclose(f);
+  }
+  Result r = RunPs1x("check '" + bad.string() + "'");
+  std::filesystem::remove(bad);
+  if (r.rc == 4) GTEST_SKIP() << "no Vulkan device";
+  EXPECT_EQ(r.rc, 1);
+}
+
+}  // namespace

@@ -1,0 +1,56 @@
+// The definitions behind the opaque types of <ps1x/ps1x.h> and the conversions between the
+// public structs and the libraries' own types.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "backend/reflection.h"
+#include "frontend/ir/program.h"
+#include "frontend/source.h"
+#include "ps1x/ps1x.h"
+#include "runtime/interpreter/interpreter.h"
+#include "runtime/numeric/numeric_model.h"
+
+namespace ps1x::vulkan {
+class Context;
+}  // namespace ps1x::vulkan
+
+namespace ps1x {
+
+class Shader {
+ public:
+  std::shared_ptr<const SourceFile> source;
+  ir::Program program;
+  NumericModel model;
+  backend::SamplerVariant variant;
+  std::optional<backend::Reflection> reflection;  ///< when GLSL was generated
+  std::vector<uint32_t> spirv;                    ///< when SPIR-V was generated
+};
+
+class Device {
+ public:
+  std::unique_ptr<vulkan::Context> context;
+  ~Device();
+};
+
+namespace api {
+
+NumericProfile ToPublic(const NumericModel& m);
+NumericModel FromPublic(const NumericProfile& p);
+Reflection ToPublic(const backend::Reflection& r);
+TextureType ToPublic(backend::TextureType t);
+backend::TextureType ToBackend(TextureType t);
+backend::TextureType ToBackend(interp::TextureType t);
+
+/// Builds the interpreter's stage state of `inputs` for `shader`; on failure returns false
+/// and sets `error`.
+bool MakeStages(const Shader& shader, const DrawInputs& inputs, interp::StageArray* stages,
+                std::string* error);
+
+/// "<name> (<driver>)" of a context's device.
+std::string DeviceName(const vulkan::Context& context);
+
+}  // namespace api
+}  // namespace ps1x

@@ -1,0 +1,329 @@
+// RunReference() and RunVulkan(): explicit draw inputs to the reference interpreter and to a
+// Vulkan device, and the Device objects.
+#include <cmath>
+#include <string>
+#include <utility>
+
+#include "ps1x/ps1x.h"
+#include "ps1x/ps1x_vulkan.h"
+#include "runtime/api/internal.h"
+#include "runtime/scene/scene.h"
+#include "runtime/scene/scene_loader.h"
+#include "runtime/vulkan/context.h"
+#include "runtime/vulkan/draw.h"
+#include "runtime/vulkan/reflection_request.h"
+
+namespace ps1x {
+namespace {
+
+// The largest target a run accepts, per side and in total.
+constexpr int kMaxSide = 16384;
+constexpr size_t kMaxPixels = size_t(1) << 26;
+
+interp::TextureType ToInterp(TextureType t) {
+  switch (t) {
+    case TextureType::k1d:
+      return interp::TextureType::k1D;
+    case TextureType::k2d:
+      return interp::TextureType::k2D;
+    case TextureType::k3d:
+      return interp::TextureType::k3D;
+    case TextureType::kCube:
+      return interp::TextureType::kCube;
+  }
+  return interp::TextureType::k2D;
+}
+
+scene::Input ToSceneInput(const Varying& v) {
+  scene::Input in;
+  in.top_left = v.top_left;
+  in.top_right = v.top_right;
+  in.bottom_left = v.bottom_left;
+  in.gradient = v.top_left != v.top_right || v.top_left != v.bottom_left;
+  return in;
+}
+
+vulkan::InputGradient ToGradient(const Varying& v) {
+  return {v.top_left, v.top_right, v.bottom_left};
+}
+
+const Varying kDefaultColors[kNumColors] = {Varying::Constant({1, 1, 1, 1}),
+                                            Varying::Constant({0, 0, 0, 0})};
+const Varying kDefaultTexcoord = Varying::Constant({0, 0, 0, 1});
+
+bool CheckSize(const DrawInputs& in, std::string* error) {
+  if (in.width < 1 || in.height < 1 || in.width > kMaxSide || in.height > kMaxSide ||
+      size_t(in.width) * size_t(in.height) > kMaxPixels) {
+    *error = "the target size " + std::to_string(in.width) + "x" + std::to_string(in.height) +
+             " must be at least 1x1, at most 16384 per side and 2^26 pixels";
+    return false;
+  }
+  return true;
+}
+
+// Per-pixel values of a gradient (the scene file's formula, float32 in its order).
+void Fill(const Varying& v, int w, int h, std::vector<interp::Float4>* pixels,
+          interp::PixelInput* input) {
+  scene::Input in = ToSceneInput(v);
+  if (!in.gradient) {
+    input->value = v.top_left;
+    return;
+  }
+  pixels->resize(size_t(w) * size_t(h));
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) (*pixels)[size_t(y) * size_t(w) + size_t(x)] = in.At(x, y, w, h);
+  input->pixels = *pixels;
+}
+
+RunStatus StatusOf(vulkan::ErrorKind kind) {
+  switch (kind) {
+    case vulkan::ErrorKind::kNoDevice:
+      return RunStatus::kNoDevice;
+    case vulkan::ErrorKind::kInvalidRequest:
+      return RunStatus::kInvalidInput;
+    case vulkan::ErrorKind::kUnsupported:
+    case vulkan::ErrorKind::kShaderCompile:
+    case vulkan::ErrorKind::kVulkan:
+      return RunStatus::kDeviceError;
+  }
+  return RunStatus::kDeviceError;
+}
+
+RunResult Fail(RunStatus status, std::string error) {
+  RunResult r;
+  r.status = status;
+  r.error = std::move(error);
+  return r;
+}
+
+}  // namespace
+
+std::string_view RunStatusName(RunStatus status) {
+  switch (status) {
+    case RunStatus::kOk:
+      return "ok";
+    case RunStatus::kInvalidInput:
+      return "invalid-input";
+    case RunStatus::kNoDevice:
+      return "no-device";
+    case RunStatus::kDeviceError:
+      return "device-error";
+    case RunStatus::kFailed:
+      return "failed";
+  }
+  return "failed";
+}
+
+std::array<uint8_t, 4> Frame::Rgba8At(int x, int y) const {
+  std::array<uint8_t, 4> v{};
+  if (x < 0 || y < 0 || x >= width || y >= height) return v;
+  size_t p = (size_t(y) * size_t(width) + size_t(x)) * 4;
+  if (p + 4 > rgba8.size()) return v;
+  for (size_t c = 0; c < 4; ++c) v[c] = rgba8[p + c];
+  return v;
+}
+
+bool Frame::DiscardedAt(int x, int y) const {
+  if (x < 0 || y < 0 || x >= width || y >= height) return false;
+  size_t p = size_t(y) * size_t(width) + size_t(x);
+  return p < discarded.size() && discarded[p] != 0;
+}
+
+namespace api {
+
+bool MakeStages(const Shader& shader, const DrawInputs& inputs, interp::StageArray* stages,
+                std::string* error) {
+  scene::ShaderUse use = scene::FindShaderUse(shader.program);
+  for (int s = 0; s < kNumStages; ++s) {
+    const StageBinding& b = inputs.stages[size_t(s)];
+    interp::StageState& st = (*stages)[size_t(s)];
+    st = {};
+    st.sampler.filter =
+        b.filter == Filter::kLinear ? interp::Filter::kLinear : interp::Filter::kPoint;
+    for (size_t a = 0; a < 3; ++a) st.sampler.address[a] = interp::AddressMode(b.address[a]);
+    st.sampler.border = b.border;
+    st.bumpenv = b.bumpenv;
+    st.lscale = b.lscale;
+    st.loffset = b.loffset;
+    st.projected = shader.variant.projected[size_t(s)];
+    if (!b.texture) continue;
+    const TextureImage& img = *b.texture;
+    const std::string where = "texture stage " + std::to_string(s);
+    if (use.sampled[size_t(s)] && ToBackend(img.type) != shader.variant.type[size_t(s)]) {
+      *error = where + " holds a " + std::string(TextureTypeName(img.type)) +
+               " texture but the shader was compiled for " +
+               std::string(backend::TextureTypeName(shader.variant.type[size_t(s)])) +
+               " (set CompileOptions::texture_types)";
+      return false;
+    }
+    auto format = interp::TexelFormat(img.format);
+    int n = interp::ComponentCount(format);
+    for (size_t i = 0; i < img.codes.size(); ++i) {
+      interp::CodeRange range = interp::ComponentRange(format, int(i % size_t(n)));
+      double c = img.codes[i];
+      if (!std::isfinite(c) || c < range.min || c > range.max) {
+        *error = where + ": texel code " + std::to_string(c) + " (component " +
+                 std::to_string(i % size_t(n)) + " of texel " + std::to_string(i / size_t(n)) +
+                 ") is outside the format's range";
+        return false;
+      }
+    }
+    std::optional<interp::Texture> t = interp::MakeTexture(
+        ToInterp(img.type), img.width, img.height, img.depth, format, img.codes);
+    if (!t) {
+      *error = where + ": the size " + std::to_string(img.width) + "x" +
+               std::to_string(img.height) + "x" + std::to_string(img.depth) +
+               " does not fit the type or the number of texel codes";
+      return false;
+    }
+    st.texture = std::make_shared<const interp::Texture>(std::move(*t));
+  }
+  return true;
+}
+
+std::string DeviceName(const vulkan::Context& context) {
+  const vulkan::DeviceInfo& info = context.info();
+  return info.driver_name.empty() ? info.name : info.name + " (" + info.driver_name + ")";
+}
+
+}  // namespace api
+
+RunResult RunReference(const Shader& shader, const DrawInputs& in,
+                       const ReferenceOptions& options) {
+  std::string error;
+  if (!CheckSize(in, &error)) return Fail(RunStatus::kInvalidInput, error);
+  interp::Inputs inputs;
+  inputs.width = in.width;
+  inputs.height = in.height;
+  std::array<std::vector<interp::Float4>, kNumColors> color_pixels;
+  std::array<std::vector<interp::Float4>, kNumTexcoords> texcoord_pixels;
+  for (size_t i = 0; i < kNumColors; ++i)
+    Fill(in.colors[i].value_or(kDefaultColors[i]), in.width, in.height, &color_pixels[i],
+         &inputs.colors[i]);
+  for (size_t i = 0; i < kNumTexcoords; ++i)
+    Fill(in.texcoords[i].value_or(kDefaultTexcoord), in.width, in.height, &texcoord_pixels[i],
+         &inputs.texcoords[i]);
+  inputs.constants = in.constants;
+  inputs.clear = in.clear;
+  if (!api::MakeStages(shader, in, &inputs.stages, &error))
+    return Fail(RunStatus::kInvalidInput, error);
+
+  interp::Options run_options;
+  run_options.threads = options.threads;
+  interp::Output out;
+  error = interp::Run(shader.program, shader.model, inputs, &out, run_options);
+  if (!error.empty()) return Fail(RunStatus::kInvalidInput, error);
+
+  RunResult r;
+  r.device = "reference";
+  Frame& f = r.frame;
+  f.width = out.width;
+  f.height = out.height;
+  f.rgba8.reserve(out.rgba8.size() * 4);
+  for (const auto& px : out.rgba8) f.rgba8.insert(f.rgba8.end(), px.begin(), px.end());
+  f.color = std::move(out.color);
+  f.discarded = std::move(out.discarded);
+  if (out.depth_written) f.depth = std::move(out.depth);
+  return r;
+}
+
+Device::~Device() = default;
+
+DeviceResult CreateDevice(const DeviceOptions& options) {
+  DeviceResult r;
+  vulkan::ContextOptions context_options;
+  context_options.validation = options.validation;
+  context_options.device_index = options.device_index;
+  auto created = vulkan::Context::Create(context_options);
+  if (!created) {
+    r.status = StatusOf(created.error().kind);
+    r.error = created.error().message;
+    return r;
+  }
+  r.device.reset(new Device);
+  r.device->context = std::move(created.value());
+  return r;
+}
+
+void DeviceDeleter::operator()(Device* device) const {
+  delete device;
+}
+
+DevicePtr WrapDevice(const VulkanHandles& h) {
+  if (h.instance == VK_NULL_HANDLE || h.physical_device == VK_NULL_HANDLE ||
+      h.device == VK_NULL_HANDLE || h.queue == VK_NULL_HANDLE)
+    return nullptr;
+  DevicePtr device(new Device);
+  device->context =
+      vulkan::Context::Wrap(h.instance, h.physical_device, h.device, h.queue_family, h.queue);
+  return device;
+}
+
+VulkanHandles HandlesOf(const Device& device) {
+  VulkanHandles h;
+  if (!device.context) return h;
+  h.instance = device.context->instance();
+  h.physical_device = device.context->physical_device();
+  h.device = device.context->device();
+  h.queue_family = device.context->queue_family();
+  h.queue = device.context->queue();
+  return h;
+}
+
+DeviceDescription DescribeDevice(const Device& device) {
+  DeviceDescription d;
+  if (!device.context) return d;
+  const vulkan::DeviceInfo& info = device.context->info();
+  d.name = info.name;
+  d.driver = info.driver_name;
+  d.api_version = info.api_version;
+  d.validation = device.context->validation_enabled();
+  d.validation_errors = device.context->validation_errors();
+  d.validation_warnings = device.context->validation_warnings();
+  return d;
+}
+
+RunResult RunVulkan(Device& device, const Shader& shader, const DrawInputs& in,
+                    const VulkanOptions& options) {
+  std::string error;
+  if (!device.context) return Fail(RunStatus::kNoDevice, "the device has been destroyed");
+  if (!shader.reflection || shader.spirv.empty())
+    return Fail(RunStatus::kInvalidInput,
+                "the shader was compiled without SPIR-V (set CompileOptions::emit_spirv)");
+  if (!CheckSize(in, &error)) return Fail(RunStatus::kInvalidInput, error);
+  vulkan::ShaderBindings bindings;
+  for (size_t i = 0; i < kNumColors; ++i)
+    bindings.colors[i] = ToGradient(in.colors[i].value_or(kDefaultColors[i]));
+  for (size_t i = 0; i < kNumTexcoords; ++i)
+    bindings.texcoords[i] = ToGradient(in.texcoords[i].value_or(kDefaultTexcoord));
+  bindings.constants = in.constants;
+  if (!api::MakeStages(shader, in, &bindings.stages, &error))
+    return Fail(RunStatus::kInvalidInput, error);
+  auto request = vulkan::MakeDrawRequest(*shader.reflection, shader.spirv, bindings,
+                                         uint32_t(in.width), uint32_t(in.height));
+  if (!request) return Fail(StatusOf(request.error().kind), request.error().message);
+  request->clear_color = in.clear;
+  request->repeat = options.repeat;
+  auto drawn = vulkan::Draw(*device.context, *request);
+  if (!drawn) return Fail(StatusOf(drawn.error().kind), "vulkan: " + drawn.error().message);
+
+  vulkan::DrawResult& d = *drawn;
+  RunResult r;
+  r.device = api::DeviceName(*device.context);
+  r.frame.width = int(d.width);
+  r.frame.height = int(d.height);
+  r.frame.rgba8 = std::move(d.rgba8);
+  r.frame.discarded = std::move(d.discarded);
+  r.frame.depth = std::move(d.depth);
+  r.notes = std::move(d.notes);
+  if (d.timing)
+    r.timing = Timing{d.timing->median_ms, d.timing->min_ms, d.timing->max_ms, d.timing->runs};
+  return r;
+}
+
+}  // namespace ps1x
+
+// The public enumerations are declared in the interpreter's order.
+static_assert(int(ps1x::TexelFormat::kRgba32f) == int(ps1x::interp::TexelFormat::kRgba32f));
+static_assert(int(ps1x::TexelFormat::kL6v5u5) == int(ps1x::interp::TexelFormat::kL6v5u5));
+static_assert(int(ps1x::AddressMode::kBorder) == int(ps1x::interp::AddressMode::kBorder));

@@ -1,0 +1,458 @@
+// ps1x embedding API: compile Direct3D 8 pixel shaders (ps.1.0 - ps.1.4) to GLSL 450 and
+// SPIR-V with reflection, run them on the bit-defined reference interpreter, run them on a
+// Vulkan device (one the application owns or one ps1x creates), and load, run and
+// cross-check scene files.
+//
+// Rules of the API:
+//   - Nothing throws. User errors come back as values: compile diagnostics as Message lists
+//     (and their formatted text), run failures as a RunStatus and a one-sentence message.
+//   - Only the C++ standard library is included here. Vulkan types appear only in
+//     <ps1x/ps1x_vulkan.h>, which an application includes to hand over its own device.
+//   - Compile() creates no Vulkan object: reflection and SPIR-V need no device and no driver.
+//   - Every function is re-entrant; a Device may be used by one thread at a time.
+//
+// The resource interface of every generated shader is fixed (see Reflection): colour inputs
+// v0/v1 at locations 0/1, texture coordinates t# at location 2 + #, the colour output at
+// location 0, texture stage s as a combined image sampler at set 0 binding s, and one std140
+// uniform block at set 0 binding 8 holding c0..c7 at offset 16 * i, the bump-environment
+// matrices at 128 + 16 * s and the luminance parameters at 224 + 16 * s.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace ps1x {
+
+inline constexpr int kVersionMajor = 0;
+inline constexpr int kVersionMinor = 1;
+inline constexpr int kVersionPatch = 0;
+
+/// "0.1.0".
+const char* VersionString();
+
+inline constexpr int kNumStages = 6;     ///< texture stages 0..5
+inline constexpr int kNumConstants = 8;  ///< c0..c7
+inline constexpr int kNumColors = 2;     ///< v0, v1
+inline constexpr int kNumTexcoords = 6;  ///< texture-coordinate sets 0..5
+
+using Float4 = std::array<float, 4>;
+
+// ---------------------------------------------------------------------------------------------
+// Diagnostics
+
+/// One compiler diagnostic, located in the shader text.
+struct Message {
+  enum class Severity : uint8_t { kError, kWarning, kNote };
+  Severity severity = Severity::kError;
+  std::string code;     ///< "E2003", "W2301"; empty for a note
+  std::string file;     ///< the file name given to Compile
+  uint32_t line = 1;    ///< 1-based
+  uint32_t column = 1;  ///< 1-based, counting bytes
+  uint32_t begin = 0;   ///< byte range [begin, end) of the text the message points at
+  uint32_t end = 0;
+  std::string text;            ///< lower-case, one sentence, no final period
+  std::vector<Message> notes;  ///< further locations (severity kNote)
+};
+
+// ---------------------------------------------------------------------------------------------
+// Numeric model
+
+enum class RoundingMode : uint8_t {
+  kNearestEven,  ///< ties to even (roundEven)
+  kNearestUp,    ///< floor(v + 0.5)
+  kTowardZero,   ///< trunc(v)
+  kFloor,        ///< floor(v)
+};
+
+/// The ps.1.x number format both executors emulate: each register write is clamped to
+/// [range_min, range_max] (when clamp_range) and then rounded to a multiple of 1 / scale
+/// (when scale > 0). Named profiles: "float", "clamp", "fixed8", "fixed12"; "default" picks
+/// fixed8 for ps.1.0-1.3 and fixed12 for ps.1.4; custom lists such as
+/// "range=8,step=1/4096,round=even" are accepted too.
+struct NumericProfile {
+  std::string name = "float";  ///< profile name, or "custom"
+  bool clamp_range = false;
+  float range_min = -3.402823466e38f;
+  float range_max = 3.402823466e38f;
+  float scale = 0;  ///< 1 / step; 0 = no quantization
+  RoundingMode rounding = RoundingMode::kNearestEven;
+  bool quantize_register_writes = false;
+  bool quantize_constants = false;
+  bool quantize_color_inputs = false;
+  bool quantize_texture_fetches = false;
+  bool quantize_texcoords = false;
+  bool quirk_coissued_cnd_selects_src1 = false;  ///< ps.1.0-1.3 co-issued cnd
+  bool quirk_texbeml_clamp_luminance = false;    ///< texbeml luminance clamped to [0, 1]
+};
+
+/// Resolves a precision text for a shader version (10..14). On failure returns nullopt and
+/// sets `error` (when not null) to a one-sentence message.
+std::optional<NumericProfile> ResolvePrecision(std::string_view precision, int version_code,
+                                               std::string* error = nullptr);
+
+// ---------------------------------------------------------------------------------------------
+// Compiling
+
+/// Dimension of the texture bound at a stage. ps.1.x declares none, so the application
+/// states it, and one compiled shader serves one choice per stage.
+enum class TextureType : uint8_t { k1d, k2d, k3d, kCube };
+
+/// "1d", "2d", "3d", "cube".
+std::string_view TextureTypeName(TextureType type);
+
+struct CompileOptions {
+  /// A profile name, "default" or a custom list (see NumericProfile). Ignored when `numeric`
+  /// is set.
+  std::string precision = "default";
+  /// An explicit numeric model; takes precedence over `precision`.
+  std::optional<NumericProfile> numeric;
+  /// The texture type bound at each stage (the sampler dimension of the generated code).
+  std::array<TextureType, kNumStages> texture_types{TextureType::k2d, TextureType::k2d,
+                                                    TextureType::k2d, TextureType::k2d,
+                                                    TextureType::k2d, TextureType::k2d};
+  /// D3DTTFF_PROJECTED of each stage: 0 = off, else the coordinate count 2, 3 or 4 whose last
+  /// component ps.1.0-1.3 `tex` (and texbem's base coordinate) divides by.
+  std::array<uint8_t, kNumStages> projected{};
+  /// Report the rules the DX8.1 runtime does not enforce as errors instead of warnings.
+  bool strict = false;
+  /// Produce GLSL (and reflection). Off: only the front end runs (enough for RunReference).
+  bool emit_glsl = true;
+  /// Produce SPIR-V (needs emit_glsl).
+  bool emit_spirv = true;
+  /// Validate the SPIR-V with SPIRV-Tools (Vulkan 1.0 rules).
+  bool validate_spirv = true;
+};
+
+/// One texture stage the shader uses: sampled, or only reading bump-environment data.
+struct StageInfo {
+  int stage = 0;
+  bool sampled = false;  ///< a combined image sampler is declared at (set, binding)
+  uint32_t set = 0;
+  uint32_t binding = 0;
+  TextureType type = TextureType::k2d;
+  uint8_t projected = 0;
+  bool bump_matrix = false;            ///< reads the stage's BUMPENVMAT (texbem, texbeml, bem)
+  bool bump_luminance = false;         ///< reads BUMPENVLSCALE / LOFFSET (texbeml)
+  uint32_t bump_matrix_offset = 0;     ///< byte offset in the uniform block
+  uint32_t bump_luminance_offset = 0;  ///< byte offset in the uniform block
+};
+
+/// One API constant c# the shader reads (one set by `def` is folded into the code).
+struct ConstantInfo {
+  int index = 0;
+  uint32_t offset = 0;  ///< byte offset in the uniform block
+};
+
+/// One interpolated input.
+struct InputInfo {
+  enum class Kind : uint8_t { kColor, kTexcoord };
+  Kind kind = Kind::kColor;
+  int index = 0;     ///< v0/v1: 0/1; t#: #
+  std::string name;  ///< "v0", "t3"
+  uint32_t location = 0;
+  uint8_t components = 4;   ///< declared width (a vec4)
+  uint8_t read_mask = 0xF;  ///< components actually read (bit 0 = x)
+};
+
+/// What the generated shader reads and writes, and where each resource is bound.
+struct Reflection {
+  int version_code = 11;                ///< 10..14
+  std::string precision;                ///< the profile's canonical text
+  std::vector<StageInfo> stages;        ///< ascending stage number
+  std::vector<ConstantInfo> constants;  ///< ascending index
+  std::vector<InputInfo> inputs;        ///< ascending location
+  bool has_uniform_block = false;
+  uint32_t uniform_set = 0;
+  uint32_t uniform_binding = 8;
+  uint32_t uniform_size = 0;  ///< 0, 128 (constants only) or 320 (with bump data)
+  uint32_t output_location = 0;
+  bool writes_depth = false;  ///< gl_FragDepth (texdepth, texm3x2depth)
+  bool discards = false;      ///< texkill
+
+  const StageInfo* FindStage(int stage) const;
+  const InputInfo* FindInput(std::string_view name) const;
+  bool ReadsConstant(int index) const;
+};
+
+/// A compiled shader, shared by the run functions. Opaque.
+class Shader;
+
+struct CompileResult {
+  /// Set when there was no error (warnings allowed).
+  std::shared_ptr<const Shader> shader;
+  std::vector<Message> messages;  ///< errors, warnings and their notes, in source order
+  std::string diagnostics;        ///< the formatted text: FILE:LINE:COL: error: ... [E1234]
+  size_t errors = 0;
+  size_t warnings = 0;
+
+  int version_code = 0;         ///< 10..14 once the version line was read
+  NumericProfile numeric;       ///< the resolved model
+  std::string ir;               ///< canonical ps.1.x text of the program
+  std::string glsl;             ///< GLSL 450 for Vulkan (when emit_glsl)
+  std::vector<uint32_t> spirv;  ///< SPIR-V 1.0 words (when emit_spirv)
+  Reflection reflection;        ///< when emit_glsl
+  std::string reflection_json;  ///< the `ps1x compile --reflect` format
+
+  bool ok() const { return errors == 0 && shader != nullptr; }
+};
+
+/// Compiles ps.1.x assembly. `file_name` names the text in diagnostics.
+CompileResult Compile(std::string_view source, std::string_view file_name,
+                      const CompileOptions& options = {});
+
+/// SPIR-V assembly text of `words`, or nullopt with `error` set.
+std::optional<std::string> DisassembleSpirv(const std::vector<uint32_t>& words,
+                                            std::string* error = nullptr);
+
+// ---------------------------------------------------------------------------------------------
+// Inputs of a draw (a full-screen quad, pixel (0, 0) at the top left)
+
+/// An interpolated input as an affine gradient over the quad: at pixel (x, y) of a W x H
+/// target, u = (x + 0.5) / W, v = (y + 0.5) / H and the value is
+/// top_left + u * (top_right - top_left) + v * (bottom_left - top_left).
+struct Varying {
+  Float4 top_left{0, 0, 0, 1};
+  Float4 top_right{0, 0, 0, 1};
+  Float4 bottom_left{0, 0, 0, 1};
+
+  static Varying Constant(const Float4& v) { return {v, v, v}; }
+  static Varying Gradient(const Float4& tl, const Float4& tr, const Float4& bl) {
+    return {tl, tr, bl};
+  }
+};
+
+/// Texel formats; raw codes are listed lowest bits first, as in Vulkan.
+enum class TexelFormat : uint8_t {
+  kRgba8,     ///< [R, G, B, A] 0..255
+  kV8u8,      ///< [U, V] -128..127
+  kQ8w8v8u8,  ///< [U, V, W, Q] -128..127
+  kX8l8v8u8,  ///< [U, V, L, X]: U, V -128..127; L, X 0..255
+  kL6v5u5,    ///< [U, V, L]: U, V -16..15; L 0..63
+  kV16u16,    ///< [U, V] -32768..32767
+  kR16,       ///< [R] 0..65535
+  kL16,       ///< [L] 0..65535, replicated
+  kRgba32f,   ///< [R, G, B, A] float
+};
+
+/// A texture's texels as raw codes. Layout: row-major, row 0 first; 3d: x fastest, then y,
+/// then the slice; cube: six square faces in the order +X, -X, +Y, -Y, +Z, -Z.
+struct TextureImage {
+  TextureType type = TextureType::k2d;
+  int width = 1;
+  int height = 1;  ///< 1 for 1d
+  int depth = 1;   ///< slices for 3d, else 1
+  TexelFormat format = TexelFormat::kRgba8;
+  std::vector<double> codes;  ///< components per texel as the format lists them
+};
+
+enum class Filter : uint8_t { kPoint, kLinear };
+enum class AddressMode : uint8_t { kWrap, kClamp, kMirror, kBorder };
+
+/// The state of one texture stage (D3DTSS_*).
+struct StageBinding {
+  std::shared_ptr<const TextureImage> texture;  ///< null: sampling reads (0, 0, 0, 1)
+  Filter filter = Filter::kPoint;
+  std::array<AddressMode, 3> address{AddressMode::kWrap, AddressMode::kWrap,
+                                     AddressMode::kWrap};  ///< u, v, w
+  Float4 border{0, 0, 0, 0};
+  /// [M00, M01, M10, M11]: u' = u + M00 du + M10 dv, v' = v + M01 du + M11 dv.
+  std::array<float, 4> bumpenv{0, 0, 0, 0};
+  float lscale = 0;
+  float loffset = 0;
+};
+
+/// Everything one draw of a shader reads. Inputs left empty take Direct3D's defaults:
+/// v0 (1, 1, 1, 1), v1 (0, 0, 0, 0), texture coordinates (0, 0, 0, 1). The projection of each
+/// stage is the one the shader was compiled with (CompileOptions::projected).
+struct DrawInputs {
+  int width = 1;
+  int height = 1;
+  std::array<std::optional<Varying>, kNumColors> colors;
+  std::array<std::optional<Varying>, kNumTexcoords> texcoords;
+  std::array<Float4, kNumConstants> constants{};  ///< SetPixelShaderConstant values
+  std::array<StageBinding, kNumStages> stages;
+  Float4 clear{0, 0, 0, 0};  ///< the colour a discarded pixel keeps
+};
+
+// ---------------------------------------------------------------------------------------------
+// Running
+
+enum class RunStatus : uint8_t {
+  kOk,
+  kInvalidInput,  ///< the inputs do not fit the shader (message names what)
+  kNoDevice,      ///< no usable Vulkan loader, driver or device
+  kDeviceError,   ///< the device lacks a feature or a Vulkan call failed
+  kFailed,        ///< ran, but expectations or the cross-check failed
+};
+
+/// "ok", "invalid-input", "no-device", "device-error", "failed".
+std::string_view RunStatusName(RunStatus status);
+
+/// One rendered image, row 0 at the top.
+struct Frame {
+  int width = 0;
+  int height = 0;
+  std::vector<uint8_t> rgba8;  ///< W x H x 4 (the UNORM8 render target)
+  /// Reference: r0 before the UNORM conversion. Vulkan scene runs: rgba8 / 255 (r0 itself
+  /// is not read back). RunVulkan: empty.
+  std::vector<Float4> color;
+  std::vector<uint8_t> discarded;  ///< W x H of 0/1 (may be empty when the shader never discards)
+  std::vector<float> depth;        ///< W x H when the shader writes depth, else empty
+
+  std::array<uint8_t, 4> Rgba8At(int x, int y) const;
+  bool DiscardedAt(int x, int y) const;
+};
+
+struct Timing {
+  double median_ms = 0;
+  double min_ms = 0;
+  double max_ms = 0;
+  uint32_t runs = 0;
+};
+
+struct RunResult {
+  RunStatus status = RunStatus::kOk;
+  std::string error;  ///< one sentence when status is not kOk
+  Frame frame;
+  std::string device;              ///< "reference" or the Vulkan device's name
+  std::vector<std::string> notes;  ///< runtime notes (substituted border colours, ...)
+  std::optional<Timing> timing;    ///< Vulkan runs with repeat > 0
+
+  bool ok() const { return status == RunStatus::kOk; }
+};
+
+struct ReferenceOptions {
+  int threads = 0;  ///< 0 = one per hardware thread; the result does not depend on it
+};
+
+/// Runs `shader` on the reference interpreter.
+RunResult RunReference(const Shader& shader, const DrawInputs& inputs,
+                       const ReferenceOptions& options = {});
+
+/// A Vulkan device ps1x draws on: created by ps1x (headless, no window-system extension) or
+/// wrapping the application's own handles (<ps1x/ps1x_vulkan.h>). Opaque.
+class Device;
+
+/// Deletes a Device: destroys what ps1x created (a wrapped device is left alone).
+struct DeviceDeleter {
+  void operator()(Device* device) const;
+};
+using DevicePtr = std::unique_ptr<Device, DeviceDeleter>;
+
+struct DeviceOptions {
+  bool validation = false;               ///< enable VK_LAYER_KHRONOS_validation when installed
+  std::optional<uint32_t> device_index;  ///< among devices with a graphics queue
+};
+
+struct DeviceResult {
+  DevicePtr device;  ///< set on success
+  RunStatus status = RunStatus::kOk;
+  std::string error;
+};
+
+/// Creates a Vulkan instance and device. Without a loader, driver or device: kNoDevice.
+DeviceResult CreateDevice(const DeviceOptions& options = {});
+
+struct DeviceDescription {
+  std::string name;
+  std::string driver;
+  uint32_t api_version = 0;
+  bool validation = false;
+  uint32_t validation_errors = 0;  ///< messages counted so far (created devices only)
+  uint32_t validation_warnings = 0;
+};
+DeviceDescription DescribeDevice(const Device& device);
+
+struct VulkanOptions {
+  uint32_t repeat = 0;  ///< timed draws after the first; 0 = no timing
+};
+
+/// Runs `shader` (compiled with emit_spirv) on `device`.
+RunResult RunVulkan(Device& device, const Shader& shader, const DrawInputs& inputs,
+                    const VulkanOptions& options = {});
+
+// ---------------------------------------------------------------------------------------------
+// Scene files (the `ps1x run` / `ps1x check` JSON format)
+
+enum class Backend : uint8_t { kReference, kVulkan };
+
+struct SceneOptions {
+  /// The profile; empty = the scene's first ("default" when it names none).
+  std::string precision;
+  Backend backend = Backend::kReference;
+  uint32_t repeat = 0;  ///< Vulkan: timed draws after the first
+};
+
+/// One `expect` entry of the scene and what the run produced there.
+struct Probe {
+  std::array<int, 2> pixel{};
+  std::array<uint8_t, 4> rgba8{};
+  Float4 rgba{};
+  bool discarded = false;
+  std::optional<float> depth;
+  bool applies = true;  ///< false when restricted to other profiles
+  bool passed = true;
+  std::vector<std::string> failures;
+};
+
+struct SceneResult {
+  RunStatus status = RunStatus::kOk;  ///< kFailed when an expectation failed
+  std::string error;                  ///< one sentence, or the formatted diagnostics
+  std::string diagnostics;            ///< scene and shader diagnostics (warnings too)
+  std::string precision;
+  Frame frame;
+  std::string device;
+  std::vector<Probe> probes;
+  size_t passed = 0;
+  size_t failed = 0;
+  std::optional<Timing> timing;
+
+  bool ok() const { return status == RunStatus::kOk; }
+};
+
+/// Loads the scene file at `path` and runs it. `device` is used for Backend::kVulkan; when
+/// null, ps1x creates one for the call.
+SceneResult RunScene(const std::string& path, const SceneOptions& options = {},
+                     Device* device = nullptr);
+/// The same for scene text in memory; `name` resolves the scene's relative paths.
+SceneResult RunSceneText(const std::string& name, std::string text,
+                         const SceneOptions& options = {}, Device* device = nullptr);
+
+/// The GPU-versus-reference cross-check of one scene in one profile.
+struct CheckResult {
+  RunStatus status = RunStatus::kOk;  ///< kFailed when pixels mismatch
+  std::string error;
+  std::string diagnostics;
+  std::string scene;
+  std::string precision;
+  std::string device;
+  int width = 0;
+  int height = 0;
+  size_t pixels = 0;
+  size_t mismatched = 0;
+  size_t arithmetic = 0;  ///< mismatches the shader's arithmetic explains
+  size_t filtering = 0;   ///< mismatches the texture filter explains
+  int max_abs_diff_8bit = 0;
+  int tolerance_8bit = 0;
+  std::string summary;  ///< one line, as `ps1x check` prints it
+  std::string json;     ///< the `ps1x check --json` object of this run
+
+  bool passed() const { return status == RunStatus::kOk; }
+};
+
+struct CheckOptions {
+  /// Profiles to check; empty = the scene's list ("default" when it names none).
+  std::vector<std::string> precisions;
+};
+
+/// Cross-checks the scene at `path` in each profile, on `device` (or one ps1x creates).
+/// A scene that cannot be loaded gives one result with its diagnostics.
+std::vector<CheckResult> CheckScene(const std::string& path, const CheckOptions& options = {},
+                                    Device* device = nullptr);
+
+}  // namespace ps1x

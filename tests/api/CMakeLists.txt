@@ -1,0 +1,16 @@
+# The embedding API through its public headers only (ps1x::ps1x carries no internal include
+# path), and an installed package used by a separate consumer project.
+ps1x_add_test(api_test SOURCES api_test.cc LIBS ps1x::ps1x)
+ps1x_add_test(api_no_vulkan_test SOURCES no_vulkan_test.cc LIBS ps1x::ps1x)
+
+# `cmake --install` (component Development) into a fresh prefix, then configure, build and run
+# tests/api/consumer against it with find_package(ps1x CONFIG REQUIRED).
+add_test(NAME api_install_consumer
+         COMMAND ${CMAKE_COMMAND}
+                 -DPS1X_BUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DPS1X_CONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DPS1X_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
+                 -DPS1X_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+                 -DPS1X_GENERATOR=${CMAKE_GENERATOR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
+set_tests_properties(api_install_consumer PROPERTIES TIMEOUT 300)

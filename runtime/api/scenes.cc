@@ -5,27 +5,17 @@
 #include <string>
 #include <utility>
 
-#include "backend/glsl/writer.h"
-#include "backend/spirv/compiler.h"
 #include "ps1x/ps1x.h"
 #include "runtime/api/internal.h"
 #include "runtime/compare/cross_check.h"
 #include "runtime/compare/report.h"
+#include "runtime/compare/scene_draw.h"
 #include "runtime/scene/scene_loader.h"
 #include "runtime/vulkan/context.h"
 #include "runtime/vulkan/draw.h"
-#include "runtime/vulkan/reflection_request.h"
 
 namespace ps1x {
 namespace {
-
-vulkan::InputGradient Gradient(const scene::Input& in) {
-  return {in.top_left, in.top_right, in.bottom_left};
-}
-
-vulkan::InputGradient Constant(const vulkan::Float4& v) {
-  return {v, v, v};
-}
 
 struct Drawn {
   interp::Output frame;
@@ -38,73 +28,19 @@ struct Drawn {
 RunStatus DrawScene(vulkan::Context& context, const scene::LoadedScene& ls,
                     const NumericModel& model, const interp::StageArray& stages, bool capture,
                     uint32_t repeat, Drawn* out, std::string* error) {
-  const scene::Scene& sc = ls.scene;
-  glsl::Options options;
-  options.model = model;
-  for (size_t s = 0; s < size_t(interp::kMaxStages); ++s) {
-    if (stages[s].texture) options.variant.type[s] = api::ToBackend(stages[s].texture->type);
-    options.variant.projected[s] = uint8_t(stages[s].projected);
-  }
-  Diagnostics diags;
-  std::optional<glsl::Output> generated = glsl::Generate(ls.program, options, diags);
-  std::optional<std::vector<uint32_t>> words;
-  if (generated)
-    words = spirv::CompileFragment(generated->glsl, {}, diags, ls.program.version_span);
-  if (!words) {
-    *error = "the shader cannot be translated for Vulkan:\n" +
-             (ls.shader_file ? diags.Format(*ls.shader_file) : std::string());
-    return RunStatus::kInvalidInput;
-  }
-  // Inputs the scene leaves out take Direct3D's defaults, as in the interpreter.
-  vulkan::ShaderBindings bindings;
-  for (int i = 0; i < 2; ++i) {
-    auto it = sc.colors.find(i);
-    bindings.colors[size_t(i)] =
-        it != sc.colors.end()
-            ? Gradient(it->second)
-            : Constant(i == 0 ? vulkan::Float4{1, 1, 1, 1} : vulkan::Float4{0, 0, 0, 0});
-  }
-  for (int i = 0; i < 6; ++i) {
-    auto it = sc.texcoords.find(i);
-    bindings.texcoords[size_t(i)] =
-        it != sc.texcoords.end() ? Gradient(it->second) : Constant({0, 0, 0, 1});
-  }
-  for (const auto& [index, value] : sc.constants)
-    if (index >= 0 && index < 8) bindings.constants[size_t(index)] = value;
-  bindings.stages = stages;
-  auto request = vulkan::MakeDrawRequest(generated->reflection, std::move(*words), bindings,
-                                         uint32_t(sc.width), uint32_t(sc.height));
-  if (!request) {
-    *error = request.error().message;
-    return RunStatus::kInvalidInput;
-  }
-  request->clear_color = sc.clear;
-  request->capture_inputs = capture;
-  request->repeat = repeat;
-  auto drawn = vulkan::Draw(context, *request);
+  std::optional<compare::SceneDrawRequest> request =
+      compare::MakeSceneDrawRequest(ls, model, stages, std::nullopt, error);
+  if (!request) return RunStatus::kInvalidInput;
+  request->request.capture_inputs = capture;
+  request->request.repeat = repeat;
+  auto drawn = vulkan::Draw(context, request->request);
   if (!drawn) {
     *error = "vulkan: " + drawn.error().message;
     return drawn.error().kind == vulkan::ErrorKind::kNoDevice ? RunStatus::kNoDevice
                                                               : RunStatus::kDeviceError;
   }
   vulkan::DrawResult& r = *drawn;
-  const size_t pixels = size_t(r.width) * r.height;
-  interp::Output& f = out->frame;
-  f.width = int(r.width);
-  f.height = int(r.height);
-  f.rgba8.resize(pixels);
-  f.color.resize(pixels);
-  f.discarded.assign(pixels, 0);
-  for (size_t p = 0; p < pixels; ++p) {
-    for (size_t c = 0; c < 4; ++c) {
-      f.rgba8[p][c] = r.rgba8[p * 4 + c];
-      // The render target holds only the UNORM value; r0 itself is not read back.
-      f.color[p][c] = float(r.rgba8[p * 4 + c]) / 255.0f;
-    }
-    if (!r.discarded.empty()) f.discarded[p] = r.discarded[p];
-  }
-  f.depth_written = generated->reflection.writes_depth;
-  f.depth = std::move(r.depth);
+  compare::CopyDrawnFrame(r, request->writes_depth, &out->frame);
   for (vulkan::CapturedInput& c : r.inputs) out->inputs.push_back({c.name, std::move(c.values)});
   out->notes = std::move(r.notes);
   if (r.timing)

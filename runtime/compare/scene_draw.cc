@@ -1,0 +1,128 @@
+#include "runtime/compare/scene_draw.h"
+
+#include <utility>
+#include <vector>
+
+#include "backend/spirv/compiler.h"
+#include "runtime/vulkan/reflection_request.h"
+
+namespace ps1x::compare {
+namespace {
+
+backend::TextureType ToBackend(interp::TextureType t) {
+  switch (t) {
+    case interp::TextureType::k1D:
+      return backend::TextureType::k1d;
+    case interp::TextureType::k2D:
+      return backend::TextureType::k2d;
+    case interp::TextureType::k3D:
+      return backend::TextureType::k3d;
+    case interp::TextureType::kCube:
+      return backend::TextureType::kCube;
+  }
+  return backend::TextureType::k2d;
+}
+
+vulkan::InputGradient Gradient(const scene::Input& in) {
+  return {in.top_left, in.top_right, in.bottom_left};
+}
+
+vulkan::InputGradient Constant(const vulkan::Float4& v) {
+  return {v, v, v};
+}
+
+/// Scenes with geometry: the request draws the scene's mesh, each varying taking the mesh's
+/// per-vertex values of its register where the geometry has an output for it.
+void AttachMesh(const scene::LoadedScene& ls, vulkan::DrawRequest* request) {
+  if (!ls.mesh) return;
+  vulkan::Mesh m;
+  m.positions.assign(ls.mesh->clip.begin(), ls.mesh->clip.end());
+  m.indices = ls.mesh->indices;
+  for (const vulkan::Varying& v : request->varyings) {
+    int reg = -1;
+    if (v.name.size() == 2 && v.name[0] == 'v') reg = v.name[1] - '0';
+    if (v.name.size() == 2 && v.name[0] == 't') reg = 2 + (v.name[1] - '0');
+    std::vector<vulkan::Float4> values;
+    if (reg >= 0 && reg < 8)
+      values.assign(ls.mesh->attributes[size_t(reg)].begin(),
+                    ls.mesh->attributes[size_t(reg)].end());
+    m.varyings.push_back(std::move(values));
+  }
+  request->mesh = std::move(m);
+}
+
+}  // namespace
+
+std::optional<SceneDrawRequest> MakeSceneDrawRequest(const scene::LoadedScene& ls,
+                                                     const NumericModel& model,
+                                                     const interp::StageArray& stages,
+                                                     const std::optional<glsl::TraceOptions>& trace,
+                                                     std::string* error) {
+  const scene::Scene& sc = ls.scene;
+  glsl::Options options;
+  options.model = model;
+  for (size_t s = 0; s < size_t(interp::kMaxStages); ++s) {
+    if (stages[s].texture) options.variant.type[s] = ToBackend(stages[s].texture->type);
+    options.variant.projected[s] = uint8_t(stages[s].projected);
+  }
+  options.trace = trace;
+  Diagnostics diags;
+  std::optional<glsl::Output> generated = glsl::Generate(ls.program, options, diags);
+  std::optional<std::vector<uint32_t>> words;
+  if (generated)
+    words = spirv::CompileFragment(generated->glsl, {}, diags, ls.program.version_span);
+  if (!words) {
+    *error = "the shader cannot be translated for Vulkan:\n" +
+             (ls.shader_file ? diags.Format(*ls.shader_file) : std::string());
+    return std::nullopt;
+  }
+
+  // Inputs the scene leaves out take the interpreter's (Direct3D's) defaults: v0 (1, 1, 1, 1),
+  // v1 (0, 0, 0, 0), texture coordinates (0, 0, 0, 1).
+  vulkan::ShaderBindings bindings;
+  for (int i = 0; i < 2; ++i) {
+    auto it = sc.colors.find(i);
+    bindings.colors[size_t(i)] =
+        it != sc.colors.end()
+            ? Gradient(it->second)
+            : Constant(i == 0 ? vulkan::Float4{1, 1, 1, 1} : vulkan::Float4{0, 0, 0, 0});
+  }
+  for (int i = 0; i < 6; ++i) {
+    auto it = sc.texcoords.find(i);
+    bindings.texcoords[size_t(i)] =
+        it != sc.texcoords.end() ? Gradient(it->second) : Constant({0, 0, 0, 1});
+  }
+  for (const auto& [index, value] : sc.constants)
+    if (index >= 0 && index < 8) bindings.constants[size_t(index)] = value;
+  bindings.stages = stages;
+
+  auto request = vulkan::MakeDrawRequest(generated->reflection, std::move(*words), bindings,
+                                         uint32_t(sc.width), uint32_t(sc.height));
+  if (!request) {
+    *error = request.error().message;
+    return std::nullopt;
+  }
+  request->clear_color = sc.clear;
+  AttachMesh(ls, &*request);
+  return SceneDrawRequest{std::move(*request), generated->reflection.writes_depth};
+}
+
+void CopyDrawnFrame(vulkan::DrawResult& r, bool writes_depth, interp::Output* f) {
+  const size_t pixels = size_t(r.width) * r.height;
+  f->width = int(r.width);
+  f->height = int(r.height);
+  f->rgba8.resize(pixels);
+  f->color.resize(pixels);
+  f->discarded.assign(pixels, 0);
+  for (size_t p = 0; p < pixels; ++p) {
+    for (size_t c = 0; c < 4; ++c) {
+      f->rgba8[p][c] = r.rgba8[p * 4 + c];
+      f->color[p][c] = float(r.rgba8[p * 4 + c]) / 255.0f;
+    }
+    if (!r.discarded.empty()) f->discarded[p] = r.discarded[p];
+  }
+  f->depth_written = writes_depth;
+  f->depth = std::move(r.depth);
+}
+
+}  // namespace ps1x::compare

@@ -1,0 +1,36 @@
+// One scene draw on the Vulkan runtime, shared by `ps1x run --backend vulkan`, the GPU side of
+// `ps1x check` and the embedding API: the scene's shader translated to GLSL for a numeric
+// model and the sampler variant of the bound textures, compiled to SPIR-V, with the scene's
+// inputs (Direct3D's defaults where it gives none), constants, stages and mesh.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "backend/glsl/writer.h"
+#include "runtime/interpreter/interpreter.h"
+#include "runtime/numeric/numeric_model.h"
+#include "runtime/scene/scene_loader.h"
+#include "runtime/vulkan/draw.h"
+
+namespace ps1x::compare {
+
+struct SceneDrawRequest {
+  vulkan::DrawRequest request;
+  bool writes_depth = false;
+};
+
+/// Builds the draw of `ls` under `model` with `stages` (the scene's own, or replacements such
+/// as point-sampled ones). Returns nullopt with a message in `error` when the shader cannot be
+/// translated or the request is invalid.
+std::optional<SceneDrawRequest> MakeSceneDrawRequest(const scene::LoadedScene& ls,
+                                                     const NumericModel& model,
+                                                     const interp::StageArray& stages,
+                                                     const std::optional<glsl::TraceOptions>& trace,
+                                                     std::string* error);
+
+/// Copies a draw's RGBA8 image, discard mask and depth into `frame`. The render target holds
+/// only the UNORM value, so `frame.color` is rgba8 / 255 (r0 itself is not read back).
+void CopyDrawnFrame(vulkan::DrawResult& drawn, bool writes_depth, interp::Output* frame);
+
+}  // namespace ps1x::compare

@@ -28,15 +28,23 @@ double FitError(double n) {
 
 // The scene's inputs at one pixel, evaluated in double from the analytic gradients (the
 // values the rasterizer approximates), and its textures sampled as the shader samples them.
+// Inputs that a mesh supplies ("geometry" outputs) are the reference rasterizer's
+// perspective-correct interpolation at the pixel, the values the shader reads.
 class PixelInputs {
  public:
   PixelInputs(const scene::LoadedScene& s, int x, int y) : s_(s), x_(x), y_(y) {}
 
-  std::array<double, 4> Input(const std::map<int, scene::Input>& inputs, int index) const {
+  std::array<double, 4> Input(const std::map<int, scene::Input>& inputs,
+                              const std::vector<interp::Float4>& pixels, int index) const {
     std::array<double, 4> out{0, 0, 0, 1};
     auto it = inputs.find(index);
     if (it == inputs.end()) return out;
     const scene::Input& in = it->second;
+    if (in.from_geometry) {
+      const interp::Float4& p = pixels[size_t(y_) * size_t(s_.scene.width) + size_t(x_)];
+      for (int i = 0; i < 4; ++i) out[i] = p[i];
+      return out;
+    }
     double u = (x_ + 0.5) / s_.scene.width;
     double v = (y_ + 0.5) / s_.scene.height;
     for (int i = 0; i < 4; ++i) {
@@ -47,8 +55,12 @@ class PixelInputs {
     }
     return out;
   }
-  std::array<double, 4> Color(int i) const { return Input(s_.scene.colors, i); }
-  std::array<double, 4> Texcoord(int i) const { return Input(s_.scene.texcoords, i); }
+  std::array<double, 4> Color(int i) const {
+    return Input(s_.scene.colors, s_.color_pixels[size_t(i)], i);
+  }
+  std::array<double, 4> Texcoord(int i) const {
+    return Input(s_.scene.texcoords, s_.texcoord_pixels[size_t(i)], i);
+  }
   /// The texel the shader's `tex t#` reads (the interpreter's sampler at the same coordinate).
   std::array<double, 4> Texture(int stage) const {
     std::array<double, 4> tc = Texcoord(stage);
@@ -111,6 +123,10 @@ double PhongExponent(double alpha) {
 
 using IdealFn = std::function<Rgb(const PixelInputs&)>;
 
+Rgb VolumeLight(const PixelInputs& in);
+Rgb Phong(const PixelInputs& in);
+
+// The scenes by stem; the `_sphere` scenes run the same shader as their namesake on a mesh.
 const std::map<std::string, IdealFn>& Ideals() {
   static const std::map<std::string, IdealFn> ideals = {
       {"pow_const", [](const PixelInputs& in) { return Grey(std::pow(Sat(in.Color(0)[0]), 16)); }},
@@ -131,39 +147,43 @@ const std::map<std::string, IdealFn>& Ideals() {
          for (int i = 0; i < 3; ++i) out[i] = c2[i] + s * (c3[i] - c2[i]);
          return out;
        }},
-      {"volume_light",
-       [](const PixelInputs& in) {
-         // R = 2 t0 - 1 (t0 = R/2 + 1/2, saturated by texcoord), d = min(|R|^2, 1),
-         // F = 1 - d^8; colour = t1 * (F * (v0 + t2) + c2).
-         auto t0 = in.Texcoord(0);
-         double d = 0;
-         for (int i = 0; i < 3; ++i) d += (2 * Sat(t0[i]) - 1) * (2 * Sat(t0[i]) - 1);
-         double f = 1.0 - std::pow(std::min(d, 1.0), 8);
-         auto v0 = in.Color(0), t1 = in.Texture(1), t2 = in.Texture(2), c2 = in.Constant(2);
-         Rgb out;
-         for (int i = 0; i < 3; ++i) out[i] = Sat(t1[i] * (f * (Sat(v0[i]) + t2[i]) + c2[i]));
-         return out;
-       }},
-      {"phong",
-       [](const PixelInputs& in) {
-         // The shading equation on the shader's own vectors: N' and H as the normal map and
-         // the normalization cube map hold them, L = 2 v0 - 1 (interpolated, not
-         // renormalized), with the exact power max(N'.H, 0)^n of the texel's intended n.
-         auto t0 = in.Texture(0), t1 = in.Texture(1), t2 = in.Texture(2), t3 = in.Texture(3);
-         auto v0 = in.Color(0), c1 = in.Constant(1), c2 = in.Constant(2), c3 = in.Constant(3);
-         double nl = 0, nh = 0;
-         for (int i = 0; i < 3; ++i) {
-           nl += (2 * t0[i] - 1) * (2 * Sat(v0[i]) - 1);
-           nh += (2 * t0[i] - 1) * (2 * t3[i] - 1);
-         }
-         double p = std::pow(Sat(nh), PhongExponent(t1[3]));
-         Rgb out;
-         for (int i = 0; i < 3; ++i)
-           out[i] = Sat(t1[i] * Sat(c1[i] * Sat(nl) + c2[i]) + t2[i] * c3[i] * p);
-         return out;
-       }},
+      {"volume_light", VolumeLight},
+      {"volume_light_sphere", VolumeLight},
+      {"phong", Phong},
+      {"phong_sphere", Phong},
   };
   return ideals;
+}
+
+Rgb VolumeLight(const PixelInputs& in) {
+  // R = 2 t0 - 1 (t0 = R/2 + 1/2, saturated by texcoord), d = min(|R|^2, 1),
+  // F = 1 - d^8; colour = t1 * (F * (v0 + t2) + c2).
+  auto t0 = in.Texcoord(0);
+  double d = 0;
+  for (int i = 0; i < 3; ++i) d += (2 * Sat(t0[i]) - 1) * (2 * Sat(t0[i]) - 1);
+  double f = 1.0 - std::pow(std::min(d, 1.0), 8);
+  auto v0 = in.Color(0), t1 = in.Texture(1), t2 = in.Texture(2), c2 = in.Constant(2);
+  Rgb out;
+  for (int i = 0; i < 3; ++i) out[i] = Sat(t1[i] * (f * (Sat(v0[i]) + t2[i]) + c2[i]));
+  return out;
+}
+
+Rgb Phong(const PixelInputs& in) {
+  // The shading equation on the shader's own vectors: N' and H as the normal map and
+  // the normalization cube map hold them, L = 2 v0 - 1 (interpolated, not
+  // renormalized), with the exact power max(N'.H, 0)^n of the texel's intended n.
+  auto t0 = in.Texture(0), t1 = in.Texture(1), t2 = in.Texture(2), t3 = in.Texture(3);
+  auto v0 = in.Color(0), c1 = in.Constant(1), c2 = in.Constant(2), c3 = in.Constant(3);
+  double nl = 0, nh = 0;
+  for (int i = 0; i < 3; ++i) {
+    nl += (2 * t0[i] - 1) * (2 * Sat(v0[i]) - 1);
+    nh += (2 * t0[i] - 1) * (2 * t3[i] - 1);
+  }
+  double p = std::pow(Sat(nh), PhongExponent(t1[3]));
+  Rgb out;
+  for (int i = 0; i < 3; ++i)
+    out[i] = Sat(t1[i] * Sat(c1[i] * Sat(nl) + c2[i]) + t2[i] * c3[i] * p);
+  return out;
 }
 
 // Error bound of the power chain r_0 = M_0 (A' y + B') (clamped at 0), r_i = M_i r_(i-1)^2,
@@ -208,8 +228,16 @@ std::optional<std::vector<Rgb>> IdealImage(const std::string& name,
   if (it == Ideals().end()) return std::nullopt;
   std::vector<Rgb> out;
   out.reserve(size_t(scene.scene.width) * scene.scene.height);
+  const scene::Vec4& clear = scene.scene.clear;
   for (int y = 0; y < scene.scene.height; ++y)
-    for (int x = 0; x < scene.scene.width; ++x) out.push_back(it->second(PixelInputs(scene, x, y)));
+    for (int x = 0; x < scene.scene.width; ++x) {
+      // Pixels a mesh does not cover keep the clear colour.
+      size_t i = size_t(y) * size_t(scene.scene.width) + size_t(x);
+      if (scene.mesh && !scene.covered[i])
+        out.push_back({Sat(clear[0]), Sat(clear[1]), Sat(clear[2])});
+      else
+        out.push_back(it->second(PixelInputs(scene, x, y)));
+    }
   return out;
 }
 
@@ -264,7 +292,7 @@ std::optional<double> Allowance(const std::string& name, const scene::LoadedScen
     if (name == "smooth_select") s = s + hc + hs;
     return s + output;
   }
-  if (name == "volume_light") {
+  if (name == "volume_light" || name == "volume_light_sphere") {
     // d = |R|^2 with R_i = 2 t0_i - 1: each t0_i off by ht moves R_i by 2 ht and R_i^2 by at
     // most 4 |R_i| ht + 4 ht^2 <= 4 ht + 4 ht^2, and the dp3 write adds hs:
     // dd <= 12 ht + 12 ht^2 + hs. F = 1 - p is off by the chain error; the colour
@@ -274,7 +302,7 @@ std::optional<double> Allowance(const std::string& name, const scene::LoadedScen
     double df = FitError(8) + ChainBound(x4, a, b, dd, hc, hc, hs);
     return 0.6 * df + 2 * hs + output;
   }
-  if (name == "phong") {
+  if (name == "phong" || name == "phong_sphere") {
     // Specular: x = N'.H is a dp3 write (hs) of exact texels; the power chain reads A' from
     // the diffuse map's alpha exactly and c0 = K^(-1/4) rounded (hc); the fit term is the
     // real-number error of A = K^(1/4) a/255 against the texel's n. Times MSpec LSpec <= 1,

@@ -40,7 +40,10 @@ TEST_P(ArticleTest, ExpectationsHoldInEveryProfile) {
     interp::Output out;
     ASSERT_EQ(scene::RenderReference(s, *model, &out), "");
     int applied = 0;
-    for (const scene::ProbeResult& p : scene::CheckExpectations(s.scene, out, Describe(*model))) {
+    // Scenes with a mesh: probes on pixels it does not cover must say "covered": false.
+    const std::vector<uint8_t>* covered = s.mesh ? &s.covered : nullptr;
+    for (const scene::ProbeResult& p :
+         scene::CheckExpectations(s.scene, out, Describe(*model), covered)) {
       if (!p.applies) continue;
       ++applied;
       for (const std::string& f : p.failures)
@@ -110,8 +113,9 @@ TEST(ArticleConstantsTest, ScenesHoldTheFitsConstants) {
     const char* scene;
     double n;
   };
-  for (Case c : {Case{"pow_const", 16}, Case{"smooth_symmetric", 16}, Case{"smooth_select", 16},
-                 Case{"smooth_asymmetric", 12}, Case{"volume_light", 8}}) {
+  for (Case c :
+       {Case{"pow_const", 16}, Case{"smooth_symmetric", 16}, Case{"smooth_select", 16},
+        Case{"smooth_asymmetric", 12}, Case{"volume_light", 8}, Case{"volume_light_sphere", 8}}) {
     scene::LoadResult r = scene::LoadScene(ScenePath(c.scene));
     ASSERT_TRUE(r.scene) << r.messages;
     auto [a, b] = ChapterConstants(c.n);

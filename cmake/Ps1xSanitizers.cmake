@@ -13,3 +13,12 @@ if(PS1X_FUZZ)
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
+
+# ps1x_sanitizer_executable(TARGET): in sanitizer builds, links the no-op dlclose of
+# cmake/sanitizer/no_dlclose.cc into an executable so that leak reports at exit name the
+# library they come from.
+function(ps1x_sanitizer_executable target)
+  if(PS1X_SANITIZE)
+    target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/cmake/sanitizer/no_dlclose.cc)
+  endif()
+endfunction()

@@ -6,6 +6,7 @@ function(ps1x_add_test name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE PS1X_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   ps1x_target_warnings(${name})
+  ps1x_sanitizer_executable(${name})
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -3,6 +3,7 @@ file(GLOB PS1X_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_executable(ps1x ${PS1X_CLI_SOURCES})
 target_link_libraries(ps1x PRIVATE ps1x_frontend CLI11::CLI11)
 ps1x_target_warnings(ps1x)
+ps1x_sanitizer_executable(ps1x)
 # Commands whose libraries exist are compiled in (each helper adds its line here).
 # `compile --precision` checks the numeric model before emitting.
 target_link_libraries(ps1x PRIVATE ps1x_numeric)

@@ -4,7 +4,12 @@ ps1x_add_test(api_test SOURCES api_test.cc LIBS ps1x::ps1x)
 ps1x_add_test(api_no_vulkan_test SOURCES no_vulkan_test.cc LIBS ps1x::ps1x)
 
 # `cmake --install` (component Development) into a fresh prefix, then configure, build and run
-# tests/api/consumer against it with find_package(ps1x CONFIG REQUIRED).
+# tests/api/consumer against it with find_package(ps1x CONFIG REQUIRED). A sanitizer build's
+# libraries need the sanitizer runtimes at the consumer's link step.
+set(consumer_link_flags "")
+if(PS1X_SANITIZE)
+  set(consumer_link_flags "-fsanitize=address,undefined -fno-sanitize=vptr")
+endif()
 add_test(NAME api_install_consumer
          COMMAND ${CMAKE_COMMAND}
                  -DPS1X_BUILD_DIR=${PROJECT_BINARY_DIR}
@@ -12,5 +17,6 @@ add_test(NAME api_install_consumer
                  -DPS1X_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
                  -DPS1X_CXX_COMPILER=${CMAKE_CXX_COMPILER}
                  -DPS1X_GENERATOR=${CMAKE_GENERATOR}
+                 "-DPS1X_CONSUMER_LINK_FLAGS=${consumer_link_flags}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
 set_tests_properties(api_install_consumer PROPERTIES TIMEOUT 300)

@@ -32,11 +32,20 @@ if(NOT config)
   message(FATAL_ERROR "the install lacks ps1xConfig.cmake")
 endif()
 
+# PS1X_CONSUMER_LINK_FLAGS (optional): linker flags a sanitizer build's libraries need. Such a
+# consumer runs without the leak check: it lacks the no-op dlclose of the project's own
+# sanitizer executables, so a leak inside the unloaded Vulkan driver could not be suppressed
+# (the API's own tests run with the leak check).
+set(run_env "")
+if(PS1X_CONSUMER_LINK_FLAGS)
+  set(run_env ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0)
+endif()
 run_step("configure" ${CMAKE_COMMAND} -S ${PS1X_CONSUMER_DIR} -B ${build}
          -G ${PS1X_GENERATOR} -DCMAKE_CXX_COMPILER=${PS1X_CXX_COMPILER}
-         -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_FIND_PACKAGE_PREFER_CONFIG=ON)
+         -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_FIND_PACKAGE_PREFER_CONFIG=ON
+         "-DCMAKE_EXE_LINKER_FLAGS=${PS1X_CONSUMER_LINK_FLAGS}")
 run_step("build" ${CMAKE_COMMAND} --build ${build} -j 2)
-run_step("run" ${build}/ps1x_consumer)
+run_step("run" ${run_env} ${build}/ps1x_consumer)
 if(NOT step_output MATCHES "consumer: ok")
   message(FATAL_ERROR "the consumer did not report success:\n${step_output}")
 endif()

@@ -257,20 +257,6 @@ backend::TextureType ToBackend(TextureType t) {
   return backend::TextureType::k2d;
 }
 
-backend::TextureType ToBackend(interp::TextureType t) {
-  switch (t) {
-    case interp::TextureType::k1D:
-      return backend::TextureType::k1d;
-    case interp::TextureType::k2D:
-      return backend::TextureType::k2d;
-    case interp::TextureType::k3D:
-      return backend::TextureType::k3d;
-    case interp::TextureType::kCube:
-      return backend::TextureType::kCube;
-  }
-  return backend::TextureType::k2d;
-}
-
 Reflection ToPublic(const backend::Reflection& r) {
   Reflection p;
   p.version_code = r.version_code;

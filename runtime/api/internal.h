@@ -42,12 +42,14 @@ NumericModel FromPublic(const NumericProfile& p);
 Reflection ToPublic(const backend::Reflection& r);
 TextureType ToPublic(backend::TextureType t);
 backend::TextureType ToBackend(TextureType t);
-backend::TextureType ToBackend(interp::TextureType t);
 
 /// Builds the interpreter's stage state of `inputs` for `shader`; on failure returns false
 /// and sets `error`.
 bool MakeStages(const Shader& shader, const DrawInputs& inputs, interp::StageArray* stages,
                 std::string* error);
+
+/// The public frame of an interpreter output (rgba8 flattened to 4 bytes a pixel).
+Frame ToFrame(interp::Output&& out);
 
 /// "<name> (<driver>)" of a context's device.
 std::string DeviceName(const vulkan::Context& context);

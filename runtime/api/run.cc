@@ -181,6 +181,18 @@ bool MakeStages(const Shader& shader, const DrawInputs& inputs, interp::StageArr
   return true;
 }
 
+Frame ToFrame(interp::Output&& out) {
+  Frame f;
+  f.width = out.width;
+  f.height = out.height;
+  f.rgba8.reserve(out.rgba8.size() * 4);
+  for (const auto& px : out.rgba8) f.rgba8.insert(f.rgba8.end(), px.begin(), px.end());
+  f.color = std::move(out.color);
+  f.discarded = std::move(out.discarded);
+  if (out.depth_written) f.depth = std::move(out.depth);
+  return f;
+}
+
 std::string DeviceName(const vulkan::Context& context) {
   const vulkan::DeviceInfo& info = context.info();
   return info.driver_name.empty() ? info.name : info.name + " (" + info.driver_name + ")";
@@ -216,14 +228,7 @@ RunResult RunReference(const Shader& shader, const DrawInputs& in,
 
   RunResult r;
   r.device = "reference";
-  Frame& f = r.frame;
-  f.width = out.width;
-  f.height = out.height;
-  f.rgba8.reserve(out.rgba8.size() * 4);
-  for (const auto& px : out.rgba8) f.rgba8.insert(f.rgba8.end(), px.begin(), px.end());
-  f.color = std::move(out.color);
-  f.discarded = std::move(out.discarded);
-  if (out.depth_written) f.depth = std::move(out.depth);
+  r.frame = api::ToFrame(std::move(out));
   return r;
 }
 

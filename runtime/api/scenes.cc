@@ -48,18 +48,6 @@ RunStatus DrawScene(vulkan::Context& context, const scene::LoadedScene& ls,
   return RunStatus::kOk;
 }
 
-Frame ToFrame(interp::Output&& out) {
-  Frame f;
-  f.width = out.width;
-  f.height = out.height;
-  f.rgba8.reserve(out.rgba8.size() * 4);
-  for (const auto& px : out.rgba8) f.rgba8.insert(f.rgba8.end(), px.begin(), px.end());
-  f.color = std::move(out.color);
-  f.discarded = std::move(out.discarded);
-  if (out.depth_written) f.depth = std::move(out.depth);
-  return f;
-}
-
 // The caller's device, or one created for this call into `owned`.
 vulkan::Context* ObtainContext(Device* device, DeviceResult* owned) {
   if (device) return device->context.get();
@@ -126,7 +114,7 @@ SceneResult RunLoaded(scene::LoadResult loaded, const SceneOptions& options, Dev
     if (probe.applies) ++(probe.passed ? r.passed : r.failed);
     r.probes.push_back(std::move(probe));
   }
-  r.frame = ToFrame(std::move(out));
+  r.frame = api::ToFrame(std::move(out));
   if (r.failed > 0) {
     r.status = RunStatus::kFailed;
     r.error = std::to_string(r.failed) + " expectation(s) failed";

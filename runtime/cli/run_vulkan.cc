@@ -3,7 +3,6 @@
 // Vulkan device (one per process, created on first use).
 #include "runtime/cli/run_vulkan.h"
 
-#include <memory>
 #include <optional>
 
 #include "runtime/cli/commands.h"
@@ -12,33 +11,10 @@
 #include "runtime/vulkan/draw.h"
 
 namespace ps1x::cli {
-namespace {
-
-std::unique_ptr<vulkan::Context>& ContextSlot() {
-  static std::unique_ptr<vulkan::Context> context;
-  return context;
-}
-
-/// The process's device, created on the first draw (later runs of other profiles reuse it).
-vulkan::Result<vulkan::Context*> SharedContext() {
-  std::unique_ptr<vulkan::Context>& context = ContextSlot();
-  static std::optional<vulkan::Error> failure;
-  if (!context && !failure) {
-    auto created = vulkan::Context::Create({});
-    if (created)
-      context = std::move(created.value());
-    else
-      failure = created.error();
-  }
-  if (failure) return *failure;
-  return context.get();
-}
-
-}  // namespace
 
 std::string VulkanDeviceDescription() {
-  const std::unique_ptr<vulkan::Context>& context = ContextSlot();
-  if (!context) return "";
+  const vulkan::Context* context = compare::ProcessContextIfCreated();
+  if (context == nullptr) return "";
   const vulkan::DeviceInfo& info = context->info();
   return info.driver_name.empty() ? info.name : info.name + " (" + info.driver_name + ")";
 }
@@ -51,7 +27,7 @@ int RunSceneOnVulkan(const scene::LoadedScene& ls, const NumericModel& model, in
   if (!request) return kExitInvalidInput;
   request->request.repeat = uint32_t(repeat < 1 ? 1 : repeat);
 
-  auto ctx = SharedContext();
+  auto ctx = compare::ProcessContext();
   if (!ctx) {
     *error = ctx.error().message;
     return ctx.error().kind == vulkan::ErrorKind::kNoDevice ? kExitNoDevice : kExitInvalidInput;

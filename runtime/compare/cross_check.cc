@@ -39,20 +39,6 @@ interp::StageArray WithWeightBits(const interp::StageArray& stages, int bits) {
   return out;
 }
 
-const interp::Float4* RegisterValue(const interp::RegisterFile& rf, ir::Register reg) {
-  switch (reg.file) {
-    case ir::RegFile::kTemp:
-      return reg.index < rf.r.size() ? &rf.r[reg.index] : nullptr;
-    case ir::RegFile::kTexture:
-      return reg.index < rf.t.size() ? &rf.t[reg.index] : nullptr;
-    case ir::RegFile::kInput:
-      return reg.index < rf.v.size() ? &rf.v[reg.index] : nullptr;
-    case ir::RegFile::kConst:
-      return reg.index < rf.c.size() ? &rf.c[reg.index] : nullptr;
-  }
-  return nullptr;
-}
-
 // A geometry input captured on the GPU against the reference rasterizer's interpolation, on
 // the pixels both cover.
 InputDeviation CompareMeshInput(const std::string& name, const std::vector<interp::Float4>& gpu,
@@ -138,7 +124,7 @@ std::vector<TraceLine> ReferenceTrace(const scene::LoadedScene& scene, const Num
     l.instruction = ir::PrintInstruction(inst);
     if (inst.has_dst) {
       l.destination = ir::PrintRegister(inst.dst.reg);
-      if (const interp::Float4* v = RegisterValue(step.registers, inst.dst.reg)) l.value = *v;
+      if (const interp::Float4* v = step.registers.Find(inst.dst.reg)) l.value = *v;
     }
     lines.push_back(std::move(l));
   }

@@ -18,20 +18,6 @@ bool SameVec(const interp::Float4& a, const interp::Float4& b, bool exact) {
   return true;
 }
 
-const interp::Float4* Find(const interp::RegisterFile& rf, ir::Register reg) {
-  switch (reg.file) {
-    case ir::RegFile::kTemp:
-      return reg.index < rf.r.size() ? &rf.r[reg.index] : nullptr;
-    case ir::RegFile::kTexture:
-      return reg.index < rf.t.size() ? &rf.t[reg.index] : nullptr;
-    case ir::RegFile::kInput:
-      return reg.index < rf.v.size() ? &rf.v[reg.index] : nullptr;
-    case ir::RegFile::kConst:
-      return nullptr;
-  }
-  return nullptr;
-}
-
 // Whether the instruction writes its destination register.
 bool WritesRegister(const ir::Instruction& inst) {
   switch (inst.op) {
@@ -99,8 +85,8 @@ std::optional<Divergence> FindDivergence(const ir::Program& program, const Sourc
     d.instruction = ir::PrintInstruction(inst);
     if (source && !inst.span.empty()) d.line = int(source->Locate(inst.span.begin).line);
     if (WritesRegister(inst)) {
-      const interp::Float4* a = Find(ref.registers, inst.dst.reg);
-      const interp::Float4* b = Find(got.registers, inst.dst.reg);
+      const interp::Float4* a = ref.registers.Find(inst.dst.reg);
+      const interp::Float4* b = got.registers.Find(inst.dst.reg);
       if (a && b && !SameVec(*a, *b, exact)) {
         d.what = ir::PrintRegister(inst.dst.reg);
         d.reference = *a;

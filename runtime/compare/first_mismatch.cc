@@ -11,20 +11,6 @@ bool Exact(const NumericModel& m) {
   return m.clamp_range || m.quantizes();
 }
 
-const interp::Float4* RegisterIn(const interp::RegisterFile& rf, ir::Register reg) {
-  switch (reg.file) {
-    case ir::RegFile::kTemp:
-      return reg.index < rf.r.size() ? &rf.r[reg.index] : nullptr;
-    case ir::RegFile::kTexture:
-      return reg.index < rf.t.size() ? &rf.t[reg.index] : nullptr;
-    case ir::RegFile::kInput:
-      return reg.index < rf.v.size() ? &rf.v[reg.index] : nullptr;
-    case ir::RegFile::kConst:
-      return nullptr;
-  }
-  return nullptr;
-}
-
 }  // namespace
 
 std::vector<TraceLine> GpuTraceLines(const scene::LoadedScene& scene, const GpuTrace& trace) {
@@ -39,8 +25,7 @@ std::vector<TraceLine> GpuTraceLines(const scene::LoadedScene& scene, const GpuT
     l.instruction = ir::PrintInstruction(inst);
     if (inst.has_dst) {
       l.destination = ir::PrintRegister(inst.dst.reg);
-      if (const interp::Float4* v = RegisterIn(trace.steps[i].registers, inst.dst.reg))
-        l.value = *v;
+      if (const interp::Float4* v = trace.steps[i].registers.Find(inst.dst.reg)) l.value = *v;
     }
     lines.push_back(std::move(l));
   }

@@ -1,5 +1,6 @@
 #include "runtime/compare/scene_draw.h"
 
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -9,18 +10,9 @@
 namespace ps1x::compare {
 namespace {
 
-backend::TextureType ToBackend(interp::TextureType t) {
-  switch (t) {
-    case interp::TextureType::k1D:
-      return backend::TextureType::k1d;
-    case interp::TextureType::k2D:
-      return backend::TextureType::k2d;
-    case interp::TextureType::k3D:
-      return backend::TextureType::k3d;
-    case interp::TextureType::kCube:
-      return backend::TextureType::kCube;
-  }
-  return backend::TextureType::k2d;
+std::unique_ptr<vulkan::Context>& ProcessContextSlot() {
+  static std::unique_ptr<vulkan::Context> context;
+  return context;
 }
 
 vulkan::InputGradient Gradient(const scene::Input& in) {
@@ -62,7 +54,8 @@ std::optional<SceneDrawRequest> MakeSceneDrawRequest(const scene::LoadedScene& l
   glsl::Options options;
   options.model = model;
   for (size_t s = 0; s < size_t(interp::kMaxStages); ++s) {
-    if (stages[s].texture) options.variant.type[s] = ToBackend(stages[s].texture->type);
+    if (stages[s].texture)
+      options.variant.type[s] = vulkan::SamplerDimension(stages[s].texture->type);
     options.variant.projected[s] = uint8_t(stages[s].projected);
   }
   options.trace = trace;
@@ -123,6 +116,24 @@ void CopyDrawnFrame(vulkan::DrawResult& r, bool writes_depth, interp::Output* f)
   }
   f->depth_written = writes_depth;
   f->depth = std::move(r.depth);
+}
+
+vulkan::Result<vulkan::Context*> ProcessContext() {
+  std::unique_ptr<vulkan::Context>& context = ProcessContextSlot();
+  static std::optional<vulkan::Error> failure;
+  if (!context && !failure) {
+    auto created = vulkan::Context::Create({});
+    if (created)
+      context = std::move(created.value());
+    else
+      failure = created.error();
+  }
+  if (failure) return *failure;
+  return context.get();
+}
+
+const vulkan::Context* ProcessContextIfCreated() {
+  return ProcessContextSlot().get();
 }
 
 }  // namespace ps1x::compare

@@ -11,6 +11,7 @@
 #include "runtime/interpreter/interpreter.h"
 #include "runtime/numeric/numeric_model.h"
 #include "runtime/scene/scene_loader.h"
+#include "runtime/vulkan/context.h"
 #include "runtime/vulkan/draw.h"
 
 namespace ps1x::compare {
@@ -32,5 +33,12 @@ std::optional<SceneDrawRequest> MakeSceneDrawRequest(const scene::LoadedScene& l
 /// Copies a draw's RGBA8 image, discard mask and depth into `frame`. The render target holds
 /// only the UNORM value, so `frame.color` is rgba8 / 255 (r0 itself is not read back).
 void CopyDrawnFrame(vulkan::DrawResult& drawn, bool writes_depth, interp::Output* frame);
+
+/// The process's Vulkan device (default options), created on the first call and kept until
+/// exit. A failure to create it is remembered: every later call returns the same error.
+vulkan::Result<vulkan::Context*> ProcessContext();
+
+/// The process's device if ProcessContext() has created it, otherwise null.
+const vulkan::Context* ProcessContextIfCreated();
 
 }  // namespace ps1x::compare

@@ -1,6 +1,5 @@
 #include "runtime/compare/vulkan_runner.h"
 
-#include <memory>
 #include <optional>
 #include <utility>
 
@@ -10,20 +9,6 @@
 
 namespace ps1x::compare {
 namespace {
-
-vulkan::Result<vulkan::Context*> SharedContext() {
-  static std::unique_ptr<vulkan::Context> context;
-  static std::optional<vulkan::Error> failure;
-  if (!context && !failure) {
-    auto created = vulkan::Context::Create({});
-    if (created)
-      context = std::move(created.value());
-    else
-      failure = created.error();
-  }
-  if (failure) return *failure;
-  return context.get();
-}
 
 GpuStatus Fail(const vulkan::Error& e, std::string* error) {
   *error = "vulkan: " + e.message;
@@ -39,7 +24,7 @@ GpuStatus Run(const GpuRequest& req, GpuRun* out, std::string* error) {
   if (!request) return GpuStatus::kInvalidInput;
   request->request.capture_inputs = req.capture_inputs;
 
-  auto ctx = SharedContext();
+  auto ctx = ProcessContext();
   if (!ctx) return Fail(ctx.error(), error);
   auto drawn = vulkan::Draw(**ctx, request->request);
   if (!drawn) return Fail(drawn.error(), error);

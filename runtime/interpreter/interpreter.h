@@ -79,6 +79,21 @@ struct RegisterFile {
   std::array<Float4, 6> t{};  ///< t0..t5 (ps.1.0-1.3 texture registers; TC(n) in ps.1.4)
   std::array<Float4, 2> v{};  ///< v0, v1 after the load rules
   std::array<Float4, 8> c{};  ///< c0..c7 after def, clamp and quantization
+
+  /// The register `reg` names, or null when its index is outside the file.
+  const Float4* Find(ir::Register reg) const {
+    switch (reg.file) {
+      case ir::RegFile::kTemp:
+        return reg.index < r.size() ? &r[reg.index] : nullptr;
+      case ir::RegFile::kTexture:
+        return reg.index < t.size() ? &t[reg.index] : nullptr;
+      case ir::RegFile::kInput:
+        return reg.index < v.size() ? &v[reg.index] : nullptr;
+      case ir::RegFile::kConst:
+        return reg.index < c.size() ? &c[reg.index] : nullptr;
+    }
+    return nullptr;
+  }
 };
 
 /// One step of a trace: the state after instruction `index` of the program. For the first

@@ -26,6 +26,20 @@ void Put(std::vector<uint8_t>& block, uint32_t offset, const Float4& v) {
 
 }  // namespace
 
+backend::TextureType SamplerDimension(interp::TextureType t) {
+  switch (t) {
+    case interp::TextureType::k1D:
+      return backend::TextureType::k1d;
+    case interp::TextureType::k2D:
+      return backend::TextureType::k2d;
+    case interp::TextureType::k3D:
+      return backend::TextureType::k3d;
+    case interp::TextureType::kCube:
+      return backend::TextureType::kCube;
+  }
+  return backend::TextureType::k2d;
+}
+
 Result<DrawRequest> MakeDrawRequest(const backend::Reflection& reflection,
                                     std::vector<uint32_t> spirv, const ShaderBindings& bindings,
                                     uint32_t width, uint32_t height) {

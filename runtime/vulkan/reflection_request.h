@@ -32,6 +32,10 @@ struct ShaderBindings {
   interp::StageArray stages{};  ///< textures, samplers and bump-environment values
 };
 
+/// The sampler dimension a translated shader declares for a stage holding a texture of `type`
+/// (the variant key of backend::Variant).
+backend::TextureType SamplerDimension(interp::TextureType type);
+
 /// The request for `spirv` (the shader `reflection` describes) at width x height. Errors are
 /// kInvalidRequest naming the input or stage the bindings lack.
 Result<DrawRequest> MakeDrawRequest(const backend::Reflection& reflection,

@@ -4,6 +4,8 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace ps1x::pow {
@@ -21,6 +23,17 @@ std::string Fmt(const char* format, double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, format, v);
   return buf;
+}
+
+// a and b with the fewest significant digits (at least 4) that tell them apart.
+std::pair<std::string, std::string> Distinct(double a, double b) {
+  for (int digits = 4; digits < 17; ++digits) {
+    char fa[64], fb[64];
+    std::snprintf(fa, sizeof fa, "%.*g", digits, a);
+    std::snprintf(fb, sizeof fb, "%.*g", digits, b);
+    if (std::string(fa) != fb || digits == 16) return {fa, fb};
+  }
+  return {};
 }
 
 std::string VersionName(int code) {
@@ -228,12 +241,13 @@ std::optional<EmittedShader> EmitPowerShader(const EmitRequest& req, EmitError* 
 
   if (out.fit && !FitsRange(*out.fit, out.ab_range)) {
     std::optional<double> max_n = LargestExponent(table);
-    std::string largest = max_n ? "the largest exponent it admits is " + Fmt("%.4g", *max_n)
-                                : "it admits no exponent";
+    std::string largest =
+        max_n ? "the largest exponent it admits is " + Distinct(*max_n, *req.n).first
+              : "it admits no exponent";
+    const auto [a, range] = Distinct(out.fit->a, out.ab_range);
     return fail(EmitErrorKind::kDoesNotFit,
                 "exponent " + Fmt("%.10g", *req.n) + " does not fit the multiplier table " +
-                    table.ToString() + ": A = " + Fmt("%.4g", out.fit->a) +
-                    " is outside the range +-" + Fmt("%.4g", out.ab_range) +
+                    table.ToString() + ": A = " + a + " is outside the range +-" + range +
                     " that constants in [-1, 1] reach; " + largest + "; " +
                     SuggestFit(*req.n, table, v));
   }

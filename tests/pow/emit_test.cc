@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "frontend/frontend.h"
@@ -216,6 +217,15 @@ TEST(PowEmit, ExponentAtAndBeyondTheTable) {
   e = EmitFails(req);
   EXPECT_EQ(e.kind, EmitErrorKind::kDoesNotFit);
   EXPECT_NE(e.message.find("m = 64"), std::string::npos) << e.message;
+  // A lies just outside the range, so the message prints both with enough digits to differ.
+  const size_t a_at = e.message.find("A = ");
+  const size_t range_at = e.message.find("range +-");
+  ASSERT_NE(a_at, std::string::npos) << e.message;
+  ASSERT_NE(range_at, std::string::npos) << e.message;
+  const std::string a = e.message.substr(a_at + 4, e.message.find(' ', a_at + 4) - a_at - 4);
+  const std::string range =
+      e.message.substr(range_at + 8, e.message.find(' ', range_at + 8) - range_at - 8);
+  EXPECT_GT(std::stod(a), std::stod(range)) << e.message;
   req.version_code = 14;
   e = EmitFails(req);
   EXPECT_NE(e.message.find("x8"), std::string::npos) << e.message;

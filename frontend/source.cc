@@ -1,8 +1,42 @@
 #include "frontend/source.h"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 
 namespace ps1x {
+
+bool ReadInputFile(const std::string& path, std::string* text, std::string* error) {
+  std::FILE* f = path == "-" ? stdin : std::fopen(path.c_str(), "rb");
+  if (f == nullptr) {
+    *error = std::strerror(errno);
+    return false;
+  }
+  text->clear();
+  char buf[65536];
+  size_t n = 0;
+  bool too_large = false;
+  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) {
+    if (text->size() + n > kMaxInputBytes) {
+      too_large = true;
+      break;
+    }
+    text->append(buf, n);
+  }
+  const bool failed = !too_large && std::ferror(f) != 0;
+  const int saved = errno;
+  if (f != stdin) std::fclose(f);
+  if (too_large) {
+    *error = "the input is larger than " + std::to_string(kMaxInputBytes >> 20) + " MiB";
+    return false;
+  }
+  if (failed) {
+    *error = std::strerror(saved);
+    return false;
+  }
+  return true;
+}
 
 SourceFile::SourceFile(std::string name, std::string text)
     : name_(std::move(name)), text_(std::move(text)) {

@@ -2,6 +2,7 @@
 // formatted (naga/Tint style), so spans stay two integers.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -42,5 +43,14 @@ class SourceFile {
   std::string text_;
   std::vector<uint32_t> line_starts_;  // byte offset of the start of each line
 };
+
+/// The largest input file ps1x reads (shader and scene text): spans are 32-bit offsets, and a
+/// device such as /dev/zero must not be read forever.
+inline constexpr size_t kMaxInputBytes = size_t(256) << 20;
+
+/// Reads the whole of `path` ("-" is standard input) into `text`. On failure returns false
+/// with the reason in `error` (the system's message, or that the input exceeds
+/// kMaxInputBytes).
+bool ReadInputFile(const std::string& path, std::string* text, std::string* error);
 
 }  // namespace ps1x

@@ -18,6 +18,7 @@
 
 #include "frontend/frontend.h"
 #include "frontend/ir/printer.h"
+#include "frontend/source.h"
 #include "runtime/cli/commands.h"
 #include "runtime/cli/compile_backend.h"
 #include "runtime/numeric/numeric_model.h"
@@ -37,22 +38,8 @@ struct CompileOptions {
 
 // Reads a whole file (or stdin for "-") as bytes; on failure sets `error` to the reason.
 std::optional<std::string> ReadAll(const std::string& path, std::string& error) {
-  FILE* f = path == "-" ? stdin : std::fopen(path.c_str(), "rb");
-  if (!f) {
-    error = std::strerror(errno);
-    return std::nullopt;
-  }
   std::string text;
-  char buf[65536];
-  size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, n);
-  bool failed = std::ferror(f) != 0;
-  int saved = errno;
-  if (f != stdin) std::fclose(f);
-  if (failed) {
-    error = std::strerror(saved);
-    return std::nullopt;
-  }
+  if (!ReadInputFile(path, &text, &error)) return std::nullopt;
   return text;
 }
 

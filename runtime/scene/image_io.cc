@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <memory>
 
@@ -26,6 +27,13 @@ bool ReadImage(const std::string& path, Image* image, std::string* error) {
   // the PNG and TGA readers premultiply colour by alpha.
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);
+  // A device or pipe could be read forever while the format readers probe it.
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    *error = "cannot read image '" + path +
+             "': " + (std::filesystem::exists(path, ec) ? "not a regular file" : "no such file");
+    return false;
+  }
   auto in = OIIO::ImageInput::open(path, &config);
   if (!in) {
     std::string why = LastError();

@@ -1,5 +1,6 @@
 #include "runtime/scene/json_locator.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cstddef>
 #include <iterator>
@@ -129,7 +130,67 @@ class Sax : public nlohmann::json_sax<nlohmann::json> {
   std::vector<Level> stack_;
 };
 
+// Accepts everything and remembers where the parser gave up.
+class ErrorSax : public nlohmann::json_sax<nlohmann::json> {
+ public:
+  bool null() override { return true; }
+  bool boolean(bool) override { return true; }
+  bool number_integer(number_integer_t) override { return true; }
+  bool number_unsigned(number_unsigned_t) override { return true; }
+  bool number_float(number_float_t, const string_t&) override { return true; }
+  bool string(string_t&) override { return true; }
+  bool binary(binary_t&) override { return true; }
+  bool start_object(std::size_t) override { return true; }
+  bool key(string_t&) override { return true; }
+  bool end_object() override { return true; }
+  bool start_array(std::size_t) override { return true; }
+  bool end_array() override { return true; }
+  bool parse_error(std::size_t position, const std::string&,
+                   const nlohmann::detail::exception&) override {
+    position_ = position;
+    return false;
+  }
+  std::size_t position() const { return position_; }
+
+ private:
+  std::size_t position_ = 0;
+};
+
 }  // namespace
+
+std::optional<uint32_t> FindNestingBeyond(std::string_view text, int max_depth) {
+  int depth = 0;
+  bool in_string = false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > max_depth) return uint32_t(i);
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return std::nullopt;
+}
+
+uint32_t JsonErrorOffset(std::string_view text) {
+  ErrorSax sax;
+  nlohmann::json::sax_parse(text.begin(), text.end(), &sax, nlohmann::json::input_format_t::json,
+                            /*strict=*/true, /*ignore_comments=*/false);
+  // The position is the count of bytes read, the token's last byte included (and one byte of
+  // lookahead after a number); step back to the token's first byte.
+  size_t p = std::min(sax.position(), text.size());
+  if (p > 0) --p;
+  if (p < text.size() && !IsScalarChar(text[p]) && p > 0) --p;
+  while (p > 0 && IsScalarChar(text[p - 1])) --p;
+  return uint32_t(p);
+}
 
 JsonLocator::JsonLocator(std::string_view text) {
   const char* last_read = nullptr;

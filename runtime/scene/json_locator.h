@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -25,5 +26,14 @@ class JsonLocator {
  private:
   std::unordered_map<std::string, uint32_t> offsets_;
 };
+
+/// Offset of the first '[' or '{' (outside strings) that opens a container nested more than
+/// `max_depth` deep, if any. Linear in the text, whatever it holds.
+std::optional<uint32_t> FindNestingBeyond(std::string_view text, int max_depth);
+
+/// Offset at which nlohmann_json's parser stops on `text`, for errors its DOM parser reports
+/// without a position (a number outside the range of double, for instance): the first byte of
+/// the offending token. 0 when the text parses.
+uint32_t JsonErrorOffset(std::string_view text);
 
 }  // namespace ps1x::scene

@@ -911,10 +911,26 @@ bool Expect::AppliesTo(const std::string& profile) const {
 }
 
 std::optional<Scene> ParseScene(const SourceFile& file, Diagnostics& diags) {
+  // No scene key nests deeper than a few levels; a limit keeps pathological input linear.
+  constexpr int kMaxNesting = 32;
+  if (std::optional<uint32_t> at = FindNestingBeyond(file.text(), kMaxNesting)) {
+    diags.AddError({*at, *at + 1}, kJsonSyntax,
+                   "the scene nests arrays and objects more than " + std::to_string(kMaxNesting) +
+                       " deep here; no scene key needs more than a few levels");
+    return std::nullopt;
+  }
   Json root;
   try {
     root = Json::parse(file.text(), nullptr, /*allow_exceptions=*/true,
                        /*ignore_comments=*/false);
+  } catch (const Json::out_of_range& e) {
+    // A number beyond the range of double (e.g. 1e400); the DOM parser gives no position.
+    const uint32_t at = JsonErrorOffset(file.text());
+    std::string what = e.what();
+    if (auto pos = what.find("] "); pos != std::string::npos) what = what.substr(pos + 2);
+    diags.AddError({at, at + 1}, kJsonSyntax,
+                   "the scene is not valid JSON: " + what + " (numbers must fit a double)");
+    return std::nullopt;
   } catch (const Json::parse_error& e) {
     // e.byte is 1-based (the offending character); the message after "syntax error " is
     // nlohmann's description ("while parsing object - unexpected ...").

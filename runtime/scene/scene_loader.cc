@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include "frontend/frontend.h"
+#include "frontend/source.h"
 #include "runtime/geometry/raster.h"
 #include "runtime/interpreter/semantics.h"
 #include "runtime/scene/json_locator.h"
@@ -17,19 +17,9 @@ using ir::Opcode;
 using ir::RegFile;
 
 bool ReadFile(const std::string& path, std::string* text, std::string* error) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    *error = "cannot open '" + path + "'";
-    return false;
-  }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) {
-    *error = "cannot read '" + path + "'";
-    return false;
-  }
-  *text = ss.str();
-  return true;
+  if (ReadInputFile(path, text, error)) return true;
+  *error = "cannot read '" + path + "': " + *error;
+  return false;
 }
 
 // ps.1.0-1.3 texture instructions that read the coordinate set of their destination stage.

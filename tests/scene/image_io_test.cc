@@ -57,6 +57,14 @@ TEST(ImageIoTest, MissingFileIsAnError) {
   EXPECT_NE(error.find("cannot read image '/nonexistent/x.png'"), std::string::npos) << error;
 }
 
+// A device is refused before any format reader probes it (reading /dev/zero never ends).
+TEST(ImageIoTest, DeviceIsNotReadAsAnImage) {
+  Image img;
+  std::string error;
+  EXPECT_FALSE(ReadImage("/dev/zero", &img, &error));
+  EXPECT_EQ(error, "cannot read image '/dev/zero': not a regular file");
+}
+
 TEST(ImageIoTest, SceneSamplesAnImageFile) {
   // A 2 x 1 PNG (red, green) as stage 0; pixel x of a 2 x 1 target samples texel x.
   const uint8_t px[8] = {200, 0, 0, 255, 0, 100, 0, 255};

@@ -93,6 +93,38 @@ TEST(SceneParseTest, JsonSyntaxErrorHasLineAndColumn) {
   EXPECT_NE(p.text.find("[E4001]"), std::string::npos);
 }
 
+// nlohmann_json reports a number beyond double (406 out_of_range) without a position; the
+// error still points at the number: line 2, column 12 is the '1' of 1e400.
+TEST(SceneParseTest, NumberBeyondDoubleIsAnErrorAtTheNumber) {
+  Parsed p = Parse("{\n  \"size\": [1e400, 2]\n}");
+  EXPECT_FALSE(p.scene);
+  EXPECT_NE(p.text.find("dir/scene.json:2:12: error: the scene is not valid JSON: number "
+                        "overflow parsing '1e400'"),
+            std::string::npos)
+      << p.text;
+  EXPECT_NE(p.text.find("[E4001]"), std::string::npos);
+}
+
+// Nesting beyond 32 levels is refused before the DOM is built, at the first bracket too deep:
+// in {"a": [[[..., the '{' is level 1, so the 32nd '[' (offset 6 + 31 = 37) is level 33,
+// column 38.
+TEST(SceneParseTest, DeepNestingIsRefusedAtTheFirstBracketTooDeep) {
+  Parsed p = Parse("{\"a\": " + std::string(33, '[') + std::string(33, ']') + "}");
+  EXPECT_FALSE(p.scene);
+  EXPECT_NE(p.text.find("dir/scene.json:1:38: error: the scene nests arrays and objects more "
+                        "than 32 deep"),
+            std::string::npos)
+      << p.text;
+  // A million levels: refused as quickly (linear scan), not parsed.
+  Parsed deep = Parse(std::string(1000000, '[') + std::string(1000000, ']'));
+  EXPECT_FALSE(deep.scene);
+  EXPECT_NE(deep.text.find("dir/scene.json:1:33: error: the scene nests"), std::string::npos);
+  // Brackets inside strings do not count.
+  Parsed quoted = Parse(R"({"shader_source": "ps.1.1 [[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[", )"
+                        R"("size": [1, 1]})");
+  EXPECT_EQ(quoted.text.find("nests"), std::string::npos) << quoted.text;
+}
+
 TEST(SceneParseTest, UnknownKeyIsAWarning) {
   Parsed p = Parse(R"({"shader_source": "ps.1.1", "size": [1, 1], "colour": 1})");
   ASSERT_TRUE(p.scene) << p.text;

@@ -126,7 +126,8 @@ TEST(SceneResourcesTest, ExpectPrecisionResolvesDefault) {
 TEST(SceneResourcesTest, MissingShaderFile) {
   LoadResult r = Load(R"({"shader": "no/such/file.psh", "size": [1, 1]})");
   EXPECT_FALSE(r.scene);
-  EXPECT_TRUE(Has(r, "shader: cannot open 'no/such/file.psh' [E4020]")) << r.messages;
+  EXPECT_TRUE(Has(r, "shader: cannot read 'no/such/file.psh': No such file or directory [E4020]"))
+      << r.messages;
 }
 
 }  // namespace

@@ -108,9 +108,12 @@ int RunRange(const PowOptions& o) {
   std::optional<pow::MultiplierTable> table =
       pow::ParseMultiplierTable(o.modifiers, version, &error);
   if (!table) return UsageError(error);
+  if (o.m != 0 && !pow::IsValidM(o.m))
+    return UsageError("m must be a power of two from 1 to " + std::to_string(pow::kMaxM) +
+                      " (got " + std::to_string(o.m) + ")");
   if (o.m != 0 && o.m != table->m())
     return UsageError("--m " + std::to_string(o.m) + " needs " +
-                      std::to_string(pow::IsValidM(o.m) ? pow::SquaringsOf(o.m) + 1 : 0) +
+                      std::to_string(pow::SquaringsOf(o.m) + 1) +
                       " multipliers (the mad and log2(m) squarings), but the list has " +
                       std::to_string(table->shifts.size()));
   std::optional<double> max_n = pow::LargestExponent(*table);

@@ -19,6 +19,7 @@ namespace {
 struct Result {
   int rc = -1;
   std::string out;
+  std::string err;
 };
 
 // Parses and runs like main(): parse errors other than --help are usage errors (2).
@@ -30,6 +31,7 @@ Result RunPow(std::vector<std::string> args) {
   for (const std::string& a : args) argv.push_back(a.c_str());
   Result r;
   testing::internal::CaptureStdout();
+  testing::internal::CaptureStderr();
   try {
     app.parse(static_cast<int>(argv.size()), argv.data());
     r.rc = action();
@@ -37,6 +39,7 @@ Result RunPow(std::vector<std::string> args) {
     r.rc = app.exit(e) == 0 ? kExitOk : kExitUsage;
   }
   r.out = testing::internal::GetCapturedStdout();
+  r.err = testing::internal::GetCapturedStderr();
   return r;
 }
 
@@ -159,6 +162,10 @@ TEST(PowCli, UsageErrors) {
   EXPECT_EQ(RunPow({"fit", "--n", "abc", "--m", "2"}).rc, kExitUsage);
   EXPECT_EQ(RunPow({"fit", "--m", "2"}).rc, kExitUsage);
   EXPECT_EQ(RunPow({"range", "--m", "4", "--modifiers", "x4,x4"}).rc, kExitUsage);
+  // An m outside 1, 2, ..., 128 is named as such, not as a count of multipliers.
+  Result big_m = RunPow({"range", "--m", "1024", "--modifiers", "x4"});
+  EXPECT_EQ(big_m.rc, kExitUsage);
+  EXPECT_EQ(big_m.err, "ps1x: error: m must be a power of two from 1 to 128 (got 1024)\n");
   EXPECT_EQ(RunPow({"range", "--modifiers", "x9"}).rc, kExitUsage);
   EXPECT_EQ(RunPow({"range", "--modifiers", "x8,x8", "--version", "ps.1.3"}).rc, kExitUsage);
   EXPECT_EQ(RunPow({}).rc, kExitUsage);

@@ -339,7 +339,7 @@ std::string ReflectionToJson(const Reflection& r) {
     j["trace"] = {{"set", r.trace.set},   {"binding", r.trace.binding},
                   {"size", r.trace.size}, {"instructions", r.trace.instructions},
                   {"x", r.trace.x},       {"y", r.trace.y}};
-  return j.dump(2) + "\n";
+  return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
 std::optional<Reflection> ReflectionFromJson(std::string_view text, std::string* error) {

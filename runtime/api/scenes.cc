@@ -205,7 +205,7 @@ std::vector<CheckResult> CheckScene(const std::string& path, const CheckOptions&
     c.max_abs_diff_8bit = r.diff.max_abs_diff_8bit;
     c.tolerance_8bit = r.tolerance_8bit;
     c.summary = compare::SummaryLine(r);
-    c.json = compare::CheckToJson(r).dump(2);
+    c.json = compare::CheckToJson(r).dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
     if (!r.passed()) c.error = compare::FailureText(r);
     results.push_back(std::move(c));
   }

@@ -153,7 +153,7 @@ int CheckCommand(const CheckOptions& o) {
     top["checks"] = results.size();
     top["failed"] = failed;
     top["scenes"] = std::move(scenes);
-    std::printf("%s\n", top.dump().c_str());
+    std::printf("%s\n", top.dump(-1, ' ', false, Json::error_handler_t::replace).c_str());
   }
   return rc;
 }

@@ -52,7 +52,7 @@ int UsageError(const std::string& message) {
 }
 
 void PrintJson(const nlohmann::json& j) {
-  std::string s = j.dump(2);
+  std::string s = j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
   s += '\n';
   std::fwrite(s.data(), 1, s.size(), stdout);
   std::fflush(stdout);

@@ -207,7 +207,7 @@ int RunSceneCommand(const RunOptions& o) {
       for (const RunRecord& r : runs) all.push_back(RunToJson(o, ls.scene, r));
       top["runs"] = std::move(all);
     }
-    std::printf("%s\n", top.dump().c_str());
+    std::printf("%s\n", top.dump(-1, ' ', false, Json::error_handler_t::replace).c_str());
   } else {
     for (const RunRecord& r : runs) {
       std::vector<double> t = r.times_ms;

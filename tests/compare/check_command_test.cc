@@ -97,4 +97,24 @@ TEST(CheckCommandTest, AnInvalidSceneIsInvalidInput) {
   EXPECT_EQ(r.rc, 1);
 }
 
+// A scene path that is not UTF-8 (file names are bytes) still gives valid JSON: the bad
+// byte becomes U+FFFD instead of aborting the program in the JSON writer.
+TEST(CheckCommandTest, NonUtf8ScenePathGivesValidJson) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "ps1x_check_cmd_utf8";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string name = (dir / "s\xff.json").string();
+  std::filesystem::copy_file(
+      std::filesystem::path(PS1X_SOURCE_DIR) / "testdata/scenes/1.0_add.json", name);
+  Result r = RunPs1x("check --json '" + name + "'");
+  if (r.rc == 4) GTEST_SKIP() << "no Vulkan device";
+  EXPECT_EQ(r.rc, 0) << r.out;
+  auto j = nlohmann::json::parse(r.out, nullptr, false);
+  ASSERT_FALSE(j.is_discarded()) << r.out;
+  ASSERT_FALSE(j["scenes"].empty());
+  EXPECT_NE(j["scenes"][0]["scene"].get<std::string>().find("s\xef\xbf\xbd.json"),
+            std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace

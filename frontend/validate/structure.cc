@@ -1,5 +1,7 @@
 // Program structure: the phase marker (§2.5), texture-before-arithmetic order (§3.1), slot
 // limits with their exceptions (§3.2) and the once-per-shader instructions (§3.2, §10).
+#include <algorithm>
+
 #include "frontend/validate/context.h"
 
 namespace ps1x::validate {
@@ -35,8 +37,13 @@ Limits LimitsOf(int version) {
 void CountSlots(Context& ctx, size_t i, Block& b, const Limits& lim) {
   const ir::Instruction& ins = ctx.At(i);
   ir::SlotCost cost = ir::SlotCostOf(ins.op, ctx.version);
-  // §3.2: a co-issued pair takes one arithmetic slot; the first half pays for it.
-  if (ins.coissue && ir::IsArith(ins.op)) cost.arith = 0;
+  // §3.2: a co-issued pair takes one arithmetic slot; the first half pays for it. A half that
+  // costs more (cmp in ps.1.2/1.3, 2 slots) makes the pair cost that much, whichever half it
+  // is, so the second half pays only what it costs beyond the first.
+  if (ins.coissue && ir::IsArith(ins.op)) {
+    const int first = i > 0 ? ir::SlotCostOf(ctx.At(i - 1).op, ctx.version).arith : 0;
+    cost.arith = uint8_t(std::max(0, int(cost.arith) - first));
+  }
   b.arith += cost.arith;
   b.texture += cost.texture;
   if (cost.counts_toward_total) b.total += cost.arith + cost.texture;

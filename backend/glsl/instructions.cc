@@ -167,7 +167,7 @@ struct Printer {
     if (k == 0 || variant.type[m] == TextureType::kCube) return;
     const std::string q = std::string("c.") + "xyzw"[k - 1];
     Line("precise float q = " + q + ";");
-    Line("c.xyz = c.xyz / vec3(q);");
+    Line("c.xyz = (q == 0.0) ? vec3(1.0) : (c.xyz / vec3(q));");
   }
 
   void WriteTexture(const ir::Instruction& inst, const std::string& r) {
@@ -281,7 +281,7 @@ struct Printer {
                TexcoordInputName(m - 1) + ".w, " + tc + ".w);");
         Line("precise float ne = " + Dp3("n", "e") + ";");
         Line("precise float nn = " + Dp3("n", "n") + ";");
-        Line("precise float k = (2.0 * ne) / nn;");
+        Line("precise float k = (nn > 0.0) ? ((2.0 * ne) / nn) : 0.0;");
         Line("precise vec4 c = vec4((k * n) - e, 1.0);");
         Line("precise vec4 r = " + Sample(m, "c") + ";");
         WriteTexture(inst, "r");

@@ -334,10 +334,7 @@ void Executor::Texture(const ir::Instruction& inst) {
     if (st.projected == 0) return;
     if (st.texture && st.texture->type == TextureType::kCube) return;
     int k = st.projected >= 2 && st.projected <= 4 ? st.projected : 4;
-    float q = v[k - 1];
-    v[0] = v[0] / q;
-    v[1] = v[1] / q;
-    v[2] = v[2] / q;
+    sem::ProjectedDivide(v, v[k - 1]);
   };
   float v[4], w[4], f[4];
   switch (inst.op) {

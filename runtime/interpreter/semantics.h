@@ -247,6 +247,21 @@ inline float DepthRatio(float num, float den) {
   return den == 0.0f ? 1.0f : Saturate(num / den);
 }
 
+/// ps.1.0-1.3 D3DTTFF_PROJECTED: divides x, y and z by q in place. A zero q makes all three
+/// 1.0, the rule of _dz/_dw below (the reference leaves this case undefined; ps1x's choice
+/// keeps both backends finite and equal).
+inline void ProjectedDivide(float* v, float q) {
+  if (q == 0.0f) {
+    v[0] = 1.0f;
+    v[1] = 1.0f;
+    v[2] = 1.0f;
+  } else {
+    v[0] = v[0] / q;
+    v[1] = v[1] / q;
+    v[2] = v[2] / q;
+  }
+}
+
 /// ps.1.4 _dz / _dw: divides x and y by d in place, both 1.0 when d is zero.
 inline void ProjectiveDivide(float* v, float d) {
   if (d == 0.0f) {
@@ -258,11 +273,13 @@ inline void ProjectiveDivide(float* v, float d) {
   }
 }
 
-/// texm3x3spec / vspec: R = (k * N) - E with k = (2 * (N.E)) / (N.N).
+/// texm3x3spec / vspec: R = (k * N) - E with k = (2 * (N.E)) / (N.N), and k = 0 (R = -E) for
+/// a zero normal, where the reference's formula divides 0 by 0 (ps1x's choice: both backends
+/// then sample the same finite vector instead of a NaN).
 inline void Reflect(const float* n, const float* e, float* r) {
   float ne = Dp3(n, e);
   float nn = Dp3(n, n);
-  float k = (2.0f * ne) / nn;
+  float k = nn > 0.0f ? (2.0f * ne) / nn : 0.0f;
   for (int i = 0; i < 3; ++i) r[i] = (k * n[i]) - e[i];
 }
 

@@ -2,37 +2,21 @@
 // inputs through the fuzzer's invariant checks.
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <filesystem>
-#include <fstream>
 #include <random>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "tests/fuzz/parser_fuzz.h"
+#include "tests/fuzz/replay_util.h"
 
 namespace {
-
-namespace fs = std::filesystem;
 
 std::string Check(const std::string& s) {
   return ps1x::fuzz::CheckParserInvariants(reinterpret_cast<const uint8_t*>(s.data()), s.size());
 }
 
 std::vector<std::string> Seeds() {
-  std::vector<fs::path> paths;
-  for (const auto& e : fs::directory_iterator(fs::path(PS1X_SOURCE_DIR) / "testdata" / "parse"))
-    if (e.path().extension() == ".psh") paths.push_back(e.path());
-  std::sort(paths.begin(), paths.end());
-  std::vector<std::string> out;
-  for (const fs::path& p : paths) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    out.push_back(ss.str());
-  }
-  return out;
+  return ps1x::fuzz::ReadSeeds("testdata/parse", ".psh");
 }
 
 TEST(ParserFuzzReplayTest, SeedCorpus) {
@@ -79,25 +63,7 @@ TEST(ParserFuzzReplayTest, MutatedSeeds) {
   const std::string alphabet = ",.+-_;/*#\n\r\t 01259abdefgrtvwxyzsp\xff";
   for (const std::string& seed : seeds) {
     for (int round = 0; round < 40; ++round) {
-      std::string s = seed;
-      int edits = 1 + static_cast<int>(rng() % 4);
-      for (int e = 0; e < edits && !s.empty(); ++e) {
-        size_t at = rng() % s.size();
-        switch (rng() % 4) {
-          case 0:
-            s[at] = alphabet[rng() % alphabet.size()];
-            break;
-          case 1:
-            s.insert(s.begin() + at, alphabet[rng() % alphabet.size()]);
-            break;
-          case 2:
-            s.erase(at, 1 + rng() % 3);
-            break;
-          case 3:
-            s.resize(at);
-            break;
-        }
-      }
+      const std::string s = ps1x::fuzz::Mutate(seed, rng, alphabet, 4);
       ASSERT_EQ(Check(s), "") << s;
     }
   }

@@ -2,19 +2,14 @@
 // hand-picked nasty scenes through the fuzzer's invariant checks.
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <filesystem>
-#include <fstream>
 #include <random>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "tests/fuzz/replay_util.h"
 #include "tests/fuzz/scene_fuzz.h"
 
 namespace {
-
-namespace fs = std::filesystem;
 
 const std::string& SceneName() {
   static const std::string name = std::string(PS1X_SOURCE_DIR) + "/testdata/scenes/fuzz.json";
@@ -27,18 +22,7 @@ std::string Check(const std::string& s) {
 }
 
 std::vector<std::string> Seeds() {
-  std::vector<fs::path> paths;
-  for (const auto& e : fs::directory_iterator(fs::path(PS1X_SOURCE_DIR) / "testdata" / "scenes"))
-    if (e.path().extension() == ".json") paths.push_back(e.path());
-  std::sort(paths.begin(), paths.end());
-  std::vector<std::string> out;
-  for (const fs::path& p : paths) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    out.push_back(ss.str());
-  }
-  return out;
+  return ps1x::fuzz::ReadSeeds("testdata/scenes", ".json");
 }
 
 TEST(SceneFuzzReplayTest, SeedCorpus) {
@@ -100,25 +84,7 @@ TEST(SceneFuzzReplayTest, MutatedSeeds) {
   const std::string alphabet = "{}[],:\"-.e0123456789 \\\nabcrtvxyz";
   for (const std::string& seed : seeds) {
     for (int round = 0; round < 8; ++round) {
-      std::string s = seed;
-      int edits = 1 + static_cast<int>(rng() % 3);
-      for (int e = 0; e < edits && !s.empty(); ++e) {
-        size_t at = rng() % s.size();
-        switch (rng() % 4) {
-          case 0:
-            s[at] = alphabet[rng() % alphabet.size()];
-            break;
-          case 1:
-            s.insert(s.begin() + at, alphabet[rng() % alphabet.size()]);
-            break;
-          case 2:
-            s.erase(at, 1 + rng() % 3);
-            break;
-          case 3:
-            s.resize(at);
-            break;
-        }
-      }
+      const std::string s = ps1x::fuzz::Mutate(seed, rng, alphabet, 3);
       ASSERT_EQ(Check(s), "") << s;
     }
   }

@@ -12,7 +12,6 @@
 #include <cstring>
 #include <map>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,13 +35,6 @@ struct CompileOptions {
   std::vector<std::string> projected;
 };
 
-// Reads a whole file (or stdin for "-") as bytes; on failure sets `error` to the reason.
-std::optional<std::string> ReadAll(const std::string& path, std::string& error) {
-  std::string text;
-  if (!ReadInputFile(path, &text, &error)) return std::nullopt;
-  return text;
-}
-
 bool WriteAll(const std::string& path, const std::string& text, std::string& error) {
   if (path.empty()) {
     std::fwrite(text.data(), 1, text.size(), stdout);
@@ -63,12 +55,12 @@ bool WriteAll(const std::string& path, const std::string& text, std::string& err
 
 int RunCompile(const CompileOptions& o) {
   std::string error;
-  std::optional<std::string> text = ReadAll(o.shader, error);
-  if (!text) {
+  std::string text;
+  if (!ReadInputFile(o.shader, &text, &error)) {
     std::fprintf(stderr, "ps1x: error: cannot read '%s': %s\n", o.shader.c_str(), error.c_str());
     return kExitUsage;
   }
-  SourceFile source(o.shader == "-" ? "<stdin>" : o.shader, std::move(*text));
+  SourceFile source(o.shader == "-" ? "<stdin>" : o.shader, std::move(text));
   FrontendResult result = CompileText(source);
   std::string diags = result.diagnostics.Format(source);
   std::fputs(diags.c_str(), stderr);

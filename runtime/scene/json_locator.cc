@@ -47,6 +47,14 @@ bool IsScalarChar(char c) {
   return std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '+';
 }
 
+// First byte of the number or literal whose last byte, or the one byte of lookahead after it,
+// is at offset p.
+size_t ScalarStart(std::string_view text, size_t p) {
+  if (p < text.size() && !IsScalarChar(text[p]) && p > 0) --p;
+  while (p > 0 && IsScalarChar(text[p - 1])) --p;
+  return p;
+}
+
 class Sax : public nlohmann::json_sax<nlohmann::json> {
  public:
   Sax(std::string_view text, const char** last_read, std::unordered_map<std::string, uint32_t>* out)
@@ -101,12 +109,7 @@ class Sax : public nlohmann::json_sax<nlohmann::json> {
     return 0;
   }
   // Numbers are followed by one character of lookahead; literals end at their last letter.
-  bool Scalar() {
-    size_t p = Cursor();
-    if (p < text_.size() && !IsScalarChar(text_[p]) && p > 0) --p;
-    while (p > 0 && IsScalarChar(text_[p - 1])) --p;
-    return Record(p);
-  }
+  bool Scalar() { return Record(ScalarStart(text_, Cursor())); }
   // Containers advance their parent's index when they end (Pop), scalars at once.
   bool Record(size_t offset, bool scalar = true) {
     std::string path;
@@ -186,10 +189,7 @@ uint32_t JsonErrorOffset(std::string_view text) {
   // The position is the count of bytes read, the token's last byte included (and one byte of
   // lookahead after a number); step back to the token's first byte.
   size_t p = std::min(sax.position(), text.size());
-  if (p > 0) --p;
-  if (p < text.size() && !IsScalarChar(text[p]) && p > 0) --p;
-  while (p > 0 && IsScalarChar(text[p - 1])) --p;
-  return uint32_t(p);
+  return uint32_t(ScalarStart(text, p > 0 ? p - 1 : 0));
 }
 
 JsonLocator::JsonLocator(std::string_view text) {

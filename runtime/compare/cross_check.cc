@@ -32,11 +32,13 @@ interp::StageArray WithLinearAsPoint(const interp::StageArray& stages) {
   return out;
 }
 
-interp::StageArray WithWeightBits(const interp::StageArray& stages, int bits) {
-  interp::StageArray out = stages;
-  for (interp::StageState& s : out)
-    if (s.sampler.filter == interp::Filter::kLinear) s.sampler.weight_bits = bits;
-  return out;
+// Whether the program samples a cube texture.
+bool AnyCubeStage(const scene::LoadedScene& ls) {
+  for (int s = 0; s < interp::kMaxStages; ++s)
+    if (ls.use.sampled[size_t(s)] && ls.stages[size_t(s)].texture &&
+        ls.stages[size_t(s)].texture->type == interp::TextureType::kCube)
+      return true;
+  return false;
 }
 
 // A geometry input captured on the GPU against the reference rasterizer's interpolation, on
@@ -89,7 +91,9 @@ float DepthToleranceFor(const NumericModel& model) {
 }
 
 const char* MismatchKindName(MismatchKind k) {
-  return k == MismatchKind::kFiltering ? "filtering" : "arithmetic";
+  return k == MismatchKind::kFiltering ? "filtering"
+         : k == MismatchKind::kCubeTie ? "cube-tie"
+                                       : "arithmetic";
 }
 
 interp::Inputs InputsFromCapture(const scene::LoadedScene& scene,
@@ -226,13 +230,39 @@ GpuStatus CrossCheck(const scene::LoadedScene& ls, const NumericModel& model, co
 
   // 4. Classification of the mismatching pixels.
   r.kinds.assign(r.diff.pixels, MismatchKind::kArithmetic);
+  auto reference_with = [&](const NumericModel& m, interp::Output* out) {
+    const bool ok =
+        interp::Run(ls.program, m, captured, out).empty() && out->rgba8.size() == r.diff.pixels;
+    if (ok && mesh) scene::ApplyCoverage(run.covered, ls.scene.clear, out);
+    return ok;
+  };
+  if (options.classify_filtering && AnyCubeStage(ls)) {
+    // (c) cube-face ties: the reference with the other tie rule, same GPU frame.
+    NumericModel other = model;
+    other.filter.cube_ties =
+        model.filter.cube_ties == CubeTieRule::kZYX ? CubeTieRule::kXYZ : CubeTieRule::kZYX;
+    interp::Output ref_tie;
+    if (reference_with(other, &ref_tie)) {
+      for (size_t i = 0; i < r.diff.pixels; ++i) {
+        if (SameFrame(ref_tie, r.reference, i, 0)) continue;
+        ++r.cube_tie_pixels;
+        if (r.diff.mismatch_mask[i] && SameFrame(ref_tie, r.gpu, i, r.tolerance_8bit))
+          r.kinds[i] = MismatchKind::kCubeTie;
+      }
+    }
+  }
   if (r.diff.mismatched > 0 && r.linear_filtering && options.classify_filtering) {
-    // (a) the reference with 8-bit filter weights, same GPU frame.
-    interp::Inputs weighted = captured;
-    weighted.stages = WithWeightBits(ls.stages, 8);
-    interp::Output ref8;
-    const bool have_ref8 = interp::Run(ls.program, model, weighted, &ref8).empty();
-    if (have_ref8 && mesh) scene::ApplyCoverage(run.covered, ls.scene.clear, &ref8);
+    // (a) the reference with the other filter arithmetics, same GPU frame.
+    std::vector<interp::Output> others;
+    for (FilterMath math : {FilterMath::kLavapipe, FilterMath::kFloat, FilterMath::kFixed}) {
+      if (math == model.filter.math && math != FilterMath::kFixed) continue;
+      NumericModel other = model;
+      other.filter.math = math;
+      other.filter.subtexel_bits = 8;
+      if (other.filter == model.filter) continue;
+      interp::Output out;
+      if (reference_with(other, &out)) others.push_back(std::move(out));
+    }
     // (b) both executions with point sampling.
     GpuRequest point_request = request;
     point_request.stages = WithLinearAsPoint(ls.stages);
@@ -249,17 +279,29 @@ GpuStatus CrossCheck(const scene::LoadedScene& ls, const NumericModel& model, co
                    ref_point.rgba8.size() == r.diff.pixels;
     }
     for (size_t i = 0; i < r.diff.pixels; ++i) {
-      if (!r.diff.mismatch_mask[i]) continue;
-      bool filtering = have_ref8 && ref8.rgba8.size() == r.diff.pixels &&
-                       SameFrame(ref8, r.gpu, i, r.tolerance_8bit);
+      if (!r.diff.mismatch_mask[i] || r.kinds[i] != MismatchKind::kArithmetic) continue;
+      bool filtering = std::any_of(others.begin(), others.end(), [&](const interp::Output& o) {
+        return SameFrame(o, r.gpu, i, r.tolerance_8bit);
+      });
       if (!filtering && have_point)
         filtering = SameFrame(ref_point, point_run.frame, i, r.tolerance_8bit);
       if (filtering) r.kinds[i] = MismatchKind::kFiltering;
     }
   }
-  for (size_t i = 0; i < r.diff.pixels; ++i)
-    if (r.diff.mismatch_mask[i])
-      (r.kinds[i] == MismatchKind::kFiltering ? r.filtering : r.arithmetic)++;
+  for (size_t i = 0; i < r.diff.pixels; ++i) {
+    if (!r.diff.mismatch_mask[i]) continue;
+    switch (r.kinds[i]) {
+      case MismatchKind::kArithmetic:
+        ++r.arithmetic;
+        break;
+      case MismatchKind::kFiltering:
+        ++r.filtering;
+        break;
+      case MismatchKind::kCubeTie:
+        ++r.cube_tie;
+        break;
+    }
+  }
 
   // 5. The first mismatching pixel with both traces and where they first diverge.
   if (r.diff.first_mismatch) {

@@ -11,10 +11,17 @@
 //                  time on the analytic inputs: pixels whose output changes are
 //                  "rasterization" pixels. They are reported, never counted as mismatches
 //                  (the cross-check itself uses the captured inputs).
+//   cube-tie       A mismatching pixel whose cube lookup sits on a face tie (two or three
+//                  direction components of the same magnitude): the reference is re-run with
+//                  the other tie rule (NumericModel::filter.cube_ties) and the pixel matches
+//                  the GPU that way. The device then breaks ties by another rule, which the
+//                  Vulkan specification allows; `cube_ties=` selects it. Pixels whose
+//                  reference output depends on the tie rule at all are counted as
+//                  "cube-tie pixels".
 //   filtering      A mismatching pixel of a shader that samples a linear-filtered stage is a
 //                  "filtering" mismatch when it matches (a) after re-running the reference
-//                  with llvmpipe-style 8-bit filter weights (interp::SamplerState::
-//                  weight_bits = 8), or (b) after re-running both executions with every such
+//                  with another filter arithmetic (filter=float, filter=fixed with 8
+//                  sub-texel bits), or (b) after re-running both executions with every such
 //                  stage switched to point sampling. The difference then lies in the texture
 //                  unit's filter arithmetic, not in the shader's.
 //   arithmetic     Every other mismatching pixel: the two executions computed the shader's
@@ -22,8 +29,8 @@
 //
 // Targets (the numeric model's contract): profiles with a range clamp or a quantization step
 // (clamp, fixed8, fixed12, custom ones with range= or step=) must agree exactly; `float` (no
-// clamp, no step) within 1 unit of the 8-bit output. Filtering mismatches fail the check like
-// arithmetic ones; the classification only says where to look.
+// clamp, no step) within 1 unit of the 8-bit output. Filtering and cube-tie mismatches fail the
+// check like arithmetic ones; the classification only says where to look.
 #pragma once
 
 #include <cstddef>
@@ -88,8 +95,8 @@ int ToleranceFor(const NumericModel& model);
 /// Depth tolerance: 0 when the profile clamps or quantizes, else 1/255.
 float DepthToleranceFor(const NumericModel& model);
 
-enum class MismatchKind { kArithmetic, kFiltering };
-const char* MismatchKindName(MismatchKind k);  ///< "arithmetic", "filtering"
+enum class MismatchKind { kArithmetic, kFiltering, kCubeTie };
+const char* MismatchKindName(MismatchKind k);  ///< "arithmetic", "filtering", "cube-tie"
 
 /// One line of the reference's single-pixel trace.
 struct TraceLine {
@@ -125,9 +132,13 @@ struct CheckResult {
   int tolerance_8bit = 0;
   float depth_tolerance = 0;
 
-  DiffResult diff;                  ///< GPU against the reference fed the captured inputs
-  size_t arithmetic = 0;            ///< mismatching pixels classified arithmetic
-  size_t filtering = 0;             ///< mismatching pixels classified filtering
+  DiffResult diff;        ///< GPU against the reference fed the captured inputs
+  size_t arithmetic = 0;  ///< mismatching pixels classified arithmetic
+  size_t filtering = 0;   ///< mismatching pixels classified filtering
+  size_t cube_tie = 0;    ///< mismatching pixels classified cube-tie
+  /// Pixels whose reference output changes with the other cube-face tie rule (reported,
+  /// whether or not they mismatch).
+  size_t cube_tie_pixels = 0;
   std::vector<MismatchKind> kinds;  ///< W*H; meaningful where diff.mismatch_mask is set
 
   bool inputs_captured = false;
@@ -155,7 +166,8 @@ struct CheckResult {
 struct CheckOptions {
   /// Also run the reference on the analytic inputs to count rasterization pixels.
   bool measure_rasterization = true;
-  /// Re-run with point sampling / 8-bit weights to classify filtering mismatches.
+  /// Re-run with point sampling / other filter arithmetic to classify filtering mismatches,
+  /// and with the other cube-face tie rule to find tie pixels.
   bool classify_filtering = true;
 };
 

@@ -101,7 +101,9 @@ Json CheckToJson(const CheckResult& r) {
   j["histogram"] = std::move(hist);
   j["classification"] = {{"arithmetic", r.arithmetic},
                          {"filtering", r.filtering},
-                         {"rasterization", r.rasterization_pixels}};
+                         {"cube_tie", r.cube_tie},
+                         {"rasterization", r.rasterization_pixels},
+                         {"cube_tie_pixels", r.cube_tie_pixels}};
   if (r.has_geometry)
     j["geometry"] = {{"covered", r.covered_pixels},
                      {"not_covered", r.not_covered_pixels},
@@ -179,9 +181,11 @@ Json CheckToJson(const CheckResult& r) {
 std::string SummaryLine(const CheckResult& r) {
   std::ostringstream s;
   s << r.scene << ": " << r.precision << ": " << r.diff.pixels << " pixels, " << r.diff.mismatched
-    << " mismatched (" << r.arithmetic << " arithmetic, " << r.filtering << " filtering), max diff "
-    << r.diff.max_abs_diff_8bit << " (tolerance " << r.tolerance_8bit << "), "
+    << " mismatched (" << r.arithmetic << " arithmetic, " << r.filtering << " filtering";
+  if (r.cube_tie) s << ", " << r.cube_tie << " cube-tie";
+  s << "), max diff " << r.diff.max_abs_diff_8bit << " (tolerance " << r.tolerance_8bit << "), "
     << r.rasterization_pixels << " rasterization pixels";
+  if (r.cube_tie_pixels) s << ", " << r.cube_tie_pixels << " cube-tie pixels";
   if (r.has_geometry)
     s << ", " << r.not_covered_pixels << " not covered, " << r.coverage_differences
       << " coverage differences";
@@ -272,8 +276,10 @@ std::string ReportHtml(const std::vector<CheckResult>& results) {
                           std::to_string(r.tolerance_8bit) + ")");
     row("differing at all", std::to_string(r.diff.differing));
     row("max abs diff (8-bit)", std::to_string(r.diff.max_abs_diff_8bit));
-    row("arithmetic / filtering",
-        std::to_string(r.arithmetic) + " / " + std::to_string(r.filtering));
+    row("arithmetic / filtering / cube-tie", std::to_string(r.arithmetic) + " / " +
+                                                 std::to_string(r.filtering) + " / " +
+                                                 std::to_string(r.cube_tie));
+    row("cube-tie pixels", std::to_string(r.cube_tie_pixels));
     row("discard / depth mismatches", std::to_string(r.diff.discard_mismatches) + " / " +
                                           std::to_string(r.diff.depth_mismatches));
     row("rasterization pixels", std::to_string(r.rasterization_pixels) + " (max diff " +

@@ -303,7 +303,7 @@ void Executor::Commit(const ir::Instruction& inst, Vec& result) {
 }
 
 void Executor::FetchLane(int stage, const float* coord, float* out) {
-  Float4 f = Sample(prep_.inputs->stages[stage], coord);
+  Float4 f = Sample(prep_.inputs->stages[stage], coord, model_.filter);
   for (int ch = 0; ch < 4; ++ch) out[ch] = f[ch];
 }
 

@@ -121,9 +121,7 @@ struct SamplerState {
   /// Address mode per axis (u, v, w). A scene's single `address` sets all three.
   std::array<AddressMode, 3> address{AddressMode::kWrap, AddressMode::kWrap, AddressMode::kWrap};
   Float4 border{0, 0, 0, 0};
-  /// Fractional bits of the linear-filter weights: 0 keeps the full float32 weight; n > 0
-  /// rounds each weight down to a multiple of 2^-n (llvmpipe's 8-bit-weight path is n = 8).
-  int weight_bits = 0;
+  // The filter's arithmetic is the numeric model's (NumericModel::filter), not the scene's.
 
   void SetAddress(AddressMode m) { address = {m, m, m}; }
 };

@@ -193,10 +193,36 @@ std::optional<NumericModel> ParseCustom(std::string_view spec, int version_code,
       }
       (key == "cnd_quirk" ? m.quirk_coissued_cnd_selects_src1 : m.quirk_texbeml_clamp_luminance) =
           b;
+    } else if (key == "filter") {
+      if (value == "lavapipe")
+        m.filter.math = FilterMath::kLavapipe;
+      else if (value == "float")
+        m.filter.math = FilterMath::kFloat;
+      else if (value == "fixed")
+        m.filter.math = FilterMath::kFixed;
+      else {
+        *error = "filter must be lavapipe, float or fixed, got '" + std::string(value) + "'";
+        return std::nullopt;
+      }
+    } else if (key == "subtexel") {
+      if (!ParseNumber(value, &num) || num != std::floor(num) || num < 1 || num > 16) {
+        *error = "subtexel must be a number of bits from 1 to 16, got '" + std::string(value) + "'";
+        return std::nullopt;
+      }
+      m.filter.subtexel_bits = int(num);
+    } else if (key == "cube_ties") {
+      if (value == "zyx")
+        m.filter.cube_ties = CubeTieRule::kZYX;
+      else if (value == "xyz")
+        m.filter.cube_ties = CubeTieRule::kXYZ;
+      else {
+        *error = "cube_ties must be zyx or xyz, got '" + std::string(value) + "'";
+        return std::nullopt;
+      }
     } else {
       *error = "unknown precision key '" + std::string(key) +
-               "' (expected base, range, min, max, step, round, quantize, cnd_quirk or "
-               "texbeml_clamp)";
+               "' (expected base, range, min, max, step, round, quantize, cnd_quirk, "
+               "texbeml_clamp, filter, subtexel or cube_ties)";
       return std::nullopt;
     }
   }
@@ -260,6 +286,14 @@ std::string Describe(const NumericModel& m) {
   out += ",quantize=" + (what.empty() ? std::string("none") : what);
   out += m.quirk_coissued_cnd_selects_src1 ? ",cnd_quirk=on" : ",cnd_quirk=off";
   out += m.quirk_texbeml_clamp_luminance ? ",texbeml_clamp=on" : ",texbeml_clamp=off";
+  // The filter keys only when they differ from the default, so the text of every model
+  // that leaves them alone is unchanged.
+  const FilterModel def;
+  if (m.filter.math != def.math)
+    out += m.filter.math == FilterMath::kFloat ? ",filter=float" : ",filter=fixed";
+  if (m.filter.math == FilterMath::kFixed && m.filter.subtexel_bits != def.subtexel_bits)
+    out += ",subtexel=" + std::to_string(m.filter.subtexel_bits);
+  if (m.filter.cube_ties != def.cube_ties) out += ",cube_ties=xyz";
   return out;
 }
 

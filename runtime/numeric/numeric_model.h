@@ -27,6 +27,37 @@ enum class Rounding : uint8_t {
   kFloor,        ///< floor(v)
 };
 
+/// The arithmetic of the texture unit's linear filter (runtime/interpreter/sampler.h and
+/// docs/texture-filtering.md give every formula).
+enum class FilterMath : uint8_t {
+  /// llvmpipe's float32 datapath, which lavapipe takes for every ps1x texture (they are
+  /// uploaded as R32G32B32A32_SFLOAT): per-axis weight fract(s * n - 0.5) from its own wrap
+  /// formulas, lerps v0 + w * (v1 - v0) fused, x first, then y, then z. The default.
+  kLavapipe,
+  /// Float32 weights, each tap weighted by the product of its axis weights and the taps
+  /// summed in a fixed order (no rounding of the weights; no device does exactly this).
+  kFloat,
+  /// Fixed-point sub-texel weights as fixed-function hardware computes them: the texel
+  /// coordinate s * n is truncated to a multiple of 1/2^bits of a texel, the weight is the
+  /// low `bits` bits of (that - 1/2), then the lavapipe lerps.
+  kFixed,
+};
+
+/// Which face a cube lookup takes when two or three direction components have the same
+/// magnitude.
+enum class CubeTieRule : uint8_t {
+  kZYX,  ///< z wins over y and x, y over x: the Vulkan specification's rule (lavapipe)
+  kXYZ,  ///< x wins over y and z, y over z
+};
+
+struct FilterModel {
+  FilterMath math = FilterMath::kLavapipe;
+  int subtexel_bits = 8;  ///< kFixed: fractional bits of the sub-texel weight (1..16)
+  CubeTieRule cube_ties = CubeTieRule::kZYX;
+
+  bool operator==(const FilterModel&) const = default;
+};
+
 struct NumericModel {
   std::string name = "float";  ///< profile name, or "custom"
 
@@ -51,6 +82,9 @@ struct NumericModel {
   /// texbeml: clamp the luminance factor (t(n).b * LSCALE + LOFFSET) to [0, 1]
   /// (DXVK dxso/dxbc-spirv; Wine does not clamp; reference §8.2).
   bool quirk_texbeml_clamp_luminance = false;
+
+  /// The texture filter's arithmetic and the cube-face tie rule.
+  FilterModel filter;
 
   bool quantizes() const { return scale > 0; }
 };

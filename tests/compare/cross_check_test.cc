@@ -15,7 +15,9 @@ namespace {
 struct FakeGpu {
   std::function<void(interp::Output&)> perturb_frame;
   std::function<void(std::vector<CapturedInput>&)> perturb_inputs;
-  bool linear_as_point = false;  ///< the fake texture unit only point-samples
+  bool linear_as_point = false;           ///< the fake texture unit only point-samples
+  std::optional<CubeTieRule> cube_ties;   ///< the fake texture unit's tie rule, if not the model's
+  std::optional<FilterMath> filter_math;  ///< its filter arithmetic, if not the model's
   std::optional<GpuStatus> fail;
   int calls = 0;
 
@@ -46,7 +48,10 @@ struct FakeGpu {
     in.stages = req.stages;
     if (linear_as_point)
       for (auto& s : in.stages) s.sampler.filter = interp::Filter::kPoint;
-    *error = interp::Run(ls.program, *req.model, in, &out->frame);
+    NumericModel model = *req.model;
+    if (cube_ties) model.filter.cube_ties = *cube_ties;
+    if (filter_math) model.filter.math = *filter_math;
+    *error = interp::Run(ls.program, model, in, &out->frame);
     if (!error->empty()) return GpuStatus::kInvalidInput;
     if (perturb_frame) perturb_frame(out->frame);
     if (req.capture_inputs) out->inputs = std::move(inputs);
@@ -223,6 +228,76 @@ TEST(CrossCheckTest, MismatchesThatSurvivePointSamplingAreArithmetic) {
   EXPECT_EQ(r.first_mismatch->pixel.x, 0);
   EXPECT_EQ(r.first_mismatch->pixel.gpu[0], 2);
   EXPECT_EQ(r.first_mismatch->kind, MismatchKind::kArithmetic);
+}
+
+// Directions (1, y, 1) at the pixel centres of y from -1.25 to 2.75 over 8 pixels:
+// y = -1, -0.5, 0, 0.5, 1, 1.5, 2, 2.5. The first five tie (x and z, or all three); the last
+// three are Y-major. Each face of the 1x1 cube has its own colour.
+const char* kCubeTieScene = R"({
+  "shader_source": "ps.1.4\ntexld r0, t0\n", "size": [8, 1],
+  "inputs": {"t0": {"top_left": [1, -1.25, 1, 1], "top_right": [1, 2.75, 1, 1],
+                    "bottom_left": [1, -1.25, 1, 1]}},
+  "textures": {"0": {"type": "cube", "size": [1, 1], "format": "rgba8",
+                     "texels": [[255, 0, 0, 255], [0, 255, 0, 255], [0, 0, 255, 255],
+                                [255, 255, 0, 255], [0, 255, 255, 255], [255, 0, 255, 255]]}}})";
+
+TEST(CrossCheckTest, MismatchesOnFaceTiesAreCubeTies) {
+  scene::LoadedScene ls = Load(kCubeTieScene);
+  FakeGpu fake;
+  fake.cube_ties = CubeTieRule::kXYZ;  // a device that prefers X
+  CheckResult r;
+  std::string error;
+  ASSERT_EQ(CrossCheck(ls, Model("fixed12", 14), std::ref(fake), {}, &r, &error), GpuStatus::kOk);
+  ASSERT_EQ(r.reference.rgba8.size(), 8u);
+  // The reference (Z wins) reads +Z = (0, 255, 255) on the five ties, the fake GPU +X.
+  for (int x = 0; x < 5; ++x) {
+    EXPECT_EQ(r.reference.rgba8[size_t(x)][0], 0) << x;
+    EXPECT_EQ(r.reference.rgba8[size_t(x)][2], 255) << x;
+    EXPECT_EQ(r.gpu.rgba8[size_t(x)][0], 255) << x;
+  }
+  // y = 1.5: +Y = (0, 0, 255) on both sides.
+  EXPECT_EQ(r.reference.rgba8[5], r.gpu.rgba8[5]);
+  EXPECT_EQ(r.diff.mismatched, 5u);
+  EXPECT_EQ(r.cube_tie, 5u);
+  EXPECT_EQ(r.cube_tie_pixels, 5u);
+  EXPECT_EQ(r.arithmetic, 0u);
+  EXPECT_EQ(r.filtering, 0u);
+  ASSERT_TRUE(r.first_mismatch);
+  EXPECT_EQ(r.first_mismatch->kind, MismatchKind::kCubeTie);
+  EXPECT_STREQ(MismatchKindName(MismatchKind::kCubeTie), "cube-tie");
+}
+
+TEST(CrossCheckTest, TiePixelsAreCountedWhenTheDeviceAgrees) {
+  scene::LoadedScene ls = Load(kCubeTieScene);
+  FakeGpu fake;
+  CheckResult r;
+  std::string error;
+  ASSERT_EQ(CrossCheck(ls, Model("fixed12", 14), std::ref(fake), {}, &r, &error), GpuStatus::kOk);
+  EXPECT_EQ(r.diff.mismatched, 0u);
+  EXPECT_EQ(r.cube_tie_pixels, 5u);
+  EXPECT_TRUE(r.passed());
+}
+
+// A two-texel ramp (codes 0 and 255) sampled at 16 coordinates: the fake device filters with
+// 8-bit truncated weights (filter=fixed), the reference with float weights, so some quantized
+// results differ, and every such pixel matches the reference re-run with filter=fixed.
+TEST(CrossCheckTest, MismatchesExplainedByAnotherFilterArithmeticAreFiltering) {
+  const char* scene = R"({
+    "shader_source": "ps.1.1\ntex t0\nmov r0, t0\n", "size": [16, 1],
+    "inputs": {"t0": {"top_left": [0.013, 0, 0, 1], "top_right": [0.987, 0, 0, 1],
+                      "bottom_left": [0.013, 0, 0, 1]}},
+    "textures": {"0": {"type": "2d", "size": [2, 1], "format": "rgba8",
+                       "texels": [[0, 0, 0, 255], [255, 255, 255, 255]],
+                       "filter": "linear", "address": "wrap"}}})";
+  scene::LoadedScene ls = Load(scene);
+  FakeGpu fake;
+  fake.filter_math = FilterMath::kFixed;
+  CheckResult r;
+  std::string error;
+  ASSERT_EQ(CrossCheck(ls, Model("fixed8"), std::ref(fake), {}, &r, &error), GpuStatus::kOk);
+  ASSERT_GT(r.diff.mismatched, 0u);  // 8-bit weights move some of the 16 ramp values
+  EXPECT_EQ(r.filtering, r.diff.mismatched);
+  EXPECT_EQ(r.arithmetic, 0u);
 }
 
 TEST(CrossCheckTest, GpuFailuresAreReturned) {

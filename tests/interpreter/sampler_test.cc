@@ -72,7 +72,8 @@ TEST(SamplerTest, Linear) {
   EXPECT_EQ(SampleR(t, s, 0.5f), 0.5f);     // x = 0.5: half of each
   EXPECT_EQ(SampleR(t, s, 0.25f), 0.0f);    // x = 0: texel 0 only
   EXPECT_EQ(SampleR(t, s, 0.375f), 0.25f);  // x = 0.25
-  EXPECT_EQ(SampleR(t, s, 0.0f), 0.0f);     // x = -0.5: i0 = -1 clamps to 0: 0.5*0 + 0.5*0
+  EXPECT_EQ(SampleR(t, s, 0.0f), 0.0f);     // x = max(-0.5, 0) = 0: texel 0 only
+  EXPECT_EQ(SampleR(t, s, 1.0f), 1.0f);     // x = min(2, 2) - 0.5 = 1.5: i0 = 1, i1 = min(2, 1)
   // wrap at the left edge: i0 = -1 -> 1: 0.5*1 + 0.5*0 = 0.5
   s.SetAddress(AddressMode::kWrap);
   EXPECT_EQ(SampleR(t, s, 0.0f), 0.5f);
@@ -94,14 +95,76 @@ TEST(SamplerTest, BilinearWeights) {
   EXPECT_EQ(SampleR(t, s, 0.5f, 0.375f), 1.0f);
 }
 
-TEST(SamplerTest, WeightBits) {
-  // u = 0.3: x' = 0.6f - 0.5 = 0.100000024; 8 bits: floor(25.6) / 256 = 25/256.
+TEST(SamplerTest, FixedSubtexelWeights) {
+  // u = 0.3: s*n = 0.6f; 8 bits: floor(0.6f * 256 = 153.6) = 153, minus 128 = 25:
+  // i0 = 0, w = 25/256 (float weights: x - 0.5 = 0.100000024).
   Texture t = Ramp(2);
   SamplerState s;
   s.filter = Filter::kLinear;
   s.SetAddress(AddressMode::kClamp);
-  s.weight_bits = 8;
-  EXPECT_EQ(SampleR(t, s, 0.3f), 25.0f / 256.0f);
+  FilterModel fixed;
+  fixed.math = FilterMath::kFixed;
+  const float u[4] = {0.3f, 0, 0, 1};
+  EXPECT_EQ(SampleTexture(t, s, u, fixed)[0], 25.0f / 256.0f);
+  // 4 bits: floor(0.6f * 16 = 9.6) = 9, minus 8 = 1: w = 1/16.
+  fixed.subtexel_bits = 4;
+  EXPECT_EQ(SampleTexture(t, s, u, fixed)[0], 0.0625f);
+  // Left of the first texel centre: u = 0.1, floor(0.2f * 256 = 51.2) - 128 = -77:
+  // i0 = floor(-77 / 256) = -1 (clamped to 0), w = (-77 mod 256) / 256 = 179/256; both taps
+  // are texel 0 after the clamp: 0.
+  fixed.subtexel_bits = 8;
+  const float left[4] = {0.1f, 0, 0, 1};
+  EXPECT_EQ(SampleTexture(t, s, left, fixed)[0], 0.0f);
+  // Float weights: 0.6f - 0.5f.
+  FilterModel plain;
+  plain.math = FilterMath::kFloat;
+  EXPECT_EQ(SampleTexture(t, s, u, plain)[0], 0.6f - 0.5f);
+}
+
+TEST(SamplerTest, LavapipeLerpIsFused) {
+  // Texels 0.2f and 0.9f at u = 0.35: w = (0.35f * 2) - 0.5f, and the result is
+  // fma(w, 0.9f - 0.2f, 0.2f): the exact w * d + 0.2f (exact in double) rounded once.
+  auto t = *MakeFloatTexture(TextureType::k1D, 2, 1, 1, {{0.2f, 0, 0, 1}, {0.9f, 0, 0, 1}});
+  SamplerState s;
+  s.filter = Filter::kLinear;
+  s.SetAddress(AddressMode::kClamp);
+  const float w = (0.35f * 2.0f) - 0.5f;
+  const float d = 0.9f - 0.2f;
+  const float fused = float(double(w) * double(d) + double(0.2f));
+  const float separate = (w * d) + 0.2f;
+  ASSERT_NE(fused, separate);  // the case tells the two apart
+  EXPECT_EQ(SampleR(t, s, 0.35f), fused);
+}
+
+TEST(SamplerTest, LavapipeWrapNonPowerOfTwo) {
+  // Width 3, R = texel index. u = -0.1: fract(u) = 0.9f (rounded), x = 0.9f*3 - 0.5 = 2.2:
+  // i0 = 2, i1 = 0, w = 2.2 - 2: 2 + w * (0 - 2).
+  Texture t = Ramp(3);
+  SamplerState s;
+  s.filter = Filter::kLinear;
+  const float f = -0.1f - std::floor(-0.1f);
+  const float x = (f * 3.0f) - 0.5f;
+  const float w = x - 2.0f;
+  EXPECT_EQ(SampleR(t, s, -0.1f), std::fma(w, -2.0f, 2.0f));
+  // u = 0.1: x = 0.3f*... = -0.2 < 0: i0 = 2 (the last texel), i1 = 0, w = 0.8.
+  const float x2 = (0.1f * 3.0f) - 0.5f;
+  const float w2 = x2 - std::floor(x2);
+  EXPECT_EQ(SampleR(t, s, 0.1f), std::fma(w2, 0.0f - 2.0f, 2.0f));
+}
+
+TEST(SamplerTest, LavapipeMirror) {
+  // Width 2, R = index. u = 1.25: h = 0.625, h - roundeven(h) = -0.375, |2 * that| = 0.75,
+  // x = 1.5 - 0.5 = 1: i0 = 1, w = 0: texel 1. u = -0.25: m = 0.25 -> x = 0: texel 0.
+  Texture t = Ramp(2);
+  SamplerState s;
+  s.filter = Filter::kLinear;
+  s.SetAddress(AddressMode::kMirror);
+  EXPECT_EQ(SampleR(t, s, 1.25f), 1.0f);
+  EXPECT_EQ(SampleR(t, s, -0.25f), 0.0f);
+  // u = 1.125: m = 0.875, x = 1.25: i0 = 1, i1 = min(2, 1) = 1: texel 1.
+  EXPECT_EQ(SampleR(t, s, 1.125f), 1.0f);
+  // u = 0.0: x = -0.5: i0 = max(-1, 0) = 0, i1 = 0: texel 0.
+  EXPECT_EQ(SampleR(t, s, 0.0f), 0.0f);
 }
 
 TEST(SamplerTest, TrilinearVolume) {
@@ -134,9 +197,47 @@ TEST(SamplerTest, CubeFaceSelection) {
   EXPECT_EQ(SelectCubeFace(0.5f, -1, -0.5f).face, 3);
   EXPECT_EQ(SelectCubeFace(0.5f, -0.5f, 1).face, 4);
   EXPECT_EQ(SelectCubeFace(0.5f, -0.5f, -1).face, 5);
-  // Ties prefer X, then Y.
-  EXPECT_EQ(SelectCubeFace(1, 1, 1).face, 0);
-  EXPECT_EQ(SelectCubeFace(0, -1, 1).face, 3);
+  // Ties (Vulkan's rule, lavapipe): Z wins over Y and X, Y over X.
+  EXPECT_EQ(SelectCubeFace(1, 1, 1).face, 4);
+  EXPECT_EQ(SelectCubeFace(0, -1, 1).face, 4);
+  EXPECT_EQ(SelectCubeFace(-1, -1, 0.5f).face, 3);
+  EXPECT_EQ(SelectCubeFace(1, 0.5f, -1).face, 5);
+  // The other rule: X, then Y.
+  EXPECT_EQ(SelectCubeFace(1, 1, 1, CubeTieRule::kXYZ).face, 0);
+  EXPECT_EQ(SelectCubeFace(0, -1, 1, CubeTieRule::kXYZ).face, 3);
+  EXPECT_TRUE(OnCubeTie(1, 1, 1));
+  EXPECT_TRUE(OnCubeTie(-0.5f, 0.5f, 0.25f));
+  EXPECT_FALSE(OnCubeTie(1, 0.999f, 1.001f));
+  EXPECT_FALSE(OnCubeTie(0, 0, 0));
+  // The sign bit picks the face: -0 is negative.
+  EXPECT_EQ(SelectCubeFace(0.5f, 0.25f, -0.0f, CubeTieRule::kZYX).face, 0);
+  // Face coordinates: s = sc * (0.5 / |ma|) + 0.5: +X at (2, 1, -1): sc = 1, tc = -1:
+  // s = 0.25 + 0.5, t = -0.25 + 0.5.
+  CubeFaceCoord c = SelectCubeFace(2, 1, -1);
+  EXPECT_EQ(c.face, 0);
+  EXPECT_EQ(c.s, 0.75f);
+  EXPECT_EQ(c.t, 0.25f);
+}
+
+TEST(SamplerTest, SeamlessCubeEdge) {
+  // A 2x2 cube whose face f texel (x, y) reads 10f + 2y + x. On +Z (face 4), direction
+  // (-1, 0.5, 1): s = -1 * 0.5 + 0.5 = 0, t = -0.5 * 0.5 + 0.5 = 0.25. x = 0*2 - 0.5 = -0.5:
+  // x0 = -1 falls off the left edge (to -X, face 1: x = max = 1, y = t); w = 0.5.
+  // y = 0.25*2 - 0.5 = 0: y0 = 0, wy = 0. Taps: (-X, 1, 0) = 11 and (+Z, 0, 0) = 40:
+  // lerp(0.5, 11, 40) = 25.5.
+  std::vector<Float4> texels;
+  for (int f = 0; f < 6; ++f)
+    for (int y = 0; y < 2; ++y)
+      for (int x = 0; x < 2; ++x) texels.push_back({float(10 * f + 2 * y + x), 0, 0, 1});
+  auto t = *MakeFloatTexture(TextureType::kCube, 2, 2, 1, texels);
+  SamplerState s;
+  s.filter = Filter::kLinear;
+  const float dir[4] = {-1, 0.5f, 1, 1};
+  EXPECT_EQ(SampleTexture(t, s, dir)[0], 25.5f);
+  // Without seamless filtering (filter=float) the tap is clamped to the face: 40.
+  FilterModel plain;
+  plain.math = FilterMath::kFloat;
+  EXPECT_EQ(SampleTexture(t, s, dir, plain)[0], 40.0f);
 }
 
 TEST(SamplerTest, CubeFaceCoordinates) {

@@ -94,11 +94,39 @@ TEST(NumericModelTest, CustomErrors) {
   EXPECT_NE(ErrorOf("step=1/0"), "");
 }
 
+TEST(NumericModelTest, FilterKeys) {
+  // Every named profile filters as lavapipe does and breaks cube ties Z, then Y.
+  for (const char* name : {"float", "clamp", "fixed8", "fixed12", "default"}) {
+    NumericModel m = Resolve(name);
+    EXPECT_EQ(m.filter.math, FilterMath::kLavapipe) << name;
+    EXPECT_EQ(m.filter.cube_ties, CubeTieRule::kZYX) << name;
+  }
+  NumericModel f = Resolve("base=fixed8,filter=fixed,subtexel=6,cube_ties=xyz");
+  EXPECT_EQ(f.filter.math, FilterMath::kFixed);
+  EXPECT_EQ(f.filter.subtexel_bits, 6);
+  EXPECT_EQ(f.filter.cube_ties, CubeTieRule::kXYZ);
+  EXPECT_EQ(f.scale, 255.0f);  // the base profile's other fields stay
+  EXPECT_EQ(Resolve("filter=float").filter.math, FilterMath::kFloat);
+  EXPECT_EQ(Resolve("base=fixed8,filter=fixed").filter.subtexel_bits, 8);
+  EXPECT_NE(ErrorOf("filter=bilinear").find("lavapipe, float or fixed"), std::string::npos);
+  EXPECT_NE(ErrorOf("subtexel=0").find("1 to 16"), std::string::npos);
+  EXPECT_NE(ErrorOf("subtexel=17"), "");
+  EXPECT_NE(ErrorOf("subtexel=2.5"), "");
+  EXPECT_NE(ErrorOf("cube_ties=yxz").find("zyx or xyz"), std::string::npos);
+  // The default filter keys are left out of the description.
+  EXPECT_EQ(Describe(Resolve("base=fixed8,cnd_quirk=off")).find("filter"), std::string::npos);
+  EXPECT_NE(
+      Describe(Resolve("base=fixed8,filter=fixed,subtexel=6")).find(",filter=fixed,subtexel=6"),
+      std::string::npos);
+}
+
 TEST(NumericModelTest, DescribeRoundTrips) {
   for (const char* spec :
        {"range=8,step=1/4096", "min=-2,max=1.5,step=1/16,round=floor",
         "step=1/255,quantize=writes+constants", "base=fixed8,cnd_quirk=off", "texbeml_clamp=on",
-        "max=8,min=-8,step=1/4096,round=up,quantize=fetches+texcoords"}) {
+        "max=8,min=-8,step=1/4096,round=up,quantize=fetches+texcoords",
+        "base=fixed8,filter=fixed,subtexel=6", "base=fixed12,filter=float,cube_ties=xyz",
+        "base=fixed8,cube_ties=zyx,filter=lavapipe"}) {
     NumericModel a = Resolve(spec);
     std::string text = Describe(a);
     NumericModel b = Resolve(text);
@@ -114,6 +142,7 @@ TEST(NumericModelTest, DescribeRoundTrips) {
     EXPECT_EQ(a.quantize_texcoords, b.quantize_texcoords) << text;
     EXPECT_EQ(a.quirk_coissued_cnd_selects_src1, b.quirk_coissued_cnd_selects_src1) << text;
     EXPECT_EQ(a.quirk_texbeml_clamp_luminance, b.quirk_texbeml_clamp_luminance) << text;
+    EXPECT_TRUE(a.filter == b.filter) << text;
   }
   EXPECT_EQ(Describe(Resolve("fixed8")), "fixed8");
 }

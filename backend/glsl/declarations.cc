@@ -66,8 +66,11 @@ std::string PrintPrologue(const LoweredProgram& l, const backend::Reflection& r,
   for (int i = 0; i < backend::kMaxConstants; ++i) {
     if (!(l.constants & (1u << i))) continue;
     const std::string n = std::to_string(i);
+    // A def is a variable, never a GLSL constant: glslang folds constant expressions in
+    // double precision from the decimal literal, so `1.0 - C` of a const C could differ from
+    // the float32 operation by an ulp (and decide a quantization tie).
     if (l.defs[i])
-      out += "  const vec4 C" + n + " = " + Vec4Literal(*l.defs[i]) + ";  // def, loaded\n";
+      out += "  precise vec4 C" + n + " = " + Vec4Literal(*l.defs[i]) + ";  // def, loaded\n";
     else
       out += "  precise vec4 C" + n + " = " +
              num.LoadConstant(std::string(kUniformInstance) + ".c[" + n + "]") + ";\n";
@@ -83,12 +86,14 @@ std::string PrintPrologue(const LoweredProgram& l, const backend::Reflection& r,
 std::string PrintEpilogue(const backend::Reflection& r, NumericEmitter& num) {
   std::string out;
   if (r.discards) out += std::string("  if (") + kKilledFlag + ") discard;\n";
-  // The UNORM8 code is Round_even(Saturate(r0) * 255); writing code / 255 makes the target's
-  // conversion exact on every implementation.
+  // The UNORM8 code is Round_even(Saturate(r0) * 255); the shader writes the float nearest
+  // to code / 255 (computed without a division), which a conversion that rounds to nearest
+  // turns back into the code.
   out += "  // output: r0 to RGBA8 UNORM\n";
   out += "  precise vec4 o = " + num.Saturate("R0") + ";\n";
   out += "  precise vec4 k = roundEven(o * 255.0);\n";
-  out += "  ps1x_out = k / vec4(255.0);\n";
+  out += "  precise vec4 u = " + DequantizeExpr(255.0f, "k") + ";\n";
+  out += "  ps1x_out = u;\n";
   return out;
 }
 

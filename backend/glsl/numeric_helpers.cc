@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "frontend/ir/printer.h"
+#include "runtime/interpreter/semantics.h"
 
 namespace ps1x::glsl {
 namespace {
@@ -45,6 +46,21 @@ const char* RoundName(Rounding r) {
 }
 
 }  // namespace
+
+std::string DequantizeExpr(float scale, std::string_view k) {
+  const interp::sem::QuantizeStep step = interp::sem::QuantizeStepOf(scale);
+  const std::string v(k);
+  if (step.lo == 0.0f) return v + " * " + FloatLiteral(step.hi);
+  return "(" + v + " * " + FloatLiteral(step.hi) + ") + (" + v + " * " + FloatLiteral(step.lo) +
+         ")";
+}
+
+std::string DequantizeComment(float scale) {
+  const interp::sem::QuantizeStep step = interp::sem::QuantizeStepOf(scale);
+  if (step.lo == 0.0f) return "the division is an exact multiply by the step (a power of two)";
+  return "the division is (r * hi) + (r * lo), hi + lo = 1/" + FloatLiteral(scale) +
+         ": no OpFDiv, which a device may round 2.5 ULP off";
+}
 
 std::string FloatLiteral(float value) {
   if (!std::isfinite(value)) {
@@ -127,7 +143,7 @@ std::string NumericEmitter::Helpers() const {
   }
   if (use_quantize_) {
     out += "// Quantize(x) = Round(x * " + scale + ") / " + scale + ", " +
-           RoundName(model_.rounding) + " (a division, not a multiply by the step)\n";
+           RoundName(model_.rounding) + ";\n// " + DequantizeComment(model_.scale) + "\n";
     out +=
         "vec4 ps1x_quantize(vec4 x) {\n"
         "  precise vec4 v = x * " +
@@ -136,9 +152,9 @@ std::string NumericEmitter::Helpers() const {
         "  precise vec4 r = " +
         RoundExpr(model_.rounding, "v") +
         ";\n"
-        "  precise vec4 q = r / vec4(" +
-        scale +
-        ");\n"
+        "  precise vec4 q = " +
+        DequantizeExpr(model_.scale, "r") +
+        ";\n"
         "  return q;\n"
         "}\n";
   }

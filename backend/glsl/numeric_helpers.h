@@ -15,6 +15,13 @@ namespace ps1x::glsl {
 /// `0.5`, `-1.0`, `0.00392156886`, `1e-05`, `-0.0`.
 std::string FloatLiteral(float value);
 
+/// `k` (a vec4 of codes Round(x * scale)) turned back into values without a division:
+/// `(k * hi) + (k * lo)` (semantics.h Dequantize), or `k * step` when the step is a power of
+/// two.
+std::string DequantizeExpr(float scale, std::string_view k);
+/// One line describing DequantizeExpr's form, for the helper's comment.
+std::string DequantizeComment(float scale);
+
 /// Builds the expressions of one shader and remembers which helper functions they use.
 class NumericEmitter {
  public:

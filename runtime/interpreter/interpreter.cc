@@ -104,7 +104,8 @@ void ApplyModLanes(const float* in, float* out, int n, SrcMod mod) {
 
 template <Rounding R>
 void QuantizeLanes(float* x, int n, float scale) {
-  for (int i = 0; i < n; ++i) x[i] = sem::Round(x[i] * scale, R) / scale;
+  const sem::QuantizeStep step = sem::QuantizeStepOf(scale);
+  for (int i = 0; i < n; ++i) x[i] = sem::Dequantize(sem::Round(x[i] * scale, R), step);
 }
 
 // sem::Store over n lanes.

@@ -15,7 +15,14 @@
 //            which is exactly roundEven for every float (ties go to even because adding 2^23
 //            rounds to nearest-even), keeps the sign (-0.3 -> -0), and passes inf/NaN through.
 //     up   : floor(v + 0.5f)       zero : trunc(v)       floor : floor(v)
-//   Quantize(x)    = Round(x * scale) / scale        (a division, not a multiply by 1/scale)
+//   Quantize(x)    = k = Round(x * scale);  (k * step_hi) + (k * step_lo)
+//                    where step_hi is 1/scale rounded to 12 significant bits and step_lo is
+//                    the float nearest to 1/scale - step_hi (QuantizeStepOf). Only a multiply
+//                    and an add, which Vulkan requires to be correctly rounded: OpFDiv may be
+//                    2.5 ULP off. For every code of fixed8 (|k| <= 255, and up to 65280) and
+//                    fixed12 (a power of two: step_lo = 0, k * step_hi exact) this is exactly
+//                    the float nearest to k / scale (tests/numeric/quantize_exhaustive_test.cc);
+//                    for some custom steps and large codes it can be 1 ULP away from it.
 //   RangeClamp(x)  = Clamp(x, range_min, range_max)  (only when the model's clamp_range)
 //   Store(x)       = Quantize(RangeClamp(x))         (each part only when the model enables it;
 //                                                     Quantize only with
@@ -29,7 +36,9 @@
 //
 // INPUTS (once per pixel, before the first instruction)
 //   c#  : Clamp(c, -1, 1), then Quantize if quantize_constants. `def` values replace the API
-//         value of their register (D3D9 semantics) before the clamp.
+//         value of their register (D3D9 semantics) before the clamp. By Clamp's rule a NaN
+//         constant loads as -1 and +-inf as +-1 in every profile; the Vulkan runtime uploads
+//         the clamped values (and the writer folds a def's), so the device never sees them.
 //   v#  : Saturate(v), then Quantize if quantize_color_inputs.
 //   TC(n): the interpolated texture coordinates, as given (no clamp, no quantization).
 //   r#  : (0, 0, 0, 0).  t# in ps.1.0-1.3: TC(n) (Wine's initial value; valid shaders never
@@ -104,8 +113,9 @@
 //
 // OUTPUT
 //   colour = r0 after the last instruction; RGBA8_i = Round_even(Saturate(r0_i) * 255.0f)
-//   (what a write to R8G8B8A8_UNORM does on lavapipe). Depth, when texdepth or texm3x2depth
-//   ran, is the value above; a discarded pixel keeps the clear colour.
+//   (the shader writes Dequantize(code) with 255's step, the float nearest to code / 255,
+//   which a UNORM conversion that rounds to nearest turns back into the code). Depth, when texdepth
+//   or texm3x2depth ran, is the value above; a discarded pixel keeps the clear colour.
 #pragma once
 
 #include <cmath>
@@ -151,8 +161,29 @@ inline float Round(float v, Rounding r) {
   return RoundEven(v);
 }
 
+/// The two parts of the quantization step 1/scale (see Quantize above): `hi` has at most 12
+/// significant bits, so k * hi is exact for |k| <= 4096, and `lo` = 1/scale - hi rounded.
+struct QuantizeStep {
+  float hi = 0;
+  float lo = 0;
+};
+
+inline QuantizeStep QuantizeStepOf(float scale) {
+  if (!(scale > 0)) return {};
+  const double inv = 1.0 / double(scale);
+  const int e = std::ilogb(inv);
+  const double hi = std::ldexp(std::nearbyint(std::ldexp(inv, 11 - e)), e - 11);
+  return {float(hi), float(inv - hi)};
+}
+
+/// Round(x * scale) turned back into a value: (k * hi) + (k * lo), two correctly rounded
+/// products and a correctly rounded sum (-0 stays -0, inf and NaN pass through).
+inline float Dequantize(float k, QuantizeStep s) {
+  return (k * s.hi) + (k * s.lo);
+}
+
 inline float Quantize(float x, const NumericModel& m) {
-  return Round(x * m.scale, m.rounding) / m.scale;
+  return Dequantize(Round(x * m.scale, m.rounding), QuantizeStepOf(m.scale));
 }
 
 /// A register write: range clamp, then quantization, each when the model enables it.

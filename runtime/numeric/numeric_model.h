@@ -7,9 +7,9 @@
 //   Quantize(x) = Round(x * scale) / scale                    (when scale > 0)
 //   Store(x)    = Quantize(Clamp(x))                          (a register write)
 //
-// where Round is the model's rounding rule applied to a float32 value. `scale` is 1/step and
-// is an exactly representable float (255, 4096, ...), so `x * scale` and `/ scale` are single
-// correctly-rounded float32 operations on the CPU and on the GPU.
+// where Round is the model's rounding rule applied to a float32 value. `scale` is 1/step, an
+// integer, exactly representable; the division is computed as (k * hi) + (k * lo) with only
+// correctly rounded operations (semantics.h Quantize; docs/numerics-on-devices.md).
 #pragma once
 
 #include <cstdint>

@@ -161,9 +161,24 @@ class Reader {
     return std::nullopt;
   }
 
-  // An array of `min_len`..`max_len` numbers (float32).
+  // A number, or one of the strings "nan", "inf", "-inf" (constants only: JSON has no such
+  // numbers, and D3D's clamp gives them a defined value, see semantics.h).
+  std::optional<float> FloatOrSpecial(const Json& j, const std::string& path) {
+    if (j.is_string()) {
+      const std::string s = j.get<std::string>();
+      if (s == "nan") return std::numeric_limits<float>::quiet_NaN();
+      if (s == "inf") return std::numeric_limits<float>::infinity();
+      if (s == "-inf") return -std::numeric_limits<float>::infinity();
+      Error(path, kBadValue, "expected a number, \"nan\", \"inf\" or \"-inf\", got '" + s + "'");
+      return std::nullopt;
+    }
+    return Float(j, path);
+  }
+
+  // An array of `min_len`..`max_len` numbers (float32); `specials` also takes "nan", "inf"
+  // and "-inf".
   std::optional<std::vector<float>> Floats(const Json& j, const std::string& path, size_t min_len,
-                                           size_t max_len) {
+                                           size_t max_len, bool specials = false) {
     if (!j.is_array() || j.size() < min_len || j.size() > max_len) {
       std::string want = min_len == max_len
                              ? std::to_string(min_len)
@@ -176,7 +191,8 @@ class Reader {
     std::vector<float> out;
     bool ok = true;
     for (size_t i = 0; i < j.size(); ++i) {
-      auto f = Float(j[i], Join(path, std::to_string(i)));
+      auto f = specials ? FloatOrSpecial(j[i], Join(path, std::to_string(i)))
+                        : Float(j[i], Join(path, std::to_string(i)));
       if (f)
         out.push_back(*f);
       else
@@ -1012,7 +1028,7 @@ std::optional<Scene> ParseScene(const SourceFile& file, Diagnostics& diags) {
         r.Error(p, kBadValue, "expected a constant register name c0 to c7");
         continue;
       }
-      auto v = r.Floats(it.value(), p, 4, 4);
+      auto v = r.Floats(it.value(), p, 4, 4, /*specials=*/true);
       if (v) s.constants[*idx] = {(*v)[0], (*v)[1], (*v)[2], (*v)[3]};
     }
   }

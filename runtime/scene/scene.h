@@ -14,6 +14,8 @@
 //   "geometry"     a mesh instead of the full-screen quad (runtime/geometry/mesh.h): a
 //                  sphere or a plane with per-vertex outputs for v#/t# (see the README).
 //   expect[i]."covered"    whether the pixel must be covered by the mesh.
+//   "constants"    a component may be the string "nan", "inf" or "-inf" (D3D's clamp to
+//                  [-1, 1] loads them as -1, 1 and -1; semantics.h).
 //   textures.N."format"    every format of interp::TexelFormat: besides the v1 names also
 //                          "r16", "l16" (16-bit lookup tables) and "rgba32f" (float texels).
 #pragma once

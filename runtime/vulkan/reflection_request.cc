@@ -3,6 +3,8 @@
 #include <cstring>
 #include <string>
 
+#include "runtime/interpreter/semantics.h"
+
 namespace ps1x::vulkan {
 namespace {
 
@@ -93,9 +95,14 @@ Result<DrawRequest> MakeDrawRequest(const backend::Reflection& reflection,
     ub.set = reflection.uniform_set;
     ub.binding = reflection.uniform_binding;
     ub.data.assign(reflection.uniform_size, 0);
-    // Raw API values: the shader clamps and quantizes them itself.
-    for (int i = 0; i < backend::kMaxConstants; ++i)
-      Put(ub.data, backend::kConstantsOffset + 16 * i, bindings.constants[i]);
+    // The API values after D3D's clamp to [-1, 1] (semantics.h LoadConstant: NaN loads as
+    // -1, +-inf as +-1), so no NaN or infinity reaches the device, where min and max of a NaN
+    // are undefined. The shader clamps again (a no-op) and quantizes.
+    for (int i = 0; i < backend::kMaxConstants; ++i) {
+      Float4 c = bindings.constants[i];
+      for (float& x : c) x = interp::sem::Clamp(x, -1.0f, 1.0f);
+      Put(ub.data, backend::kConstantsOffset + 16 * i, c);
+    }
     if (reflection.uniform_size >= backend::kUniformSizeWithBump) {
       for (int s = 0; s < backend::kMaxStages; ++s) {
         const interp::StageState& st = bindings.stages[s];

@@ -31,8 +31,8 @@ vec4 ps1x_color(vec4 x) {
 void main() {
   precise vec4 V0 = ps1x_color(ps1x_v0);
   precise vec4 V1 = ps1x_color(ps1x_v1);
-  const vec4 C0 = vec4(0.5, 0.25, 1.0, -1.0);  // def, loaded
-  const vec4 C1 = vec4(0.1, 0.2, 0.3, 0.4);  // def, loaded
+  precise vec4 C0 = vec4(0.5, 0.25, 1.0, -1.0);  // def, loaded
+  precise vec4 C1 = vec4(0.1, 0.2, 0.3, 0.4);  // def, loaded
   precise vec4 C2 = ps1x_constant(ps1x_u.c[2]);
   precise vec4 R0 = vec4(0.0);
   precise vec4 R1 = vec4(0.0);
@@ -92,5 +92,6 @@ void main() {
   // output: r0 to RGBA8 UNORM
   precise vec4 o = ps1x_saturate(R0);
   precise vec4 k = roundEven(o * 255.0);
-  ps1x_out = k / vec4(255.0);
+  precise vec4 u = (k * 0.003921509) + (k * 5.983839e-08);
+  ps1x_out = u;
 }

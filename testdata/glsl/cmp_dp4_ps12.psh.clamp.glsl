@@ -34,7 +34,7 @@ vec4 ps1x_color(vec4 x) {
 
 void main() {
   precise vec4 V0 = ps1x_color(ps1x_v0);
-  const vec4 C0 = vec4(-0.5, 0.0, 0.5, -0.0);  // def, loaded
+  precise vec4 C0 = vec4(-0.5, 0.0, 0.5, -0.0);  // def, loaded
   precise vec4 C1 = ps1x_constant(ps1x_u.c[1]);
   precise vec4 R0 = vec4(0.0);
   precise vec4 R1 = vec4(0.0);
@@ -67,5 +67,6 @@ void main() {
   // output: r0 to RGBA8 UNORM
   precise vec4 o = ps1x_saturate(R0);
   precise vec4 k = roundEven(o * 255.0);
-  ps1x_out = k / vec4(255.0);
+  precise vec4 u = (k * 0.003921509) + (k * 5.983839e-08);
+  ps1x_out = u;
 }

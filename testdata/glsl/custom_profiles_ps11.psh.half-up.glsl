@@ -21,11 +21,12 @@ vec4 ps1x_saturate(vec4 x) {
   precise vec4 y = min(max(x, vec4(0.0)), vec4(1.0));
   return y;
 }
-// Quantize(x) = Round(x * 64.0) / 64.0, round half up, floor(v + 0.5) (a division, not a multiply by the step)
+// Quantize(x) = Round(x * 64.0) / 64.0, round half up, floor(v + 0.5);
+// the division is an exact multiply by the step (a power of two)
 vec4 ps1x_quantize(vec4 x) {
   precise vec4 v = x * 64.0;
   precise vec4 r = floor(v + 0.5);
-  precise vec4 q = r / vec4(64.0);
+  precise vec4 q = r * 0.015625;
   return q;
 }
 // Store(x): every register write, clamped to [-2.0, 2.0], then quantized
@@ -104,5 +105,6 @@ void main() {
   // output: r0 to RGBA8 UNORM
   precise vec4 o = ps1x_saturate(R0);
   precise vec4 k = roundEven(o * 255.0);
-  ps1x_out = k / vec4(255.0);
+  precise vec4 u = (k * 0.003921509) + (k * 5.983839e-08);
+  ps1x_out = u;
 }

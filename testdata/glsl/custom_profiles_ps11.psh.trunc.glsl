@@ -21,11 +21,12 @@ vec4 ps1x_saturate(vec4 x) {
   precise vec4 y = min(max(x, vec4(0.0)), vec4(1.0));
   return y;
 }
-// Quantize(x) = Round(x * 16.0) / 16.0, round toward zero (a division, not a multiply by the step)
+// Quantize(x) = Round(x * 16.0) / 16.0, round toward zero;
+// the division is an exact multiply by the step (a power of two)
 vec4 ps1x_quantize(vec4 x) {
   precise vec4 v = x * 16.0;
   precise vec4 r = trunc(v);
-  precise vec4 q = r / vec4(16.0);
+  precise vec4 q = r * 0.0625;
   return q;
 }
 // Store(x): every register write, clamped to [-1.0, 1.0], then quantized
@@ -104,5 +105,6 @@ void main() {
   // output: r0 to RGBA8 UNORM
   precise vec4 o = ps1x_saturate(R0);
   precise vec4 k = roundEven(o * 255.0);
-  ps1x_out = k / vec4(255.0);
+  precise vec4 u = (k * 0.003921509) + (k * 5.983839e-08);
+  ps1x_out = u;
 }

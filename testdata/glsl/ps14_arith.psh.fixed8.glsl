@@ -14,11 +14,12 @@ vec4 ps1x_saturate(vec4 x) {
   precise vec4 y = min(max(x, vec4(0.0)), vec4(1.0));
   return y;
 }
-// Quantize(x) = Round(x * 255.0) / 255.0, round half to even (a division, not a multiply by the step)
+// Quantize(x) = Round(x * 255.0) / 255.0, round half to even;
+// the division is (r * hi) + (r * lo), hi + lo = 1/255.0: no OpFDiv, which a device may round 2.5 ULP off
 vec4 ps1x_quantize(vec4 x) {
   precise vec4 v = x * 255.0;
   precise vec4 r = roundEven(v);
-  precise vec4 q = r / vec4(255.0);
+  precise vec4 q = (r * 0.003921509) + (r * 5.983839e-08);
   return q;
 }
 // Store(x): every register write, clamped to [-1.0, 1.0], then quantized
@@ -36,7 +37,7 @@ vec4 ps1x_color(vec4 x) {
 
 void main() {
   precise vec4 V0 = ps1x_color(ps1x_v0);
-  const vec4 C0 = vec4(0.6, 0.4, 0.5019608, -0.101960786);  // def, loaded
+  precise vec4 C0 = vec4(0.6, 0.4, 0.5019608, -0.101960786);  // def, loaded
   precise vec4 R0 = vec4(0.0);
   precise vec4 R1 = vec4(0.0);
   precise vec4 R2 = vec4(0.0);
@@ -90,5 +91,6 @@ void main() {
   // output: r0 to RGBA8 UNORM
   precise vec4 o = ps1x_saturate(R0);
   precise vec4 k = roundEven(o * 255.0);
-  ps1x_out = k / vec4(255.0);
+  precise vec4 u = (k * 0.003921509) + (k * 5.983839e-08);
+  ps1x_out = u;
 }

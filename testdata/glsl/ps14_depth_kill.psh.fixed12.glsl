@@ -18,11 +18,12 @@ float ps1x_saturate1(float x) {
   precise float y = min(max(x, 0.0), 1.0);
   return y;
 }
-// Quantize(x) = Round(x * 4096.0) / 4096.0, round half to even (a division, not a multiply by the step)
+// Quantize(x) = Round(x * 4096.0) / 4096.0, round half to even;
+// the division is an exact multiply by the step (a power of two)
 vec4 ps1x_quantize(vec4 x) {
   precise vec4 v = x * 4096.0;
   precise vec4 r = roundEven(v);
-  precise vec4 q = r / vec4(4096.0);
+  precise vec4 q = r * 0.00024414062;
   return q;
 }
 // Store(x): every register write, clamped to [-8.0, 7.999756], then quantized
@@ -81,5 +82,6 @@ void main() {
   // output: r0 to RGBA8 UNORM
   precise vec4 o = ps1x_saturate(R0);
   precise vec4 k = roundEven(o * 255.0);
-  ps1x_out = k / vec4(255.0);
+  precise vec4 u = (k * 0.003921509) + (k * 5.983839e-08);
+  ps1x_out = u;
 }

@@ -18,7 +18,7 @@ vec4 ps1x_saturate(vec4 x) {
 }
 
 void main() {
-  const vec4 C0 = vec4(0.0, 0.0, 1.0, 0.0);  // def, loaded
+  precise vec4 C0 = vec4(0.0, 0.0, 1.0, 0.0);  // def, loaded
   precise vec4 R0 = vec4(0.0);
   precise vec4 T0 = vec4(0.0);
   precise vec4 T3 = vec4(0.0);
@@ -61,5 +61,6 @@ void main() {
   // output: r0 to RGBA8 UNORM
   precise vec4 o = ps1x_saturate(R0);
   precise vec4 k = roundEven(o * 255.0);
-  ps1x_out = k / vec4(255.0);
+  precise vec4 u = (k * 0.003921509) + (k * 5.983839e-08);
+  ps1x_out = u;
 }

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "runtime/interpreter/semantics.h"
+
 namespace ps1x::glsl {
 namespace {
 
@@ -75,7 +77,7 @@ TEST(NumericEmitter, ClampProfileClampsToTheVersionRange) {
   EXPECT_TRUE(Has(e14.Helpers(), "min(max(x, vec4(-8.0)), vec4(8.0))")) << e14.Helpers();
 }
 
-TEST(NumericEmitter, Fixed8QuantizesBy255WithADivision) {
+TEST(NumericEmitter, Fixed8QuantizesBy255WithoutADivision) {
   NumericEmitter e(Model("fixed8"));
   EXPECT_EQ(e.Store("x"), "ps1x_store(x)");
   EXPECT_EQ(e.Fetched("f"), "ps1x_quantize(f)");
@@ -83,7 +85,13 @@ TEST(NumericEmitter, Fixed8QuantizesBy255WithADivision) {
   const std::string h = e.Helpers();
   EXPECT_TRUE(Has(h, "precise vec4 v = x * 255.0;")) << h;
   EXPECT_TRUE(Has(h, "precise vec4 r = roundEven(v);")) << h;
-  EXPECT_TRUE(Has(h, "precise vec4 q = r / vec4(255.0);")) << h;
+  // k / 255 as (k * hi) + (k * lo): OpFDiv may be 2.5 ULP off on a device, a multiply and
+  // an add are correctly rounded (semantics.h Quantize).
+  const interp::sem::QuantizeStep step = interp::sem::QuantizeStepOf(255.0f);
+  EXPECT_TRUE(Has(h, "precise vec4 q = (r * " + FloatLiteral(step.hi) + ") + (r * " +
+                         FloatLiteral(step.lo) + ");"))
+      << h;
+  EXPECT_FALSE(Has(h, "r / ")) << h;
   // The clamp comes before the quantization (Store = Quantize(RangeClamp(x))).
   EXPECT_LT(h.find("precise vec4 c = min(max(x, vec4(-1.0)), vec4(1.0));\n"
                    "  precise vec4 q = ps1x_quantize(c);"),
@@ -100,7 +108,7 @@ TEST(NumericEmitter, Fixed12UsesTheSigned4Dot12Range) {
   const std::string h = e.Helpers();
   EXPECT_TRUE(Has(h, "vec4(" + FloatLiteral(7.999755859375f) + ")")) << h;
   EXPECT_TRUE(Has(h, "x * 4096.0;")) << h;
-  EXPECT_TRUE(Has(h, "r / vec4(4096.0);")) << h;
+  EXPECT_TRUE(Has(h, "precise vec4 q = r * " + FloatLiteral(1.0f / 4096.0f) + ";")) << h;  // exact
 }
 
 TEST(NumericEmitter, EachRoundingRule) {

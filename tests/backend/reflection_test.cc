@@ -73,7 +73,9 @@ TEST(Reflection, DefConstantsAreFoldedNotBound) {
   EXPECT_EQ(out.reflection.uniform_size, 0u);
   EXPECT_FALSE(Has(out.glsl, "uniform Ps1xUniforms"));
   // fixed8 (the ps.1.1 default): 0.5 * 255 = 127.5 rounds to the even 128, 128/255.
-  EXPECT_TRUE(Has(out.glsl, "const vec4 C0 = vec4(" + glsl::FloatLiteral(128.0f / 255.0f)));
+  // A variable, not a GLSL constant: glslang would fold expressions of a const in double.
+  EXPECT_TRUE(Has(out.glsl, "precise vec4 C0 = vec4(" + glsl::FloatLiteral(128.0f / 255.0f)));
+  EXPECT_FALSE(Has(out.glsl, "const vec4"));
 }
 
 TEST(Reflection, TexbemlReadsTheBumpDataOfTheSampledStage) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "backend/glsl/codes.h"
+#include "backend/glsl/numeric_helpers.h"
 #include "backend/glsl/operands.h"
 #include "frontend/frontend.h"
 
@@ -141,7 +142,10 @@ TEST(Writer, OutputIsQuantizedTo8BitsBeforeTheUnormWrite) {
   EXPECT_TRUE(Has(g,
                   "precise vec4 o = ps1x_saturate(R0);\n"
                   "  precise vec4 k = roundEven(o * 255.0);\n"
-                  "  ps1x_out = k / vec4(255.0);\n"))
+                  "  precise vec4 u = " +
+                      DequantizeExpr(255.0f, "k") +
+                      ";\n"
+                      "  ps1x_out = u;\n"))
       << g;
 }
 

@@ -1,0 +1,112 @@
+// Quantize without a division (semantics.h): both forms compute the same code
+// k = Round(x * scale) and differ only in how k becomes a value, so checking every code a
+// profile can produce checks every input x. The expected value is the float nearest to
+// k / scale, which the CPU's IEEE division gives (this file is built without contraction).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "runtime/interpreter/semantics.h"
+#include "runtime/numeric/numeric_model.h"
+
+namespace ps1x::interp::sem {
+namespace {
+
+NumericModel Profile(const char* name, int version) {
+  std::string error;
+  auto m = ResolveNumericModel(name, version, &error);
+  EXPECT_TRUE(m.has_value()) << error;
+  return m.value_or(NumericModel{});
+}
+
+// Every k in [lo, hi]: Dequantize(k) is exactly k / scale.
+void ExpectExactCodes(float scale, int lo, int hi) {
+  const QuantizeStep step = QuantizeStepOf(scale);
+  volatile float divisor = scale;  // a real division, not a multiply folded by the compiler
+  int mismatches = 0;
+  for (int k = lo; k <= hi; ++k) {
+    const float code = float(k);
+    const float expected = code / divisor;
+    const float got = Dequantize(code, step);
+    if (got != expected && ++mismatches <= 5)
+      ADD_FAILURE() << "scale " << scale << " code " << k << ": " << got << " != " << expected;
+  }
+  EXPECT_EQ(mismatches, 0) << "scale " << scale;
+}
+
+TEST(QuantizeExhaustiveTest, Fixed8EveryCode) {
+  const NumericModel m = Profile("fixed8", 11);
+  ASSERT_EQ(m.scale, 255.0f);
+  // Store clamps to [-1, 1] first, so the codes are -255..255; constants, colours, fetches
+  // and texcoords are in [-1, 1] too.
+  ExpectExactCodes(m.scale, int(m.range_min * m.scale), int(m.range_max * m.scale));
+  // Custom ranges with the same step stay exact up to |k| = 65280 (range 256).
+  ExpectExactCodes(255.0f, -65280, 65280);
+}
+
+TEST(QuantizeExhaustiveTest, Fixed12EveryCode) {
+  const NumericModel m = Profile("fixed12", 14);
+  ASSERT_EQ(m.scale, 4096.0f);
+  const QuantizeStep step = QuantizeStepOf(m.scale);
+  EXPECT_EQ(step.hi, 1.0f / 4096.0f);
+  EXPECT_EQ(step.lo, 0.0f);  // a power of two: one exact multiply
+  ExpectExactCodes(m.scale, int(std::floor(m.range_min * m.scale)),
+                   int(std::floor(m.range_max * m.scale)));
+  // Every code a 24-bit float can hold.
+  ExpectExactCodes(m.scale, -(1 << 24), 1 << 24);
+}
+
+TEST(QuantizeExhaustiveTest, OutputCodes) {
+  // The shader writes Dequantize(code) with 255's step for the UNORM8 output codes.
+  ExpectExactCodes(255.0f, 0, 255);
+}
+
+TEST(QuantizeExhaustiveTest, EveryFixed8InputThroughStore) {
+  // The whole register-write pipeline on a dense sweep of inputs (every float step of 2^-20
+  // in [-1.5, 1.5], which crosses every tie of the 1/255 grid): the new Quantize equals
+  // Round(x * 255) / 255.
+  const NumericModel m = Profile("fixed8", 11);
+  volatile float divisor = m.scale;
+  int mismatches = 0;
+  for (int i = -(3 << 19); i <= (3 << 19); ++i) {
+    const float x = std::ldexp(float(i), -20);
+    const float c = Clamp(x, m.range_min, m.range_max);
+    const float expected = RoundEven(c * m.scale) / divisor;
+    if (Store(x, m) != expected && ++mismatches <= 5) ADD_FAILURE() << "x " << x;
+  }
+  EXPECT_EQ(mismatches, 0);
+}
+
+TEST(QuantizeExhaustiveTest, TiesOfTheIssueCase) {
+  // lrp_d2 of two -31/255 inputs: -31/255 * 0.5 * 255 is exactly -15.5 in float32 and
+  // rounds to even, -16; the value is the float nearest to -16/255.
+  const NumericModel m = Profile("fixed8", 11);
+  const float a = Quantize(-0.12f, m);
+  EXPECT_EQ(a * 255.0f, -31.0f);
+  const float half = a * 0.5f;
+  EXPECT_EQ(half * 255.0f, -15.5f);
+  volatile float divisor = 255.0f;
+  EXPECT_EQ(Store(half, m), -16.0f / divisor);
+}
+
+TEST(QuantizeExhaustiveTest, SpecialValues) {
+  const QuantizeStep step = QuantizeStepOf(255.0f);
+  EXPECT_TRUE(std::signbit(Dequantize(-0.0f, step)));
+  EXPECT_EQ(Dequantize(0.0f, step), 0.0f);
+  EXPECT_EQ(Dequantize(std::numeric_limits<float>::infinity(), step),
+            std::numeric_limits<float>::infinity());
+  EXPECT_TRUE(std::isnan(Dequantize(std::numeric_limits<float>::quiet_NaN(), step)));
+  // hi has at most 12 significant bits, so k * hi is exact for |k| <= 4096.
+  const float hi = step.hi;
+  int e = 0;
+  const float mant = std::frexp(hi, &e);
+  EXPECT_EQ(std::ldexp(mant, 12), std::nearbyint(std::ldexp(mant, 12)));
+  // lo is the float nearest to 1/255 - hi: off by at most half its ULP (2^-48).
+  EXPECT_LE(std::fabs(double(step.hi) + double(step.lo) - 1.0 / 255.0), std::ldexp(1.0, -48));
+  EXPECT_EQ(QuantizeStepOf(0.0f).hi, 0.0f);
+}
+
+}  // namespace
+}  // namespace ps1x::interp::sem

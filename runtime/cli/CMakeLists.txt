@@ -1,7 +1,7 @@
 # The ps1x executable: a thin layer over the libraries.
 file(GLOB PS1X_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_executable(ps1x ${PS1X_CLI_SOURCES})
-target_link_libraries(ps1x PRIVATE ps1x_frontend CLI11::CLI11)
+target_link_libraries(ps1x PRIVATE ps1x_frontend CLI11::CLI11 nlohmann_json::nlohmann_json)
 ps1x_target_warnings(ps1x)
 ps1x_sanitizer_executable(ps1x)
 # Commands whose libraries exist are compiled in (each helper adds its line here).
@@ -43,4 +43,11 @@ if(TARGET ps1x_compare)
     target_link_libraries(ps1x PRIVATE ps1x_compare_vulkan)
     target_compile_definitions(ps1x PRIVATE PS1X_HAVE_CHECK_VULKAN)
   endif()
+endif()
+# `fuzz`: random valid programs cross-checked on the device (needs the Vulkan cross-check).
+if(TARGET ps1x_fuzz AND TARGET ps1x_compare_vulkan AND TARGET ps1x_backend AND TARGET ps1x_spirv)
+  target_link_libraries(ps1x PRIVATE ps1x_fuzz ps1x_compare_vulkan)
+  target_compile_definitions(ps1x PRIVATE PS1X_HAVE_FUZZ_COMMAND)
+else()
+  set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_cmd.cc PROPERTY HEADER_FILE_ONLY ON)
 endif()

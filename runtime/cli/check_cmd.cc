@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "runtime/cli/commands.h"
+#include "runtime/cli/device_option.h"
 #include "runtime/compare/cross_check.h"
 #include "runtime/compare/report.h"
 #include "runtime/numeric/numeric_model.h"
@@ -35,6 +36,7 @@ struct CheckOptions {
   std::vector<std::string> scenes;
   std::string precision;
   std::string report;
+  std::string device;
   bool json = false;
 };
 
@@ -137,6 +139,7 @@ int CheckCommand(const CheckOptions& o) {
     }
   }
 
+  if (!o.json && !results.empty()) std::printf("device: %s\n", results.front().device.c_str());
   if (!o.report.empty()) {
     std::string error;
     if (!compare::WriteReport(o.report, results, &error)) {
@@ -149,6 +152,7 @@ int CheckCommand(const CheckOptions& o) {
     for (const compare::CheckResult& r : results) failed += r.passed() ? 0 : 1;
     Json top;
     top["device"] = results.empty() ? "" : results.front().device;
+    top["device_info"] = DeviceJson();
     top["passed"] = rc == kExitOk;
     top["checks"] = results.size();
     top["failed"] = failed;
@@ -171,7 +175,15 @@ Action AddCheckCommand(CLI::App& root) {
   sub->add_option("--report", o->report,
                   "write reference, GPU and diff images and an index.html into this folder");
   sub->add_flag("--json", o->json, "print one JSON object with every check");
-  return [o] { return CheckCommand(*o); };
+  AddDeviceOption(sub, &o->device);
+  return [o] {
+    std::string error;
+    if (!ApplyDeviceOption(o->device, &error)) {
+      std::fprintf(stderr, "ps1x: error: %s\n", error.c_str());
+      return int(kExitUsage);
+    }
+    return CheckCommand(*o);
+  };
 }
 
 }  // namespace ps1x::cli

@@ -27,5 +27,7 @@ Action AddCompileCommand(CLI::App& root);
 Action AddRunCommand(CLI::App& root);
 Action AddCheckCommand(CLI::App& root);
 Action AddPowCommand(CLI::App& root);
+Action AddDevicesCommand(CLI::App& root);
+Action AddFuzzCommand(CLI::App& root);
 
 }  // namespace ps1x::cli

@@ -31,6 +31,10 @@ int main(int argc, char** argv) {
 #ifdef PS1X_HAVE_POW_COMMAND
   add(&AddPowCommand);
 #endif
+  add(&AddDevicesCommand);
+#ifdef PS1X_HAVE_FUZZ_COMMAND
+  add(&AddFuzzCommand);
+#endif
 
   try {
     app.parse(argc, argv);

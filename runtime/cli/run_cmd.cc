@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "runtime/cli/commands.h"
+#include "runtime/cli/device_option.h"
 #include "runtime/numeric/numeric_model.h"
 #include "runtime/scene/image_io.h"
 #include "runtime/scene/scene_loader.h"
@@ -37,6 +38,7 @@ struct RunOptions {
   std::string backend = "reference";
   std::string precision;
   std::string output;
+  std::string device;
   bool json = false;
   int repeat = 1;
 };
@@ -67,6 +69,10 @@ std::string ImagePathFor(const std::string& path, const std::string& name, bool 
 Json RunToJson(const RunOptions& o, const scene::Scene& s, const RunRecord& r) {
   Json j;
   j["backend"] = o.backend;
+  if (o.backend == "vulkan") {
+    j["device"] = DeviceText();
+    j["device_info"] = DeviceJson();
+  }
   j["precision"] = r.profile;
   j["size"] = {s.width, s.height};
   Json probes = Json::array();
@@ -209,6 +215,7 @@ int RunSceneCommand(const RunOptions& o) {
     }
     std::printf("%s\n", top.dump(-1, ' ', false, Json::error_handler_t::replace).c_str());
   } else {
+    if (o.backend == "vulkan") std::printf("device: %s\n", DeviceText().c_str());
     for (const RunRecord& r : runs) {
       std::vector<double> t = r.times_ms;
       std::sort(t.begin(), t.end());
@@ -236,7 +243,15 @@ Action AddRunCommand(CLI::App& root) {
   sub->add_flag("--json", o->json, "print one JSON object with the probes and timings");
   sub->add_option("--repeat", o->repeat, "render N times and report the timings")
       ->check(CLI::Range(1, 1000000));
-  return [o] { return RunSceneCommand(*o); };
+  AddDeviceOption(sub, &o->device);
+  return [o] {
+    std::string error;
+    if (!ApplyDeviceOption(o->device, &error)) {
+      std::fprintf(stderr, "ps1x: error: %s\n", error.c_str());
+      return int(kExitUsage);
+    }
+    return RunSceneCommand(*o);
+  };
 }
 
 }  // namespace ps1x::cli

@@ -15,8 +15,7 @@ namespace ps1x::cli {
 std::string VulkanDeviceDescription() {
   const vulkan::Context* context = compare::ProcessContextIfCreated();
   if (context == nullptr) return "";
-  const vulkan::DeviceInfo& info = context->info();
-  return info.driver_name.empty() ? info.name : info.name + " (" + info.driver_name + ")";
+  return vulkan::DescribeDevice(vulkan::ListingOf(context->info()));
 }
 
 int RunSceneOnVulkan(const scene::LoadedScene& ls, const NumericModel& model, int repeat,

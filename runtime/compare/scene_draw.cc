@@ -1,6 +1,8 @@
 #include "runtime/compare/scene_draw.h"
 
+#include <cstdlib>
 #include <memory>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -13,6 +15,16 @@ namespace {
 std::unique_ptr<vulkan::Context>& ProcessContextSlot() {
   static std::unique_ptr<vulkan::Context> context;
   return context;
+}
+
+GlslPatch& GlslPatchSlot() {
+  static GlslPatch patch;
+  return patch;
+}
+
+std::string& ProcessDeviceSlot() {
+  static std::string selection;
+  return selection;
 }
 
 vulkan::InputGradient Gradient(const scene::Input& in) {
@@ -62,6 +74,7 @@ std::optional<SceneDrawRequest> MakeSceneDrawRequest(const scene::LoadedScene& l
   Diagnostics diags;
   std::optional<glsl::Output> generated = glsl::Generate(ls.program, options, diags);
   std::optional<std::vector<uint32_t>> words;
+  if (generated && GlslPatchSlot()) generated->glsl = GlslPatchSlot()(generated->glsl);
   if (generated)
     words = spirv::CompileFragment(generated->glsl, {}, diags, ls.program.version_span);
   if (!words) {
@@ -122,7 +135,18 @@ vulkan::Result<vulkan::Context*> ProcessContext() {
   std::unique_ptr<vulkan::Context>& context = ProcessContextSlot();
   static std::optional<vulkan::Error> failure;
   if (!context && !failure) {
-    auto created = vulkan::Context::Create({});
+    vulkan::ContextOptions options;
+    std::string selection = ProcessDeviceSlot();
+    if (selection.empty())
+      if (const char* env = std::getenv("PS1X_DEVICE"); env != nullptr) selection = env;
+    if (!selection.empty()) {
+      std::string error;
+      if (!ParseDeviceSelection(selection, &options, &error)) {
+        failure = vulkan::Error{vulkan::ErrorKind::kNoDevice, error};
+        return *failure;
+      }
+    }
+    auto created = vulkan::Context::Create(options);
     if (created)
       context = std::move(created.value());
     else
@@ -130,6 +154,32 @@ vulkan::Result<vulkan::Context*> ProcessContext() {
   }
   if (failure) return *failure;
   return context.get();
+}
+
+bool ParseDeviceSelection(const std::string& text, vulkan::ContextOptions* options,
+                          std::string* error) {
+  if (text.empty() || text.find_first_not_of(" \t") == std::string::npos) {
+    *error = "the device selection is empty; give an index or a name from 'ps1x devices'";
+    return false;
+  }
+  if (text.find_first_not_of("0123456789") == std::string::npos) {
+    if (text.size() > 9) {
+      *error = "device index '" + text + "' is out of range; 'ps1x devices' lists the devices";
+      return false;
+    }
+    options->device_index = uint32_t(std::stoul(text));
+  } else {
+    options->device_name = text;
+  }
+  return true;
+}
+
+void SetGlslPatchForTesting(GlslPatch patch) {
+  GlslPatchSlot() = std::move(patch);
+}
+
+void SelectProcessDevice(const std::string& selection) {
+  ProcessDeviceSlot() = selection;
 }
 
 const vulkan::Context* ProcessContextIfCreated() {

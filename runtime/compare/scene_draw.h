@@ -4,6 +4,7 @@
 // inputs (Direct3D's defaults where it gives none), constants, stages and mesh.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -37,6 +38,22 @@ void CopyDrawnFrame(vulkan::DrawResult& drawn, bool writes_depth, interp::Output
 /// The process's Vulkan device (default options), created on the first call and kept until
 /// exit. A failure to create it is remembered: every later call returns the same error.
 vulkan::Result<vulkan::Context*> ProcessContext();
+
+/// A rewrite of the generated GLSL text applied before it is compiled, for tests that inject a
+/// writer bug (the fuzz reducer's test); an empty function (the default) changes nothing. Not
+/// thread-safe: set it before drawing.
+using GlslPatch = std::function<std::string(const std::string&)>;
+void SetGlslPatchForTesting(GlslPatch patch);
+
+/// Chooses the device ProcessContext() creates (call before its first use): an index or a
+/// name as `ps1x devices` lists them. Empty = the PS1X_DEVICE environment variable, or the
+/// first usable device when that is unset.
+void SelectProcessDevice(const std::string& selection);
+
+/// Parses a device selection (all digits: an index; otherwise a case-insensitive part of the
+/// name) into `options`; false with a one-sentence `error` for an empty or absurd one.
+bool ParseDeviceSelection(const std::string& text, vulkan::ContextOptions* options,
+                          std::string* error);
 
 /// The process's device if ProcessContext() has created it, otherwise null.
 const vulkan::Context* ProcessContextIfCreated();

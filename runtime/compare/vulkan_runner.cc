@@ -34,8 +34,7 @@ GpuStatus Run(const GpuRequest& req, GpuRun* out, std::string* error) {
   out->inputs.clear();
   for (vulkan::CapturedInput& c : r.inputs) out->inputs.push_back({c.name, std::move(c.values)});
   const vulkan::DeviceInfo& info = (*ctx)->info();
-  out->device = info.name;
-  if (!info.driver_info.empty()) out->device += " (" + info.driver_info + ")";
+  out->device = vulkan::DescribeDevice(vulkan::ListingOf(info));
   out->notes = std::move(r.notes);
   out->trace.reset();
   out->trace_error.clear();

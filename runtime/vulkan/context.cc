@@ -1,6 +1,8 @@
 #include "runtime/vulkan/context.h"
 
 #include <algorithm>
+#include <cctype>
+#include <cstdio>
 #include <cstring>
 
 namespace ps1x::vulkan {
@@ -66,7 +68,183 @@ std::optional<uint32_t> GraphicsQueueFamily(VkPhysicalDevice pd) {
   return std::nullopt;
 }
 
+std::string Lower(std::string s) {
+  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::string VendorName(uint32_t id) {
+  switch (id) {
+    case 0x1002:
+      return "AMD";
+    case 0x1010:
+      return "Imagination";
+    case 0x106B:
+      return "Apple";
+    case 0x10DE:
+      return "NVIDIA";
+    case 0x13B5:
+      return "ARM";
+    case 0x14E4:
+      return "Broadcom";
+    case 0x1AE0:
+      return "Google";
+    case 0x5143:
+      return "Qualcomm";
+    case 0x8086:
+      return "Intel";
+    case 0x10005:
+      return "Mesa";
+    default: {
+      char buf[16];
+      std::snprintf(buf, sizeof buf, "0x%04X", id);
+      return buf;
+    }
+  }
+}
+
+std::string TypeName(VkPhysicalDeviceType t) {
+  switch (t) {
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU:
+      return "discrete";
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU:
+      return "integrated";
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU:
+      return "virtual";
+    case VK_PHYSICAL_DEVICE_TYPE_CPU:
+      return "cpu";
+    default:
+      return "other";
+  }
+}
+
+std::string ApiVersionText(uint32_t v) {
+  return std::to_string(VK_API_VERSION_MAJOR(v)) + "." + std::to_string(VK_API_VERSION_MINOR(v)) +
+         "." + std::to_string(VK_API_VERSION_PATCH(v));
+}
+
+// driverVersion is vendor-defined: NVIDIA packs 10.8.8.6 bits, everyone else (Mesa, AMD's
+// open drivers, ...) uses the VK_MAKE_API_VERSION layout.
+std::string DriverVersionText(uint32_t vendor, uint32_t v) {
+  if (vendor == 0x10DE)
+    return std::to_string(v >> 22) + "." + std::to_string((v >> 14) & 0xFF) + "." +
+           std::to_string((v >> 6) & 0xFF) + "." + std::to_string(v & 0x3F);
+  return std::to_string(v >> 22) + "." + std::to_string((v >> 12) & 0x3FF) + "." +
+         std::to_string(v & 0xFFF);
+}
+
+// An instance with no layers and no extensions, for enumeration.
+Result<Instance> CreateInstance(uint32_t api, const void* next,
+                                const std::vector<const char*>& layers,
+                                const std::vector<const char*>& extensions) {
+  auto app = Info<VkApplicationInfo>(VK_STRUCTURE_TYPE_APPLICATION_INFO);
+  app.pApplicationName = "ps1x";
+  app.applicationVersion = VK_MAKE_API_VERSION(0, 0, 1, 0);
+  app.pEngineName = "ps1x";
+  app.apiVersion = api;
+  auto ici = Info<VkInstanceCreateInfo>(VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO);
+  ici.pNext = next;
+  ici.pApplicationInfo = &app;
+  ici.enabledLayerCount = static_cast<uint32_t>(layers.size());
+  ici.ppEnabledLayerNames = layers.data();
+  ici.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
+  ici.ppEnabledExtensionNames = extensions.data();
+  VkInstance instance = VK_NULL_HANDLE;
+  VkResult r = vkCreateInstance(&ici, nullptr, &instance);
+  if (r == VK_ERROR_INCOMPATIBLE_DRIVER || r == VK_ERROR_INITIALIZATION_FAILED)
+    return Error{ErrorKind::kNoDevice, std::string("no Vulkan driver is available (") +
+                                           ResultName(r) + "); install Mesa lavapipe"};
+  if (r != VK_SUCCESS) return VulkanError("vkCreateInstance", r);
+  return Instance(instance);
+}
+
+uint32_t InstanceApi() {
+  uint32_t loader_version = VK_API_VERSION_1_0;
+  if (vkEnumerateInstanceVersion(&loader_version) != VK_SUCCESS)
+    loader_version = VK_API_VERSION_1_0;
+  return std::min<uint32_t>(loader_version, VK_API_VERSION_1_3);
+}
+
+Result<std::vector<VkPhysicalDevice>> PhysicalDevices(VkInstance instance) {
+  uint32_t count = 0;
+  VkResult r = vkEnumeratePhysicalDevices(instance, &count, nullptr);
+  if (r != VK_SUCCESS && r != VK_INCOMPLETE) return VulkanError("vkEnumeratePhysicalDevices", r);
+  std::vector<VkPhysicalDevice> all(count);
+  if (count > 0) {
+    r = vkEnumeratePhysicalDevices(instance, &count, all.data());
+    if (r != VK_SUCCESS && r != VK_INCOMPLETE) return VulkanError("vkEnumeratePhysicalDevices", r);
+  }
+  all.resize(count);
+  return all;
+}
+
+DeviceListing Describe(VkPhysicalDevice pd, uint32_t instance_api) {
+  DeviceListing d;
+  VkPhysicalDeviceProperties props;
+  vkGetPhysicalDeviceProperties(pd, &props);
+  d.name = props.deviceName;
+  d.vendor_id = props.vendorID;
+  d.vendor = VendorName(props.vendorID);
+  d.type = TypeName(props.deviceType);
+  d.driver_version = props.driverVersion;
+  d.driver_version_text = DriverVersionText(props.vendorID, props.driverVersion);
+  d.api_version = props.apiVersion;
+  d.api_version_text = ApiVersionText(props.apiVersion);
+  if (props.apiVersion >= VK_API_VERSION_1_2 && instance_api >= VK_API_VERSION_1_2) {
+    auto driver =
+        Info<VkPhysicalDeviceDriverProperties>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES);
+    auto props2 = Info<VkPhysicalDeviceProperties2>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2);
+    props2.pNext = &driver;
+    vkGetPhysicalDeviceProperties2(pd, &props2);
+    d.driver_name = driver.driverName;
+    d.driver_info = driver.driverInfo;
+  }
+  return d;
+}
+
 }  // namespace
+
+DeviceListing ListingOf(const DeviceInfo& info) {
+  DeviceListing d;
+  d.index = info.index;
+  d.name = info.name;
+  d.vendor_id = info.vendor_id;
+  d.vendor = VendorName(info.vendor_id);
+  d.type = TypeName(info.type);
+  d.driver_name = info.driver_name;
+  d.driver_info = info.driver_info;
+  d.driver_version = info.driver_version;
+  d.driver_version_text = DriverVersionText(info.vendor_id, info.driver_version);
+  d.api_version = info.api_version;
+  d.api_version_text = ApiVersionText(info.api_version);
+  d.usable = true;
+  return d;
+}
+
+std::string DescribeDevice(const DeviceListing& d) {
+  std::string driver = d.driver_name.empty() ? d.vendor : d.driver_name;
+  driver += " " + (d.driver_info.empty() ? d.driver_version_text : d.driver_info);
+  return d.name + "; driver " + driver + "; Vulkan " + d.api_version_text;
+}
+
+Result<std::vector<DeviceListing>> ListDevices() {
+  const uint32_t api = InstanceApi();
+  auto instance = CreateInstance(api, nullptr, {}, {});
+  if (!instance) return instance.error();
+  auto all = PhysicalDevices(instance->get());
+  if (!all) return all.error();
+  std::vector<DeviceListing> usable, other;
+  for (VkPhysicalDevice pd : *all) {
+    DeviceListing d = Describe(pd, api);
+    d.usable = GraphicsQueueFamily(pd).has_value();
+    if (!d.usable) d.unusable_reason = "no graphics queue";
+    (d.usable ? usable : other).push_back(std::move(d));
+  }
+  for (size_t i = 0; i < usable.size(); ++i) usable[i].index = uint32_t(i);
+  for (size_t i = 0; i < other.size(); ++i) other[i].index = uint32_t(usable.size() + i);
+  usable.insert(usable.end(), other.begin(), other.end());
+  return usable;
+}
 
 const char* ResultName(VkResult r) {
   switch (r) {
@@ -103,17 +281,7 @@ Error VulkanError(const char* what, VkResult r) {
 
 Result<std::unique_ptr<Context>> Context::Create(const ContextOptions& options) {
   std::unique_ptr<Context> ctx(new Context());
-
-  uint32_t loader_version = VK_API_VERSION_1_0;
-  if (vkEnumerateInstanceVersion(&loader_version) != VK_SUCCESS)
-    loader_version = VK_API_VERSION_1_0;
-  const uint32_t api = std::min<uint32_t>(loader_version, VK_API_VERSION_1_3);
-
-  auto app = Info<VkApplicationInfo>(VK_STRUCTURE_TYPE_APPLICATION_INFO);
-  app.pApplicationName = "ps1x";
-  app.applicationVersion = VK_MAKE_API_VERSION(0, 0, 1, 0);
-  app.pEngineName = "ps1x";
-  app.apiVersion = api;
+  const uint32_t api = InstanceApi();
 
   std::vector<const char*> layers;
   std::vector<const char*> extensions;
@@ -133,23 +301,14 @@ Result<std::unique_ptr<Context>> Context::Create(const ContextOptions& options) 
     ctx->validation_enabled_ = true;
   }
 
-  auto ici = Info<VkInstanceCreateInfo>(VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO);
-  ici.pApplicationInfo = &app;
-  ici.enabledLayerCount = static_cast<uint32_t>(layers.size());
-  ici.ppEnabledLayerNames = layers.data();
-  ici.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
-  ici.ppEnabledExtensionNames = extensions.data();
   // Messages from vkCreateInstance/vkDestroyInstance themselves are caught too.
-  if (ctx->validation_enabled_) ici.pNext = &messenger_info;
-
-  VkInstance instance = VK_NULL_HANDLE;
-  VkResult r = vkCreateInstance(&ici, nullptr, &instance);
-  if (r == VK_ERROR_INCOMPATIBLE_DRIVER || r == VK_ERROR_INITIALIZATION_FAILED)
-    return Error{ErrorKind::kNoDevice, std::string("no Vulkan driver is available (") +
-                                           ResultName(r) + "); install Mesa lavapipe"};
-  if (r != VK_SUCCESS) return VulkanError("vkCreateInstance", r);
-  ctx->owned_instance_ = Instance(instance);
+  auto created =
+      CreateInstance(api, ctx->validation_enabled_ ? &messenger_info : nullptr, layers, extensions);
+  if (!created) return created.error();
+  ctx->owned_instance_ = std::move(*created);
+  VkInstance instance = ctx->owned_instance_.get();
   ctx->instance_ = instance;
+  VkResult r = VK_SUCCESS;
 
   if (ctx->validation_enabled_) {
     auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
@@ -163,26 +322,36 @@ Result<std::unique_ptr<Context>> Context::Create(const ContextOptions& options) 
     ctx->messenger_ = DebugMessenger(instance, messenger, destroy);
   }
 
-  uint32_t count = 0;
-  r = vkEnumeratePhysicalDevices(instance, &count, nullptr);
-  if (r != VK_SUCCESS && r != VK_INCOMPLETE) return VulkanError("vkEnumeratePhysicalDevices", r);
-  std::vector<VkPhysicalDevice> all(count);
-  if (count > 0) {
-    r = vkEnumeratePhysicalDevices(instance, &count, all.data());
-    if (r != VK_SUCCESS && r != VK_INCOMPLETE) return VulkanError("vkEnumeratePhysicalDevices", r);
-  }
+  auto all = PhysicalDevices(instance);
+  if (!all) return all.error();
   std::vector<std::pair<VkPhysicalDevice, uint32_t>> usable;
-  for (uint32_t i = 0; i < count; ++i)
-    if (auto family = GraphicsQueueFamily(all[i])) usable.emplace_back(all[i], *family);
+  for (VkPhysicalDevice pd : *all)
+    if (auto family = GraphicsQueueFamily(pd)) usable.emplace_back(pd, *family);
   if (usable.empty())
     return Error{ErrorKind::kNoDevice,
                  "no Vulkan device with a graphics queue was found; install Mesa lavapipe or "
                  "set VK_DRIVER_FILES"};
-  const uint32_t index = options.device_index.value_or(0);
+  uint32_t index = options.device_index.value_or(0);
+  if (!options.device_name.empty()) {
+    const std::string want = Lower(options.device_name);
+    std::vector<uint32_t> hits;
+    std::string names;
+    for (uint32_t i = 0; i < usable.size(); ++i) {
+      const std::string name = Describe(usable[i].first, api).name;
+      names += (names.empty() ? "" : ", ") + std::to_string(i) + ": " + name;
+      if (Lower(name).find(want) != std::string::npos) hits.push_back(i);
+    }
+    if (hits.size() != 1)
+      return Error{ErrorKind::kNoDevice, std::string(hits.empty() ? "no" : "more than one") +
+                                             " Vulkan device matches '" + options.device_name +
+                                             "'; give a longer name or an index (" + names + ")"};
+    index = hits[0];
+  }
   if (index >= usable.size())
     return Error{ErrorKind::kNoDevice, "Vulkan device index " + std::to_string(index) +
                                            " is out of range (" + std::to_string(usable.size()) +
-                                           " devices)"};
+                                           " usable devices; 'ps1x devices' lists them)"};
+  ctx->info_.index = index;
   ctx->physical_ = usable[index].first;
   ctx->queue_family_ = usable[index].second;
 
@@ -280,6 +449,7 @@ void Context::QueryInfo(bool custom_border_color, bool mirror_clamp) {
   vkGetPhysicalDeviceProperties(physical_, &props);
   info_.name = props.deviceName;
   info_.api_version = props.apiVersion;
+  info_.driver_version = props.driverVersion;
   info_.vendor_id = props.vendorID;
   info_.type = props.deviceType;
   info_.limits = props.limits;

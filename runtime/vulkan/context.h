@@ -21,9 +21,37 @@ struct ContextOptions {
   /// Enables VK_LAYER_KHRONOS_validation and a debug-utils messenger when the layer is
   /// installed; when it is not, the context is created without it (see validation_enabled()).
   bool validation = false;
-  /// Index into the list of physical devices that have a graphics queue; nullopt = the first.
+  /// Index into the list of physical devices that have a graphics queue (the order of
+  /// ListDevices, which `ps1x devices` prints); nullopt = the first.
   std::optional<uint32_t> device_index;
+  /// Picks the usable device whose name contains this text (case-insensitive) instead; an
+  /// ambiguous or unknown name is ErrorKind::kNoDevice with a message listing the devices.
+  std::string device_name;
 };
+
+/// One physical device as the loader reports it, whether ps1x can use it or not.
+struct DeviceListing {
+  uint32_t index = 0;  ///< ContextOptions::device_index of a usable device, else its position
+  std::string name;
+  uint32_t vendor_id = 0;
+  std::string vendor;               ///< "NVIDIA", "AMD", "Intel", "Mesa", ... or the id in hex
+  std::string type;                 ///< "discrete", "integrated", "virtual", "cpu", "other"
+  std::string driver_name;          ///< VkPhysicalDeviceDriverProperties, or "" before Vulkan 1.2
+  std::string driver_info;          ///< the driver's version text, or ""
+  uint32_t driver_version = 0;      ///< VkPhysicalDeviceProperties::driverVersion (raw)
+  std::string driver_version_text;  ///< decoded by the vendor's scheme ("24.2.8", "550.54.14.0")
+  uint32_t api_version = 0;
+  std::string api_version_text;  ///< "1.3.289"
+  bool usable = false;
+  std::string unusable_reason;  ///< why not, when !usable
+};
+
+/// The devices of a fresh instance, usable ones first numbered 0, 1, ... (their
+/// ContextOptions::device_index), then the others. kNoDevice when there is no driver at all.
+Result<std::vector<DeviceListing>> ListDevices();
+
+/// "NAME; driver DRIVER DRIVER_INFO; Vulkan 1.3.289", the device named in every report.
+std::string DescribeDevice(const DeviceListing& d);
 
 /// What the chosen device is and what the runtime may use on it.
 struct DeviceInfo {
@@ -31,7 +59,9 @@ struct DeviceInfo {
   std::string driver_name;  ///< VkPhysicalDeviceDriverProperties (Vulkan 1.2), or ""
   std::string driver_info;  ///< driver version text, or ""
   uint32_t api_version = 0;
+  uint32_t driver_version = 0;  ///< VkPhysicalDeviceProperties::driverVersion (raw)
   uint32_t vendor_id = 0;
+  uint32_t index = 0;  ///< ContextOptions::device_index of this device
   VkPhysicalDeviceType type = VK_PHYSICAL_DEVICE_TYPE_OTHER;
   VkPhysicalDeviceLimits limits{};
   bool timestamps = false;            ///< graphics-queue timestamps usable
@@ -101,6 +131,9 @@ class Context {
   DeviceInfo info_;
   VkPhysicalDeviceMemoryProperties memory_{};
 };
+
+/// The DeviceListing of a created context's device (its name, vendor, driver and versions).
+DeviceListing ListingOf(const DeviceInfo& info);
 
 /// "VK_ERROR_OUT_OF_DEVICE_MEMORY" etc.
 const char* ResultName(VkResult r);

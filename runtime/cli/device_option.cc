@@ -1,0 +1,64 @@
+#include "runtime/cli/device_option.h"
+
+#include <CLI/CLI.hpp>
+
+#ifdef PS1X_HAVE_VULKAN
+#include "runtime/compare/scene_draw.h"
+#include "runtime/vulkan/context.h"
+#endif
+
+namespace ps1x::cli {
+
+void AddDeviceOption(CLI::App* sub, std::string* selection) {
+  sub->add_option("--device", *selection,
+                  "Vulkan device: an index or part of a name, as 'ps1x devices' lists them "
+                  "(default: $PS1X_DEVICE, else the first usable device)");
+}
+
+bool ApplyDeviceOption(const std::string& selection, std::string* error) {
+#ifdef PS1X_HAVE_VULKAN
+  if (!selection.empty()) {
+    vulkan::ContextOptions options;
+    if (!compare::ParseDeviceSelection(selection, &options, error)) {
+      *error = "--device: " + *error;
+      return false;
+    }
+  }
+  compare::SelectProcessDevice(selection);
+#else
+  (void)selection;
+  (void)error;
+#endif
+  return true;
+}
+
+nlohmann::ordered_json DeviceJson() {
+#ifdef PS1X_HAVE_VULKAN
+  const vulkan::Context* context = compare::ProcessContextIfCreated();
+  if (context == nullptr) return nullptr;
+  const vulkan::DeviceListing d = vulkan::ListingOf(context->info());
+  nlohmann::ordered_json j;
+  j["index"] = d.index;
+  j["name"] = d.name;
+  j["vendor"] = d.vendor;
+  j["driver"] = d.driver_name;
+  j["driver_version"] = d.driver_version_text;
+  j["driver_info"] = d.driver_info;
+  j["api_version"] = d.api_version_text;
+  return j;
+#else
+  return nullptr;
+#endif
+}
+
+std::string DeviceText() {
+#ifdef PS1X_HAVE_VULKAN
+  const vulkan::Context* context = compare::ProcessContextIfCreated();
+  if (context == nullptr) return "";
+  return vulkan::DescribeDevice(vulkan::ListingOf(context->info()));
+#else
+  return "";
+#endif
+}
+
+}  // namespace ps1x::cli

@@ -1,0 +1,29 @@
+// `--device INDEX|NAME` of the commands that draw on Vulkan (run, check, fuzz) and the device
+// fields of their JSON output. The PS1X_DEVICE environment variable is the default selection.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace CLI {
+class App;
+}
+
+namespace ps1x::cli {
+
+/// Adds `--device` to `sub`, stored in `*selection`.
+void AddDeviceOption(CLI::App* sub, std::string* selection);
+
+/// Makes `selection` (or PS1X_DEVICE when it is empty) the device of this process's draws.
+/// Returns false with a one-sentence `error` for a selection that cannot name a device.
+bool ApplyDeviceOption(const std::string& selection, std::string* error);
+
+/// {"name", "vendor", "driver", "driver_version", "driver_info", "api_version", "index"} of the
+/// device the process drew on, or null when none was created.
+nlohmann::ordered_json DeviceJson();
+
+/// "NAME; driver DRIVER VERSION; Vulkan X.Y.Z" of the device the process drew on, or "".
+std::string DeviceText();
+
+}  // namespace ps1x::cli

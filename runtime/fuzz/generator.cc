@@ -1,0 +1,997 @@
+#include "runtime/fuzz/generator.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "frontend/frontend.h"
+#include "frontend/ir/printer.h"
+#include "runtime/scene/scene_loader.h"
+
+namespace ps1x::fuzz {
+
+uint64_t Rng::Next() {
+  uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+uint32_t Rng::Below(uint32_t n) {
+  return n <= 1 ? 0 : uint32_t(Next() % n);
+}
+
+float Rng::Uniform(float lo, float hi) {
+  const float u = float(Next() >> 40) / float(1ull << 24);  // [0, 1), 24 bits
+  return lo + (hi - lo) * u;
+}
+
+namespace {
+
+using ir::SrcMod;
+
+constexpr uint8_t kR = 1, kG = 2, kB = 4, kA = 8, kRgb = 7, kAll = 15;
+
+// A source operand being built.
+struct Src {
+  char file = 'c';  // 'r', 'c', 'v', 't'
+  int index = 0;
+  SrcMod mod = SrcMod::kNone;
+  char sel = 0;  // 0 none, 'r' 'g' 'b' 'a' replicate, 'x' .xyz, 'w' .xyw
+};
+
+std::string SrcText(const Src& s) {
+  const std::string reg = std::string(1, s.file) + std::to_string(s.index);
+  std::string t;
+  switch (s.mod) {
+    case SrcMod::kNone:
+      t = reg;
+      break;
+    case SrcMod::kNeg:
+      t = "-" + reg;
+      break;
+    case SrcMod::kBias:
+      t = reg + "_bias";
+      break;
+    case SrcMod::kBiasNeg:
+      t = "-" + reg + "_bias";
+      break;
+    case SrcMod::kBx2:
+      t = reg + "_bx2";
+      break;
+    case SrcMod::kBx2Neg:
+      t = "-" + reg + "_bx2";
+      break;
+    case SrcMod::kComp:
+      t = "1 - " + reg;
+      break;
+    case SrcMod::kX2:
+      t = reg + "_x2";
+      break;
+    case SrcMod::kX2Neg:
+      t = "-" + reg + "_x2";
+      break;
+    case SrcMod::kDz:
+      t = reg + "_dz";
+      break;
+    case SrcMod::kDw:
+      t = reg + "_dw";
+      break;
+  }
+  switch (s.sel) {
+    case 'r':
+    case 'g':
+    case 'b':
+    case 'a':
+      t += std::string(".") + s.sel;
+      break;
+    case 'x':
+      t += ".xyz";
+      break;
+    case 'w':
+      t += ".xyw";
+      break;
+    default:
+      break;
+  }
+  return t;
+}
+
+bool Negates(SrcMod m) {
+  return m == SrcMod::kNeg || m == SrcMod::kBiasNeg || m == SrcMod::kBx2Neg || m == SrcMod::kX2Neg;
+}
+
+std::string MaskText(uint8_t mask) {
+  if (mask == kAll) return "";
+  std::string s = ".";
+  for (int c = 0; c < 4; ++c)
+    if (mask & (1 << c)) s += "rgba"[c];
+  return s;
+}
+
+// The components of the register a source reads, for the channels `channels` of its
+// instruction.
+uint8_t ReadComponents(const Src& s, uint8_t channels) {
+  if (channels == 0) return 0;
+  switch (s.sel) {
+    case 'r':
+      return kR;
+    case 'g':
+      return kG;
+    case 'b':
+      return kB;
+    case 'a':
+      return kA;
+    default:
+      return channels;
+  }
+}
+
+struct TexReg {  // a ps.1.0-1.3 t# register
+  bool written = false;
+  bool readable = false;   // by arithmetic and texture instructions
+  bool dependent = false;  // the result of a dependent read
+  bool from_bem = false;   // written by texbem/texbeml
+  bool read_by_tex = false;
+  bool read_by_bem = false;  // D9: then only texbem/texbeml may read it again (W2700)
+};
+
+struct Instr {
+  std::string op;
+  uint8_t mask = kAll;
+  int dst = 0;  // r#
+  int shift = 0;
+  bool sat = false;
+  std::vector<Src> src;
+  bool coissue = false;
+};
+
+std::string InstrText(const Instr& in) {
+  static const char* kShift[] = {"_d8", "_d4", "_d2", "", "_x2", "_x4", "_x8"};
+  std::string t = in.coissue ? "+" : "";
+  t += in.op;
+  if (in.op == "nop") return t;
+  t += kShift[in.shift + 3];
+  if (in.sat) t += "_sat";
+  t += " r" + std::to_string(in.dst) + MaskText(in.mask);
+  for (const Src& s : in.src) t += ", " + SrcText(s);
+  return t;
+}
+
+class ProgramBuilder {
+ public:
+  ProgramBuilder(Rng& rng, int version) : rng_(rng), ver_(version) {
+    nr_ = ver_ < 14 ? 2 : 6;
+    port_limit_ = {std::pair<char, int>{'c', 2}, std::pair<char, int>{'r', ver_ < 14 ? 2 : 3},
+                   std::pair<char, int>{'t', TexPorts()},
+                   std::pair<char, int>{'v', ver_ == 10 ? 1 : 2}};
+  }
+
+  std::string Build() {
+    out_ = "ps.1." + std::to_string(ver_ - 10) + "\n";
+    Defs();
+    if (ver_ < 14) {
+      LegacyTextureBlock();
+      ArithBlock(8 - arith_used_, /*phase1=*/false);
+    } else {
+      const bool two_phases = rng_.Chance(1, 2);
+      if (two_phases) {
+        Ps14TextureBlock(/*phase1=*/true);
+        ArithBlock(8, /*phase1=*/true);
+        out_ += "phase\n";
+        phase2_ = true;
+        for (int i = 0; i < 6; ++i) {
+          r_[i] &= uint8_t(~kA);  // alpha is lost at the marker
+          tex_written_this_phase_[i] = false;
+        }
+        Ps14TextureBlock(/*phase1=*/false);
+        arith_used_ = 0;
+        ArithBlock(8, /*phase1=*/false);
+      } else {
+        phase2_ = true;
+        Ps14TextureBlock(/*phase1=*/false);
+        ArithBlock(8, /*phase1=*/false);
+      }
+    }
+    return out_;
+  }
+
+ private:
+  int TexPorts() const {
+    switch (ver_) {
+      case 10:
+        return 1;
+      case 11:
+        return 2;
+      case 12:
+      case 13:
+        return 3;
+      default:
+        return 1;
+    }
+  }
+
+  // ---- values -----------------------------------------------------------------------------
+
+  // A def value: finite, biased toward the places where numerics break.
+  float DefValue() {
+    switch (rng_.Below(12)) {
+      case 0:
+        return 0.0f;
+      case 1:
+        return 1.0f;
+      case 2:
+        return -1.0f;
+      case 3:
+        return 1.0f - 1.0f / 255.0f;
+      case 4:  // an exact quantization tie of the 1/255 grid
+        return (float(int(rng_.Below(510)) - 255) + 0.5f) / 255.0f;
+      case 5:  // a value on the grid
+        return float(int(rng_.Below(511)) - 255) / 255.0f;
+      case 6:  // out of range: clamped on load
+        return rng_.Chance(1, 2) ? 1.5f : -2.0f;
+      case 7:
+        return 0.5f;
+      case 8:  // a 4096 tie
+        return (float(int(rng_.Below(8192)) - 4096) + 0.5f) / 4096.0f;
+      default:
+        return std::round(rng_.Uniform(-1.2f, 1.2f) * 1000.0f) / 1000.0f;
+    }
+  }
+
+  void Defs() {
+    const int n = int(rng_.Below(3));
+    for (int i = 0; i < n; ++i) {
+      int c = int(rng_.Below(8));
+      if (defined_[c]) continue;
+      defined_[c] = true;
+      out_ += "def c" + std::to_string(c);
+      for (int k = 0; k < 4; ++k) out_ += ", " + ir::PrintFloat(DefValue());
+      out_ += "\n";
+    }
+  }
+
+  // ---- sources ----------------------------------------------------------------------------
+
+  // A selector for an arithmetic source of `op` writing `mask`.
+  char PickSelector(const std::string& op, uint8_t mask) {
+    const uint32_t k = rng_.Below(10);
+    if (k < 6) return 0;
+    if (ver_ == 10) return 'a';
+    if (ver_ < 14) {
+      if (k >= 8 && mask == kA && op != "dp3" && op != "dp4") return 'b';
+      return 'a';
+    }
+    return "rgba"[rng_.Below(4)];
+  }
+
+  SrcMod PickMod(bool allow) {
+    if (!allow || rng_.Chance(1, 2)) return SrcMod::kNone;
+    static const SrcMod kLegacy[] = {SrcMod::kNeg, SrcMod::kBias,   SrcMod::kBiasNeg,
+                                     SrcMod::kBx2, SrcMod::kBx2Neg, SrcMod::kComp};
+    static const SrcMod k14[] = {SrcMod::kNeg,    SrcMod::kBias, SrcMod::kBiasNeg, SrcMod::kBx2,
+                                 SrcMod::kBx2Neg, SrcMod::kComp, SrcMod::kX2,      SrcMod::kX2Neg};
+    return ver_ < 14 ? kLegacy[rng_.Below(6)] : k14[rng_.Below(8)];
+  }
+
+  // Whether the register of `s` holds the components `need`.
+  bool Readable(const Src& s, uint8_t need) const {
+    switch (s.file) {
+      case 'c':
+        return true;
+      case 'v':
+        return ver_ < 14 || phase2_;
+      case 'r':
+        return (r_[s.index] & need) == need;
+      case 't':
+        return ver_ < 14 && t_[s.index].written && t_[s.index].readable &&
+               !t_[s.index].read_by_bem && !(ver_ == 10 && t_[s.index].read_by_tex);
+    }
+    return false;
+  }
+
+  // Whether a component the source reads was last written with _sat (ps.1.0/1.1 forbid
+  // negating it).
+  bool SaturatedValue(const Src& s, uint8_t comps) const {
+    return s.file == 'r' ? (r_sat_[s.index] & comps) != 0 : false;
+  }
+
+  // A random readable arithmetic source for channels `channels` of `op`; the fallback is a
+  // constant, always readable.
+  Src PickSource(const std::string& op, uint8_t mask, uint8_t channels, bool allow_mod) {
+    for (int attempt = 0; attempt < 12; ++attempt) {
+      Src s;
+      const uint32_t f = rng_.Below(10);
+      if (f < 4) {
+        s.file = 'r';
+        s.index = int(rng_.Below(uint32_t(nr_)));
+      } else if (f < 6) {
+        s.file = 'c';
+        s.index = int(rng_.Below(8));
+      } else if (f < 8) {
+        s.file = 'v';
+        s.index = int(rng_.Below(2));
+      } else {
+        if (ver_ >= 14) continue;
+        s.file = 't';
+        s.index = int(rng_.Below(4));
+      }
+      s.sel = PickSelector(op, mask);
+      if (!Readable(s, ReadComponents(s, channels))) continue;
+      if (s.file == 'r' && s.index == 5 && texdepth_used_) continue;  // r5 is the depth
+      // No modifiers on ps.1.4 constants (a D9-documented rule, W2702).
+      s.mod = PickMod(allow_mod && !(ver_ == 14 && s.file == 'c'));
+      if (ver_ <= 11 && Negates(s.mod) && SaturatedValue(s, ReadComponents(s, channels)))
+        s.mod = SrcMod::kNone;
+      return s;
+    }
+    Src c;
+    c.index = int(rng_.Below(8));
+    return c;
+  }
+
+  // Distinct registers per file among `srcs`.
+  static int Ports(const std::vector<Src>& srcs, char file) {
+    int n = 0;
+    for (size_t i = 0; i < srcs.size(); ++i) {
+      if (srcs[i].file != file) continue;
+      bool seen = false;
+      for (size_t j = 0; j < i; ++j) seen |= srcs[j].file == file && srcs[j].index == srcs[i].index;
+      n += seen ? 0 : 1;
+    }
+    return n;
+  }
+
+  bool PortsOk(const std::vector<Src>& srcs, int limit_override = 0) const {
+    for (const auto& [file, limit] : port_limit_)
+      if (Ports(srcs, file) > (limit_override ? limit_override : limit)) return false;
+    return true;
+  }
+
+  // ---- arithmetic -------------------------------------------------------------------------
+
+  uint8_t PickMask(const std::string& op, bool color_half, bool alpha_half) {
+    if (op == "bem") return kR | kG;
+    if (alpha_half) return kA;
+    if (ver_ < 14) {
+      if (color_half) return kRgb;
+      if (op == "dp3") return rng_.Chance(1, 2) ? kRgb : kAll;
+      const uint32_t k = rng_.Below(4);
+      return k < 2 ? kAll : k == 2 ? kRgb : kA;
+    }
+    if (color_half) {
+      uint8_t m = uint8_t(1 + rng_.Below(7));
+      return m;
+    }
+    if (rng_.Chance(1, 2)) return kAll;
+    return uint8_t(1 + rng_.Below(15));
+  }
+
+  // Builds one arithmetic instruction against the current register state; nullopt when the
+  // attempt broke a rule that cannot be repaired cheaply (the caller tries again).
+  std::optional<Instr> MakeArith(bool phase1, bool color_half, bool alpha_half,
+                                 const std::string& forbid_op, int slots_left) {
+    std::vector<std::string> ops = {"mov", "add", "sub", "mul", "mad", "lrp", "dp3", "cnd"};
+    if (ver_ >= 12) {
+      ops.push_back("dp4");
+      ops.push_back("cmp");
+    }
+    if (ver_ == 14 && phase1 && has_phase_marker_ && !bem_used_ && !color_half && !alpha_half)
+      ops.push_back("bem");
+    Instr in;
+    in.op = ops[rng_.Below(uint32_t(ops.size()))];
+    if (in.op == forbid_op) return std::nullopt;
+    const bool paired = color_half || alpha_half;
+    if (paired && (in.op == "dp4" || in.op == "bem")) return std::nullopt;
+    if (alpha_half && in.op == "dp3") return std::nullopt;
+    const int cost = (ver_ >= 12 && ver_ <= 13 && (in.op == "cmp" || in.op == "dp4")) ? 2
+                     : in.op == "bem"                                                 ? 2
+                                                                                      : 1;
+    if (cost > slots_left) return std::nullopt;
+    if (in.op == "cmp" && ver_ < 14 && cmp_count_ >= 3) return std::nullopt;
+    if (in.op == "dp4" && ver_ < 14 && dp4_count_ >= 4) return std::nullopt;
+    in.mask = PickMask(in.op, color_half, alpha_half);
+    if (color_half && in.op == "dp3" && ver_ < 14) in.mask = kRgb;
+    in.dst = in.op == "bem" ? BemDst() : int(rng_.Below(uint32_t(nr_)));
+    if (in.op == "bem" && in.dst < 0) return std::nullopt;
+    if (in.dst == 5 && texdepth_used_) in.dst = 0;  // nothing may use r5 after texdepth
+    // r0 is the output: write it more often.
+    if (in.op != "bem" && rng_.Chance(1, 3)) in.dst = 0;
+    if (ver_ == 10 && (color_half || alpha_half) && pair_dst_ >= 0) in.dst = pair_dst_;
+
+    static const int kShifts[] = {0, 0, 0, 0, 1, 2, -1, 3, -2, -3};
+    in.shift = kShifts[rng_.Below(ver_ < 14 ? 7 : 10)];
+    in.sat = rng_.Chance(1, 4);
+
+    const int nsrc = (in.op == "mov")                                                         ? 1
+                     : (in.op == "mad" || in.op == "lrp" || in.op == "cnd" || in.op == "cmp") ? 3
+                                                                                              : 2;
+    const uint8_t channels = in.op == "dp3"   ? kRgb
+                             : in.op == "dp4" ? kAll
+                             : in.op == "bem" ? uint8_t(kR | kG)
+                                              : in.mask;
+    for (int i = 0; i < nsrc; ++i) {
+      Src s;
+      if (in.op == "cnd" && i == 0 && ver_ < 14) {
+        s.file = 'r';
+        s.index = 0;
+        s.sel = 'a';
+        if (!Readable(s, kA)) return std::nullopt;
+      } else if (in.op == "bem") {
+        s = PickSource(in.op, in.mask, channels, true);
+        s.sel = 0;
+        if (i == 1 && s.file != 'r') return std::nullopt;
+        if (i == 0 && s.file != 'r' && s.file != 'c') return std::nullopt;
+        if (!Readable(s, channels)) return std::nullopt;
+      } else {
+        s = PickSource(in.op, in.mask, channels, true);
+        if (in.op == "lrp" && i == 0 && ver_ < 14 && s.mod != SrcMod::kComp) s.mod = SrcMod::kNone;
+      }
+      in.src.push_back(s);
+    }
+    if (in.op == "cmp" && ver_ >= 12 && ver_ <= 13)
+      for (const Src& s : in.src)
+        if (s.file == 'r' && s.index == in.dst) return std::nullopt;
+    if (!PortsOk(in.src)) return std::nullopt;
+    return in;
+  }
+
+  // bem's destination: an r# whose stage has not been written by a texture instruction of
+  // this phase (bem's destination names the bump-environment stage).
+  int BemDst() {
+    for (int attempt = 0; attempt < 6; ++attempt) {
+      const int d = int(rng_.Below(6));
+      if (!tex_written_this_phase_[d]) return d;
+    }
+    return -1;
+  }
+
+  void Apply(const Instr& in) {
+    r_[in.dst] |= in.mask;
+    r_sat_[in.dst] = uint8_t((r_sat_[in.dst] & ~in.mask) | (in.sat ? in.mask : 0));
+    if (in.op == "cmp") ++cmp_count_;
+    if (in.op == "dp4") ++dp4_count_;
+    if (in.op == "bem") bem_used_ = true;
+  }
+
+  int Cost(const Instr& in) const {
+    if (in.op == "bem") return 2;
+    if (ver_ >= 12 && ver_ <= 13 && (in.op == "cmp" || in.op == "dp4")) return 2;
+    return 1;
+  }
+
+  void ArithBlock(int slots, bool phase1) {
+    // The last block must leave every component of r0 written: keep one slot for that.
+    const bool last = !phase1;
+    int budget = slots - (last ? 1 : 0);
+    const int want = int(rng_.Below(uint32_t(std::max(budget, 0) + 1)));
+    int used = 0;
+    for (int n = 0; n < 40 && used < want; ++n) {
+      if (rng_.Chance(1, 16)) {  // nop costs nothing
+        out_ += "nop\n";
+        continue;
+      }
+      const bool pair = rng_.Chance(1, 4);
+      if (!pair) {
+        auto in = MakeArith(phase1, false, false, "", budget - used);
+        if (!in) continue;
+        Apply(*in);
+        used += Cost(*in);
+        out_ += InstrText(*in) + "\n";
+        continue;
+      }
+      // A co-issued pair: a colour half and an alpha half, in either order, both reading the
+      // registers as they were before the pair.
+      const bool color_first = rng_.Chance(1, 2);
+      pair_dst_ = -1;
+      auto a = MakeArith(phase1, color_first, !color_first, "", budget - used);
+      if (!a) continue;
+      pair_dst_ = a->dst;
+      // The second half reads the registers before the pair, but the validator also counts
+      // the first half's _sat: avoid negating either.
+      const std::array<uint8_t, 6> sat_before = r_sat_;
+      if (a->sat) r_sat_[a->dst] |= a->mask;
+      std::optional<Instr> b;
+      for (int k = 0; k < 6 && !b; ++k) {
+        b = MakeArith(phase1, !color_first, color_first, a->op == "dp3" ? "dp3" : "", 1);
+        if (b) {
+          std::vector<Src> both = a->src;
+          both.insert(both.end(), b->src.begin(), b->src.end());
+          if (!PortsOk(both, 3)) b.reset();
+        }
+      }
+      pair_dst_ = -1;
+      r_sat_ = sat_before;
+      if (!b) continue;
+      b->coissue = true;
+      Apply(*a);
+      Apply(*b);
+      used += std::max(Cost(*a), Cost(*b));  // a pair costs its costlier half
+      out_ += InstrText(*a) + "\n" + InstrText(*b) + "\n";
+    }
+    arith_used_ += used;
+    if (last) FinishOutput();
+  }
+
+  // Writes the components of r0 that are still unwritten.
+  void FinishOutput() {
+    uint8_t missing = uint8_t(kAll & ~r_[0]);
+    if (missing == 0) return;
+    Instr in;
+    in.op = "mov";
+    in.dst = 0;
+    in.mask = ver_ < 14 ? ((missing & kRgb) && (missing & kA) ? kAll
+                           : (missing & kA)                   ? kA
+                                                              : kRgb)
+                        : missing;
+    in.src.push_back(PickSource("mov", in.mask, in.mask, true));
+    if (ver_ <= 11 && Negates(in.src[0].mod)) in.src[0].mod = SrcMod::kNone;
+    if (in.src[0].file == 'r' && in.src[0].index == 5 && texdepth_used_) in.src[0] = Src{};
+    Apply(in);
+    out_ += InstrText(in) + "\n";
+  }
+
+  // ---- ps.1.0-1.3 texture block -----------------------------------------------------------
+
+  // A t(m), m < below, that a texture instruction may read (`bem`: texbem/texbeml, the only
+  // readers of a register texbem has read).
+  int TexSource(int below, bool bem) {
+    std::vector<int> ok;
+    for (int m = 0; m < below; ++m)
+      if (t_[m].written && t_[m].readable && !t_[m].dependent && !t_[m].from_bem &&
+          (bem || !t_[m].read_by_bem))
+        ok.push_back(m);
+    if (ok.empty()) return -1;
+    return ok[rng_.Below(uint32_t(ok.size()))];
+  }
+
+  void TexWrite(int n, bool readable, bool dependent, bool from_bem = false) {
+    t_[n].written = true;
+    t_[n].readable = readable;
+    t_[n].dependent = dependent;
+    t_[n].from_bem = from_bem;
+  }
+
+  void ReadByTex(int m) { t_[m].read_by_tex = true; }
+
+  std::string TexSrcText(int m, bool texm) {
+    // _bx2 is the one modifier a ps.1.0-1.3 texture source takes (texm* sources from 1.0).
+    return "t" + std::to_string(m) + (texm && rng_.Chance(1, 4) ? "_bx2" : "");
+  }
+
+  void LegacyTextureBlock() {
+    int slots = 4;
+    int next = 0;
+    const int target = int(rng_.Below(5));
+    for (int unit = 0; unit < target && next < 4 && slots > 0; ++unit) {
+      next += int(rng_.Below(2));  // sometimes skip a register
+      if (next >= 4) break;
+      const int m = TexSource(next, false);
+      const int mb = TexSource(next, true);
+      std::vector<std::string> kinds = {"tex", "tex", "texcoord", "texkill"};
+      if (mb >= 0)
+        for (const char* k : {"texbem", "texbeml"}) kinds.push_back(k);
+      if (m >= 0) {
+        for (const char* k : {"texreg2ar", "texreg2gb", "texm3x2"}) kinds.push_back(k);
+        if (ver_ >= 12)
+          for (const char* k : {"texreg2rgb", "texdp3", "texdp3tex"}) kinds.push_back(k);
+        if (next == 1 && m == 0)
+          for (int w = 0; w < 3; ++w) kinds.push_back("texm3x3");
+      }
+      const std::string k = kinds[rng_.Below(uint32_t(kinds.size()))];
+      const std::string tn = "t" + std::to_string(next);
+      if (k == "tex" || k == "texcoord" || k == "texkill") {
+        out_ += k + " " + tn + "\n";
+        TexWrite(next, k != "texkill", false);
+        slots -= 1;
+        next += 1;
+      } else if (k == "texbem" || k == "texbeml") {
+        const int cost = ver_ == 10 ? 2 : 1;
+        if (cost > slots) break;
+        // texbeml also takes an arithmetic slot.
+        if (k == "texbeml") arith_used_ += 1;
+        out_ += k + " " + tn + ", t" + std::to_string(mb) + "\n";
+        ReadByTex(mb);
+        t_[mb].read_by_bem = true;
+        TexWrite(next, true, true, true);
+        slots -= cost;
+        next += 1;
+      } else if (k == "texm3x2") {
+        if (next + 1 >= 4 || slots < 2) continue;
+        const std::string s = TexSrcText(m, true);
+        const bool depth = ver_ == 13 && rng_.Chance(1, 3);
+        out_ += "texm3x2pad " + tn + ", " + s + "\n";
+        out_ += std::string(depth ? "texm3x2depth" : "texm3x2tex") + " t" +
+                std::to_string(next + 1) + ", " + s + "\n";
+        ReadByTex(m);
+        TexWrite(next, false, true);
+        TexWrite(next + 1, !depth, true);
+        slots -= 2;
+        next += 2;
+      } else if (k == "texm3x3") {
+        if (slots < 3) continue;
+        const std::string s = TexSrcText(m, true);
+        std::vector<std::string> ends = {"texm3x3tex", "texm3x3spec", "texm3x3vspec"};
+        if (ver_ >= 12) ends.push_back("texm3x3");
+        const std::string end = ends[rng_.Below(uint32_t(ends.size()))];
+        out_ += "texm3x3pad t1, " + s + "\ntexm3x3pad t2, " + s + "\n" + end + " t3, " + s;
+        if (end == "texm3x3spec") out_ += ", c" + std::to_string(rng_.Below(8));
+        out_ += "\n";
+        ReadByTex(m);
+        TexWrite(1, false, true);
+        TexWrite(2, false, true);
+        TexWrite(3, true, true);
+        slots -= 3;
+        next = 4;
+      } else {  // texreg2ar/gb/rgb, texdp3, texdp3tex
+        out_ += k + " " + tn + ", " + TexSrcText(m, false) + "\n";
+        ReadByTex(m);
+        TexWrite(next, true, true);
+        slots -= 1;
+        next += 1;
+      }
+    }
+    // ps.1.0: every slot but `tex` counts toward the total of 8 with the arithmetic.
+    if (ver_ == 10) {
+      int nontex = 0;
+      size_t pos = 0;
+      while ((pos = out_.find('\n', pos)) != std::string::npos) {
+        const size_t start = pos + 1;
+        const size_t end = out_.find('\n', start);
+        if (end == std::string::npos) break;
+        const std::string line = out_.substr(start, end - start);
+        if (line.rfind("tex", 0) == 0 && line.rfind("tex ", 0) != 0)
+          nontex += line.rfind("texbem", 0) == 0 ? 2 : 1;  // texbem(l): 2 texture slots
+        pos = start;
+      }
+      arith_used_ += nontex;
+    }
+  }
+
+  // ---- ps.1.4 texture block ---------------------------------------------------------------
+
+  void Ps14TextureBlock(bool phase1) {
+    int slots = 6;
+    const int target = int(rng_.Below(4));
+    bool kill_done = false;
+    for (int unit = 0; unit < target && slots > 0; ++unit) {
+      const int d = int(rng_.Below(6));
+      if (tex_written_this_phase_[d]) continue;
+      if (d == 5 && texdepth_used_) continue;
+      const uint32_t k = rng_.Below(10);
+      if (!phase1 && k == 9 && !texdepth_used_ && (r_[5] & (kR | kG)) == (kR | kG) &&
+          !tex_written_this_phase_[5]) {
+        out_ += "texdepth r5\n";
+        texdepth_used_ = true;
+        slots -= 1;
+        continue;
+      }
+      if (!phase1 && k == 8 && !kill_done) {
+        // texkill of a coordinate set, or of a register written in phase 1.
+        const int tcoord = int(rng_.Below(6));
+        out_ += "texkill t" + std::to_string(tcoord) + "\n";
+        kill_done = true;
+        slots -= 1;
+        continue;
+      }
+      std::string src;
+      bool texcrd = k >= 6;
+      uint8_t mask = kAll;
+      if (!phase1 && k < 3) {
+        // A dependent read from an r# whose xyz phase 1 wrote.
+        std::vector<int> ok;
+        for (int m = 0; m < 6; ++m)
+          if ((phase1_xyz_[m]) && !tex_written_this_phase_[m] && !(texdepth_used_ && m == 5))
+            ok.push_back(m);
+        if (ok.empty() || texcrd) continue;
+        const int m = ok[rng_.Below(uint32_t(ok.size()))];
+        Src s;
+        s.file = 'r';
+        s.index = m;
+        s.sel = rng_.Chance(1, 2) ? 'x' : 0;
+        if (dz_count_ < 2 && rng_.Chance(1, 3)) {
+          s.mod = SrcMod::kDz;
+          s.sel = 'x';
+          ++dz_count_;
+        }
+        src = SrcText(s);
+      } else {
+        Src s;
+        s.file = 't';
+        s.index = int(rng_.Below(6));
+        const char sel = t_selector_[s.index];
+        const bool dw = rng_.Chance(1, 4) && sel != 'x';
+        if (dw) {
+          s.mod = SrcMod::kDw;
+          s.sel = 'w';
+        } else if (sel != 0) {
+          s.sel = sel;
+        } else {
+          s.sel = rng_.Chance(1, 2) ? 'x' : (rng_.Chance(1, 2) ? 'w' : 0);
+          if (s.sel == 0 && texcrd) s.sel = 'x';
+        }
+        if (texcrd && s.sel == 0) s.sel = 'x';
+        // No selector reads like .xyz for the one-selector-per-t# rule.
+        t_selector_[s.index] = s.sel == 'w' ? 'w' : 'x';
+        // texcrd writes .rgb, or .rg with a _dw source (reference §10).
+        if (texcrd) mask = s.mod == SrcMod::kDw ? uint8_t(kR | kG) : kRgb;
+        src = SrcText(s);
+      }
+      out_ += std::string(texcrd ? "texcrd" : "texld") + " r" + std::to_string(d) +
+              (texcrd ? MaskText(mask) : "") + ", " + src + "\n";
+      tex_written_this_phase_[d] = true;
+      r_[d] = texcrd ? uint8_t((r_[d] & ~kAll) | mask) : kAll;
+      if (texcrd && mask == (kR | kG)) r_[d] &= uint8_t(~kB);
+      r_sat_[d] = 0;
+      if (phase1 && (r_[d] & kRgb) == kRgb) phase1_xyz_[d] = true;
+      slots -= 1;
+    }
+    if (phase1) has_phase_marker_ = true;
+  }
+
+  Rng& rng_;
+  int ver_;
+  int nr_ = 2;
+  std::array<std::pair<char, int>, 4> port_limit_{};
+  std::string out_;
+  std::array<bool, 8> defined_{};
+  std::array<uint8_t, 6> r_{};
+  std::array<uint8_t, 6> r_sat_{};  // components last written with _sat
+  std::array<TexReg, 6> t_{};
+  std::array<bool, 6> tex_written_this_phase_{};
+  std::array<bool, 6> phase1_xyz_{};
+  std::array<char, 6> t_selector_{};
+  int arith_used_ = 0;
+  int cmp_count_ = 0;
+  int dp4_count_ = 0;
+  int dz_count_ = 0;
+  int pair_dst_ = -1;
+  bool bem_used_ = false;
+  bool texdepth_used_ = false;
+  bool phase2_ = false;
+  bool has_phase_marker_ = false;
+};
+
+// ---- scenes ---------------------------------------------------------------------------------
+
+// An input or API-constant component, biased toward the extremes.
+float ExtremeValue(Rng& rng, bool allow_special) {
+  switch (rng.Below(16)) {
+    case 0:
+      return 0.0f;
+    case 1:
+      return 1.0f;
+    case 2:
+      return -1.0f;
+    case 3:
+      return 1.0f - 1.0f / 255.0f;
+    case 4:
+      return (float(rng.Below(255)) + 0.5f) / 255.0f;  // a tie
+    case 5:
+      return float(rng.Below(256)) / 255.0f;  // on the grid
+    case 6:
+      return 0.5f;
+    case 7:
+      return rng.Chance(1, 2) ? 1.0e-40f : -3.0e-39f;  // denormals
+    case 8:
+      return rng.Chance(1, 2) ? 8.0f : -8.0f;  // the ps.1.4 range bounds
+    case 9:
+      if (allow_special) {
+        const uint32_t k = rng.Below(3);
+        return k == 0   ? std::numeric_limits<float>::quiet_NaN()
+               : k == 1 ? std::numeric_limits<float>::infinity()
+                        : -std::numeric_limits<float>::infinity();
+      }
+      return 2.0f;
+    case 10:
+      return (float(int(rng.Below(8192)) - 4096) + 0.5f) / 4096.0f;
+    default:
+      return std::round(rng.Uniform(-1.5f, 1.5f) * 1000.0f) / 1000.0f;
+  }
+}
+
+nlohmann::ordered_json Number(float v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  // The shortest decimal that reads back as the same float.
+  return std::stod(ir::PrintFloat(v));
+}
+
+nlohmann::ordered_json Vec(Rng& rng, bool special, float lo = -2.0f, float hi = 2.0f) {
+  nlohmann::ordered_json a = nlohmann::ordered_json::array();
+  for (int i = 0; i < 4; ++i) {
+    float v = ExtremeValue(rng, special);
+    if (!special) v = std::min(std::max(v, lo), hi);
+    a.push_back(Number(v));
+  }
+  return a;
+}
+
+nlohmann::ordered_json InputValue(Rng& rng, bool coordinate) {
+  const float lo = coordinate ? -1.5f : -0.25f, hi = coordinate ? 2.5f : 1.25f;
+  if (rng.Chance(1, 3)) return Vec(rng, false, lo, hi);
+  nlohmann::ordered_json g;
+  g["top_left"] = Vec(rng, false, lo, hi);
+  g["top_right"] = Vec(rng, false, lo, hi);
+  g["bottom_left"] = Vec(rng, false, lo, hi);
+  return g;
+}
+
+// What kind of texture stage `s` wants, from the instruction that samples it.
+std::string StageType(const ir::Program& p, int s, Rng& rng) {
+  using ir::Opcode;
+  for (size_t i = 0; i < p.instructions.size(); ++i) {
+    const ir::Instruction& in = p.instructions[i];
+    if (!ir::IsTexture(in.op) || !in.has_dst || in.dst.reg.index != s) continue;
+    switch (in.op) {
+      case Opcode::kTexreg2rgb:
+      case Opcode::kTexm3x3tex:
+      case Opcode::kTexm3x3spec:
+      case Opcode::kTexm3x3vspec:
+        return rng.Chance(2, 3) ? "cube" : "3d";
+      case Opcode::kTexdp3tex:
+        return rng.Chance(1, 2) ? "1d" : "2d";
+      case Opcode::kTexbem:
+      case Opcode::kTexbeml:
+      case Opcode::kTexreg2ar:
+      case Opcode::kTexreg2gb:
+      case Opcode::kTexm3x2tex:
+        return "2d";
+      default: {
+        static const char* kAny[] = {"2d", "2d", "2d", "1d", "3d", "cube"};
+        return kAny[rng.Below(6)];
+      }
+    }
+  }
+  return "2d";
+}
+
+// Whether stage `s` is read as a bump map (the source of texbem/texbeml/texm/...).
+bool BumpSource(const ir::Program& p, int s) {
+  for (const ir::Instruction& in : p.instructions)
+    if ((in.op == ir::Opcode::kTexbem || in.op == ir::Opcode::kTexbeml) && in.num_src > 0 &&
+        in.src[0].reg.file == ir::RegFile::kTexture && in.src[0].reg.index == s)
+      return true;
+  return false;
+}
+
+nlohmann::ordered_json Texture(Rng& rng, const std::string& type, bool bump,
+                               const GeneratorOptions& o) {
+  nlohmann::ordered_json t;
+  t["type"] = type;
+  static const char* kFormats[] = {"rgba8",    "rgba8",  "rgba8",  "v8u8", "q8w8v8u8",
+                                   "x8l8v8u8", "l6v5u5", "v16u16", "r16",  "l16"};
+  static const char* kBump[] = {"v8u8", "q8w8v8u8", "x8l8v8u8", "l6v5u5", "v16u16"};
+  const std::string format =
+      bump && rng.Chance(3, 4) ? kBump[rng.Below(5)] : kFormats[rng.Below(10)];
+  int w = 1 + int(rng.Below(4)), h = 1 + int(rng.Below(4)), d = 1 + int(rng.Below(2));
+  size_t texels = 0;
+  if (type == "1d") {
+    t["size"] = w;
+    texels = size_t(w);
+  } else if (type == "2d") {
+    t["size"] = {w, h};
+    texels = size_t(w * h);
+  } else if (type == "3d") {
+    t["size"] = {w, h, d};
+    texels = size_t(w * h * d);
+  } else {
+    t["size"] = w;
+    texels = size_t(6 * w * w);
+  }
+  t["format"] = format;
+  struct Range {
+    int n;
+    int lo[4];
+    int hi[4];
+  };
+  Range r{};
+  if (format == "rgba8")
+    r = {4, {0, 0, 0, 0}, {255, 255, 255, 255}};
+  else if (format == "v8u8")
+    r = {2, {-128, -128}, {127, 127}};
+  else if (format == "q8w8v8u8")
+    r = {4, {-128, -128, -128, -128}, {127, 127, 127, 127}};
+  else if (format == "x8l8v8u8")
+    r = {4, {-128, -128, 0, 0}, {127, 127, 255, 255}};
+  else if (format == "l6v5u5")
+    r = {3, {-16, -16, 0}, {15, 15, 63}};
+  else if (format == "v16u16")
+    r = {2, {-32768, -32768}, {32767, 32767}};
+  else
+    r = {1, {0}, {65535}};
+  nlohmann::ordered_json all = nlohmann::ordered_json::array();
+  for (size_t i = 0; i < texels; ++i) {
+    nlohmann::ordered_json px = nlohmann::ordered_json::array();
+    for (int c = 0; c < r.n; ++c) {
+      const uint32_t k = rng.Below(6);
+      const int mid = (r.lo[c] + r.hi[c]) / 2;
+      const int v = k == 0   ? r.lo[c]
+                    : k == 1 ? r.hi[c]
+                    : k == 2 ? (r.lo[c] < 0 ? 0 : mid)
+                             : r.lo[c] + int(rng.Below(uint32_t(r.hi[c] - r.lo[c] + 1)));
+      px.push_back(v);
+    }
+    all.push_back(std::move(px));
+  }
+  t["texels"] = std::move(all);
+  t["filter"] = int(rng.Below(100)) < o.linear_percent ? "linear" : "point";
+  static const char* kAddress[] = {"wrap", "clamp", "mirror", "border"};
+  t["address"] = kAddress[rng.Below(4)];
+  return t;
+}
+
+}  // namespace
+
+std::optional<ir::Program> CompileShader(const std::string& text, std::string* error) {
+  SourceFile file("(generated).psh", text);
+  FrontendResult r = CompileText(file);
+  if (!r.program) {
+    if (error != nullptr) *error = r.diagnostics.Format(file);
+    return std::nullopt;
+  }
+  return r.program;
+}
+
+nlohmann::ordered_json MakeScene(const ir::Program& program, const std::string& shader, Rng& rng,
+                                 const GeneratorOptions& o) {
+  const scene::ShaderUse use = scene::FindShaderUse(program);
+  nlohmann::ordered_json s;
+  s["shader_source"] = shader;
+  s["size"] = {o.width, o.height};
+  nlohmann::ordered_json constants = nlohmann::ordered_json::object();
+  for (int c = 0; c < 8; ++c)
+    if (use.constants[c]) constants["c" + std::to_string(c)] = Vec(rng, rng.Chance(1, 6));
+  if (!constants.empty()) s["constants"] = std::move(constants);
+  nlohmann::ordered_json inputs = nlohmann::ordered_json::object();
+  for (int v = 0; v < 2; ++v)
+    if (use.colors[v]) inputs["v" + std::to_string(v)] = InputValue(rng, false);
+  for (int t = 0; t < 6; ++t)
+    if (use.texcoords[t]) inputs["t" + std::to_string(t)] = InputValue(rng, true);
+  if (!inputs.empty()) s["inputs"] = std::move(inputs);
+  nlohmann::ordered_json textures = nlohmann::ordered_json::object();
+  for (int t = 0; t < 6; ++t) {
+    if (!use.sampled[t] && !use.bumpenv[t]) continue;
+    nlohmann::ordered_json tex =
+        use.sampled[t] ? Texture(rng, StageType(program, t, rng), BumpSource(program, t), o)
+                       : nlohmann::ordered_json::object();
+    if (use.bumpenv[t]) {
+      nlohmann::ordered_json m = nlohmann::ordered_json::array();
+      for (int i = 0; i < 4; ++i) {
+        const uint32_t k = rng.Below(5);
+        m.push_back(k == 0   ? 0.0
+                    : k == 1 ? 1.0
+                    : k == 2 ? -1.0
+                    : k == 3 ? 0.5
+                             : std::round(rng.Uniform(-2, 2) * 100) / 100);
+      }
+      tex["bumpenv"] = std::move(m);
+    }
+    if (use.luminance[t]) {
+      tex["lscale"] = rng.Chance(1, 2) ? 1.0 : std::round(rng.Uniform(-2, 4) * 100) / 100;
+      tex["loffset"] = rng.Chance(1, 2) ? 0.0 : std::round(rng.Uniform(-1, 1) * 100) / 100;
+    }
+    if (use.projects[t] && rng.Chance(1, 4)) tex["projected"] = int(2 + rng.Below(3));
+    textures[std::to_string(t)] = std::move(tex);
+  }
+  if (!textures.empty()) s["textures"] = std::move(textures);
+  return s;
+}
+
+Case GenerateCase(uint64_t seed, uint64_t index, const GeneratorOptions& o) {
+  Rng rng(seed * 0x100000001B3ull ^ (index + 0x51ED270B27ull));
+  Case c;
+  c.seed = seed;
+  c.index = index;
+  const int lo = std::clamp(o.min_version, 10, 14), hi = std::clamp(o.max_version, lo, 14);
+  c.version = lo + int(rng.Below(uint32_t(hi - lo + 1)));
+  ProgramBuilder builder(rng, c.version);
+  c.shader = builder.Build();
+  c.program = CompileShader(c.shader, &c.rejection);
+  if (c.program) c.scene = MakeScene(*c.program, c.shader, rng, o);
+  return c;
+}
+
+}  // namespace ps1x::fuzz

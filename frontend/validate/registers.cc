@@ -213,6 +213,9 @@ void CheckCndCmp(Context& ctx, const ir::Instruction& ins) {
 }  // namespace
 
 void CheckRegisters(Context& ctx) {
+  // `def c8, ...` names a constant that does not exist, like any other c8.
+  for (const ir::Constant& def : ctx.program.defs)
+    CheckIndex(ctx, {RegFile::kConst, def.index}, def.span);
   for (size_t i = 0; i < ctx.size(); ++i) {
     const ir::Instruction& ins = ctx.At(i);
     if (!ctx.usable[i]) {

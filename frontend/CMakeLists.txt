@@ -1,6 +1,8 @@
-# ps1x_frontend: sources, diagnostics, the IR, lexer, parser, printer and validator.
+# ps1x_frontend: sources, diagnostics, the IR, lexer, parser, printer, validator, and the
+# token-stream reader and writer (bytecode/).
 file(GLOB PS1X_FRONTEND_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/*.cc
+     ${CMAKE_CURRENT_SOURCE_DIR}/bytecode/*.cc
      ${CMAKE_CURRENT_SOURCE_DIR}/ir/*.cc
      ${CMAKE_CURRENT_SOURCE_DIR}/validate/*.cc)
 add_library(ps1x_frontend STATIC ${PS1X_FRONTEND_SOURCES})

@@ -32,13 +32,19 @@ std::string Printable(std::string_view s) {
 void FormatOne(std::string& out, const SourceFile& file, Severity sev, Span span,
                const std::string& message, const std::string& code) {
   LineCol lc = file.Locate(span.begin);
-  out += file.name() + ":" + std::to_string(lc.line) + ":" + std::to_string(lc.column) + ": " +
-         SeverityName(sev) + ": " + message;
+  // A token stream's listing is located by the byte offset of the token a line shows.
+  std::string gutter = std::to_string(lc.line);
+  std::string where = gutter + ":" + std::to_string(lc.column);
+  if (file.IsListing()) {
+    char buf[16];
+    std::snprintf(buf, sizeof buf, "+0x%04x", unsigned(file.StreamOffset(lc.line)));
+    where = gutter = buf;
+  }
+  out += file.name() + ":" + where + ": " + SeverityName(sev) + ": " + message;
   if (!code.empty()) out += " [" + code + "]";
   out += "\n";
   std::string_view line = file.Line(lc.line);
   if (line.size() > 400) return;  // do not echo huge lines
-  std::string gutter = std::to_string(lc.line);
   out += " " + gutter + " | " + Printable(line) + "\n";
   out += " " + std::string(gutter.size(), ' ') + " | ";
   for (uint32_t i = 1; i < lc.column && i <= line.size(); ++i)

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace ps1x {
@@ -38,10 +39,21 @@ class SourceFile {
   /// The text of 1-based line `line`, without its line terminator.
   std::string_view Line(uint32_t line) const;
 
+  /// Marks the text as the disassembly listing of a token stream: `offsets[i]` is the byte
+  /// offset in the stream of the token that line i + 1 shows. Diagnostics then print
+  /// `FILE:+0x001c:` instead of `FILE:LINE:COL:` (frontend/bytecode/reader.h).
+  void SetStreamOffsets(std::vector<uint32_t> offsets) { stream_offsets_ = std::move(offsets); }
+  bool IsListing() const { return !stream_offsets_.empty(); }
+  /// Stream byte offset of 1-based listing line `line` (0 when out of range).
+  uint32_t StreamOffset(uint32_t line) const {
+    return line >= 1 && line <= stream_offsets_.size() ? stream_offsets_[line - 1] : 0;
+  }
+
  private:
   std::string name_;
   std::string text_;
-  std::vector<uint32_t> line_starts_;  // byte offset of the start of each line
+  std::vector<uint32_t> line_starts_;     // byte offset of the start of each line
+  std::vector<uint32_t> stream_offsets_;  // listing of a token stream: see SetStreamOffsets
 };
 
 /// The largest input file ps1x reads (shader and scene text): spans are 32-bit offsets, and a

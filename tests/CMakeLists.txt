@@ -10,7 +10,7 @@ function(ps1x_add_test name)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(dir frontend validate numeric interpreter geometry scene backend vulkan compare pow cli fuzz differential api article)
+foreach(dir frontend bytecode validate numeric interpreter geometry scene backend vulkan compare pow cli fuzz differential api article)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

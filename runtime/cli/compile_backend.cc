@@ -103,6 +103,8 @@ int EmitBackend(const ir::Program& program, const SourceFile& source,
   }
   switch (request.emit) {
     case EmitKind::kIr:
+    case EmitKind::kBytecode:
+    case EmitKind::kBytecodeHex:
       break;  // already written by the compile command
     case EmitKind::kGlsl:
       if (!WriteBytes(request.output_path, out->glsl.data(), out->glsl.size())) return kExitUsage;

@@ -11,11 +11,11 @@
 
 namespace ps1x::cli {
 
-enum class EmitKind { kIr, kGlsl, kSpirv, kSpirvAsm };
+enum class EmitKind { kIr, kGlsl, kSpirv, kSpirvAsm, kBytecode, kBytecodeHex };
 
 struct CompileBackendRequest {
-  /// What to write to `output_path`. For kIr the compile command has already written the IR,
-  /// and only the reflection (if asked for) remains to be done.
+  /// What to write to `output_path`. For kIr, kBytecode and kBytecodeHex the compile command
+  /// has already written the output, and only the reflection (if asked for) remains to be done.
   EmitKind emit = EmitKind::kGlsl;
   std::string output_path;  ///< empty: standard output
   /// The `--precision` text as given (empty: the per-version default). The compile command

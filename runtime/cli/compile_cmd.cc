@@ -1,9 +1,12 @@
-// `ps1x compile SHADER [-o OUT] [--emit ir|glsl|spirv|spirv-asm] [--precision P]
+// `ps1x compile SHADER [-o OUT] [--emit ir|glsl|spirv|spirv-asm|bytecode|bytecode-hex]
+//                      [--input-format text|bytecode|hex] [--skip-validation] [--precision P]
 //                      [--reflect FILE] [--sampler STAGE=TYPE]... [--projected STAGE=N]...`
 //
-// SHADER is a path or `-` for standard input. Diagnostics go to stderr; the result goes to
-// OUT or standard output. Exit codes: 0 success (warnings may have been printed), 1 the
-// shader has errors, 2 bad usage, including a SHADER or OUT that cannot be read or written
+// SHADER is a path or `-` for standard input: ps.1.x text, a binary token stream or a hex
+// token list, recognised by content unless --input-format names the form (docs/bytecode.md).
+// Diagnostics go to stderr; the result goes to OUT or standard output. Exit codes: 0 success
+// (warnings may have been printed), 1 the shader has errors, 2 bad usage, including a SHADER or OUT
+// that cannot be read or written
 // (`ps1x: error: cannot read 'X': reason`).
 #include <CLI/CLI.hpp>
 
@@ -15,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include "frontend/bytecode/input.h"
+#include "frontend/bytecode/writer.h"
 #include "frontend/frontend.h"
 #include "frontend/ir/printer.h"
 #include "frontend/source.h"
@@ -33,6 +38,8 @@ struct CompileOptions {
   std::string reflect;
   std::vector<std::string> samplers;
   std::vector<std::string> projected;
+  bytecode::InputFormat input_format = bytecode::InputFormat::kAuto;
+  bool skip_validation = false;
 };
 
 bool WriteAll(const std::string& path, const std::string& text, std::string& error) {
@@ -60,12 +67,21 @@ int RunCompile(const CompileOptions& o) {
     std::fprintf(stderr, "ps1x: error: cannot read '%s': %s\n", o.shader.c_str(), error.c_str());
     return kExitUsage;
   }
-  SourceFile source(o.shader == "-" ? "<stdin>" : o.shader, std::move(text));
-  FrontendResult result = CompileText(source);
-  std::string diags = result.diagnostics.Format(source);
-  std::fputs(diags.c_str(), stderr);
-  if (!result.program) return kExitInvalidInput;
-  const ir::Program& program = *result.program;
+  if (o.skip_validation && (o.emit == EmitKind::kGlsl || o.emit == EmitKind::kSpirv ||
+                            o.emit == EmitKind::kSpirvAsm || !o.reflect.empty())) {
+    std::fprintf(stderr,
+                 "ps1x: error: --skip-validation leaves the shader unchecked, so only --emit ir, "
+                 "bytecode and bytecode-hex accept it (not glsl, spirv, spirv-asm or --reflect)\n");
+    return kExitUsage;
+  }
+  FrontendOptions frontend;
+  frontend.skip_validation = o.skip_validation;
+  bytecode::CompiledInput input = bytecode::CompileInput(o.shader == "-" ? "<stdin>" : o.shader,
+                                                         std::move(text), o.input_format, frontend);
+  std::fputs(input.Format().c_str(), stderr);
+  if (!input.program) return kExitInvalidInput;
+  const ir::Program& program = *input.program;
+  const SourceFile& source = *input.file;
 
   if (!o.precision.empty()) {
     std::string why;
@@ -75,8 +91,18 @@ int RunCompile(const CompileOptions& o) {
       return kExitUsage;
     }
   }
-  if (o.emit == EmitKind::kIr) {
-    if (!WriteAll(o.output, ir::Print(program), error)) {
+  if (o.emit == EmitKind::kBytecode || o.emit == EmitKind::kBytecodeHex) {
+    if (std::string why = bytecode::EncodingProblem(program); !why.empty()) {
+      std::fprintf(stderr, "%s: error: %s\n", source.name().c_str(), why.c_str());
+      return kExitInvalidInput;
+    }
+  }
+  if (o.emit == EmitKind::kIr || o.emit == EmitKind::kBytecode ||
+      o.emit == EmitKind::kBytecodeHex) {
+    std::string out = o.emit == EmitKind::kIr         ? ir::Print(program)
+                      : o.emit == EmitKind::kBytecode ? bytecode::ToBytes(bytecode::Write(program))
+                                                      : bytecode::ToHex(bytecode::Write(program));
+    if (!WriteAll(o.output, out, error)) {
       std::fprintf(stderr, "ps1x: error: cannot write '%s': %s\n", o.output.c_str(), error.c_str());
       return kExitUsage;
     }
@@ -105,17 +131,32 @@ Action AddCompileCommand(CLI::App& root) {
   auto options = std::make_shared<CompileOptions>();
   CLI::App* cmd = root.add_subcommand(
       "compile", "Parse and validate a ps.1.x shader and print it as IR, GLSL or SPIR-V");
-  cmd->add_option("SHADER", options->shader, "ps.1.x source file, or '-' for standard input")
+  cmd->add_option("SHADER", options->shader,
+                  "ps.1.x source, token stream or hex token list, or '-' for standard input")
       ->required();
   cmd->add_option("-o,--output", options->output, "output file (default: standard output)");
   const std::map<std::string, EmitKind> kinds = {{"ir", EmitKind::kIr},
                                                  {"glsl", EmitKind::kGlsl},
                                                  {"spirv", EmitKind::kSpirv},
-                                                 {"spirv-asm", EmitKind::kSpirvAsm}};
+                                                 {"spirv-asm", EmitKind::kSpirvAsm},
+                                                 {"bytecode", EmitKind::kBytecode},
+                                                 {"bytecode-hex", EmitKind::kBytecodeHex}};
   cmd->add_option("--emit", options->emit,
-                  "what to write: ir (canonical ps.1.x, default), "
-                  "glsl, spirv (binary) or spirv-asm")
+                  "what to write: ir (canonical ps.1.x, default), glsl, spirv (binary), "
+                  "spirv-asm, bytecode (the D3D8 token stream, little-endian binary) or "
+                  "bytecode-hex (the tokens as a C array body)")
       ->transform(CLI::CheckedTransformer(kinds, CLI::ignore_case));
+  const std::map<std::string, bytecode::InputFormat> formats = {
+      {"text", bytecode::InputFormat::kText},
+      {"bytecode", bytecode::InputFormat::kBytecode},
+      {"hex", bytecode::InputFormat::kHex}};
+  cmd->add_option("--input-format", options->input_format,
+                  "read SHADER as text, bytecode (a binary token stream) or hex (a C-style "
+                  "list of 32-bit hex tokens); default: recognised by content")
+      ->transform(CLI::CheckedTransformer(formats, CLI::ignore_case));
+  cmd->add_flag("--skip-validation", options->skip_validation,
+                "do not check the per-version rules (with --emit ir, bytecode or "
+                "bytecode-hex only)");
   cmd->add_option("--precision", options->precision,
                   "numeric model: float, clamp, fixed8, fixed12, default, or a custom list "
                   "such as range=8,step=1/4096");

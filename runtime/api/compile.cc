@@ -7,6 +7,8 @@
 #include "backend/glsl/writer.h"
 #include "backend/reflection.h"
 #include "backend/spirv/compiler.h"
+#include "frontend/bytecode/reader.h"
+#include "frontend/bytecode/writer.h"
 #include "frontend/diagnostics.h"
 #include "frontend/frontend.h"
 #include "frontend/ir/printer.h"
@@ -19,6 +21,7 @@ namespace {
 // Diagnostic codes of the embedding API (options that do not fit the shader).
 constexpr uint16_t kInvalidPrecision = 5001;
 constexpr uint16_t kInvalidProjection = 5002;
+constexpr uint16_t kSkippedValidation = 5003;
 
 Message::Severity ToPublic(Severity s) {
   switch (s) {
@@ -42,6 +45,7 @@ Message Locate(const SourceFile& file, Message::Severity severity, Span span, st
   m.begin = span.begin;
   m.end = span.end;
   m.text = std::move(text);
+  if (file.IsListing()) m.stream_offset = file.StreamOffset(lc.line);
   return m;
 }
 
@@ -102,23 +106,37 @@ bool Reflection::ReadsConstant(int index) const {
                      [index](const ConstantInfo& c) { return c.index == index; });
 }
 
-CompileResult Compile(std::string_view source, std::string_view file_name,
-                      const CompileOptions& options) {
-  CompileResult result;
-  auto file = std::make_shared<SourceFile>(std::string(file_name), std::string(source));
+namespace {
+
+FrontendOptions ToFrontend(const CompileOptions& options) {
   FrontendOptions frontend;
   frontend.validate.strict_d9 = options.strict;
-  FrontendResult parsed = CompileText(*file, frontend);
-  Diagnostics& diags = parsed.diagnostics;
-  if (!parsed.program || diags.HasErrors()) {
+  frontend.skip_validation = options.skip_validation;
+  return frontend;
+}
+
+// Everything after the front end, for text and token input alike. `file` is the text or the
+// token stream's listing that the diagnostics point into.
+CompileResult Finish(std::shared_ptr<const SourceFile> file, std::optional<ir::Program> parsed,
+                     Diagnostics& diags, const CompileOptions& options) {
+  CompileResult result;
+  if (!parsed || diags.HasErrors()) {
     FillDiagnostics(*file, diags, &result);
     return result;
   }
   auto shader = std::make_shared<Shader>();
   shader->source = file;
-  shader->program = std::move(*parsed.program);
+  shader->program = std::move(*parsed);
   const ir::Program& program = shader->program;
   result.version_code = program.version.code();
+  if (bytecode::EncodingProblem(program).empty()) result.bytecode = bytecode::Write(program);
+  if (options.skip_validation && options.emit_glsl) {
+    diags.AddError(program.version_span, kSkippedValidation,
+                   "a program read with skip_validation cannot be translated; turn emit_glsl "
+                   "off or validate it");
+    FillDiagnostics(*file, diags, &result);
+    return result;
+  }
 
   if (options.numeric) {
     shader->model = api::FromPublic(*options.numeric);
@@ -177,6 +195,34 @@ CompileResult Compile(std::string_view source, std::string_view file_name,
   FillDiagnostics(*file, diags, &result);
   result.shader = std::move(shader);
   return result;
+}
+
+CompileResult FinishBytecode(bytecode::ReadResult read, const CompileOptions& options) {
+  CompileResult result = Finish(read.listing, std::move(read.program), read.diagnostics, options);
+  for (bytecode::Comment& c : read.comments) result.comments.push_back(std::move(c.payload));
+  return result;
+}
+
+}  // namespace
+
+CompileResult Compile(std::string_view source, std::string_view file_name,
+                      const CompileOptions& options) {
+  auto file = std::make_shared<SourceFile>(std::string(file_name), std::string(source));
+  FrontendResult parsed = CompileText(*file, ToFrontend(options));
+  return Finish(file, std::move(parsed.program), parsed.diagnostics, options);
+}
+
+CompileResult CompileBytecode(std::span<const uint32_t> tokens, std::string_view file_name,
+                              const CompileOptions& options) {
+  return FinishBytecode(bytecode::Read(std::string(file_name), tokens, ToFrontend(options)),
+                        options);
+}
+
+CompileResult CompileBytecode(std::span<const std::byte> bytes, std::string_view file_name,
+                              const CompileOptions& options) {
+  std::string_view view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  return FinishBytecode(bytecode::ReadBytes(std::string(file_name), view, ToFrontend(options)),
+                        options);
 }
 
 std::optional<std::string> DisassembleSpirv(const std::vector<uint32_t>& words,

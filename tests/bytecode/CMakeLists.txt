@@ -7,3 +7,6 @@ ps1x_add_test(ps1x_bytecode_test
 ps1x_add_test(ps1x_bytecode_cli_test SOURCES cli_test.cc)
 target_compile_definitions(ps1x_bytecode_cli_test PRIVATE PS1X_EXE="$<TARGET_FILE:ps1x>")
 add_dependencies(ps1x_bytecode_cli_test ps1x)
+
+# CompileBytecode through the public header only.
+ps1x_add_test(ps1x_bytecode_api_test SOURCES api_test.cc LIBS ps1x::ps1x)

@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -45,7 +46,9 @@ using Float4 = std::array<float, 4>;
 // ---------------------------------------------------------------------------------------------
 // Diagnostics
 
-/// One compiler diagnostic, located in the shader text.
+/// One compiler diagnostic, located in the shader text. For a token stream (CompileBytecode)
+/// the text is the stream's disassembly listing, one line per statement, and
+/// `stream_offset` is the byte offset of the statement's first token.
 struct Message {
   enum class Severity : uint8_t { kError, kWarning, kNote };
   Severity severity = Severity::kError;
@@ -57,6 +60,7 @@ struct Message {
   uint32_t end = 0;
   std::string text;            ///< lower-case, one sentence, no final period
   std::vector<Message> notes;  ///< further locations (severity kNote)
+  int64_t stream_offset = -1;  ///< token-stream input: byte offset of the token; else -1
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -126,6 +130,10 @@ struct CompileOptions {
   bool emit_spirv = true;
   /// Validate the SPIR-V with SPIRV-Tools (Vulkan 1.0 rules).
   bool validate_spirv = true;
+  /// Read the program without checking the per-version rules (as Microsoft's assembler's
+  /// skip-validation flag): only `ir` and `bytecode` are produced, and emit_glsl must be off
+  /// (an unvalidated program never reaches the GLSL writer; asking for it is an error).
+  bool skip_validation = false;
 };
 
 /// One texture stage the shader uses: sampled, or only reading bump-environment data.
@@ -197,6 +205,12 @@ struct CompileResult {
   std::vector<uint32_t> spirv;  ///< SPIR-V 1.0 words (when emit_spirv)
   Reflection reflection;        ///< when emit_glsl
   std::string reflection_json;  ///< the `ps1x compile --reflect` format
+  /// The program's Direct3D 8 token stream, as Microsoft's assembler writes it (version token
+  /// first, end token last; `ps1x compile --emit bytecode`).
+  std::vector<uint32_t> bytecode;
+  /// Token-stream input: the payload of each comment token, in stream order (the D3DX tools
+  /// keep a constant table there); empty for text.
+  std::vector<std::vector<uint32_t>> comments;
 
   bool ok() const { return errors == 0 && shader != nullptr; }
 };
@@ -204,6 +218,17 @@ struct CompileResult {
 /// Compiles ps.1.x assembly. `file_name` names the text in diagnostics.
 CompileResult Compile(std::string_view source, std::string_view file_name,
                       const CompileOptions& options = {});
+
+/// Compiles a Direct3D 8 pixel shader token stream (what an application hands
+/// CreatePixelShader: version token, instructions, end token), with the same result,
+/// diagnostics and reflection as text. Malformed streams get E6xxx diagnostics located by
+/// byte offset (Message::stream_offset).
+CompileResult CompileBytecode(std::span<const uint32_t> tokens, std::string_view file_name,
+                              const CompileOptions& options = {});
+/// The same for the stream's little-endian bytes (a length that is not a multiple of 4 is an
+/// error).
+CompileResult CompileBytecode(std::span<const std::byte> bytes, std::string_view file_name,
+                              const CompileOptions& options = {});
 
 /// SPIR-V assembly text of `words`, or nullopt with `error` set.
 std::optional<std::string> DisassembleSpirv(const std::vector<uint32_t>& words,

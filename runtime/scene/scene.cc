@@ -977,7 +977,8 @@ std::optional<Scene> ParseScene(const SourceFile& file, Diagnostics& diags) {
   if (has_path == has_text) {
     r.Error("", kShaderChoice,
             has_path ? "give either 'shader' or 'shader_source', not both"
-                     : "missing key 'shader' (a .psh path relative to the scene) or "
+                     : "missing key 'shader' (a shader path relative to the scene: text, a .pso "
+                       "token stream or a hex token list) or "
                        "'shader_source' (the shader text)");
   } else if (has_path) {
     auto p = r.String(root["shader"], "shader");

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "frontend/bytecode/input.h"
 #include "frontend/frontend.h"
 #include "frontend/source.h"
 #include "runtime/geometry/raster.h"
@@ -390,8 +391,11 @@ LoadResult LoadSceneText(const std::string& name, std::string text, const LoadOp
       return finish(nullptr, nullptr);
     }
   }
-  auto shader_file = std::make_shared<SourceFile>(shader_name, std::move(shader_text));
-  FrontendResult compiled = CompileText(*shader_file);
+  // The shader may be text, a binary token stream (.pso) or a hex token list, recognised by
+  // content as `ps1x compile` does.
+  bytecode::CompiledInput compiled =
+      bytecode::CompileInput(shader_name, std::move(shader_text), bytecode::InputFormat::kAuto);
+  std::shared_ptr<const SourceFile> shader_file = compiled.file;
   if (!compiled.program) return finish(&compiled.diagnostics, shader_file.get());
 
   LoadedScene loaded;

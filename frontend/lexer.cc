@@ -26,7 +26,10 @@ std::string ToLowerAscii(std::string_view s) {
   return out;
 }
 
-Lexer::Lexer(std::string_view text, Diagnostics& diags) : text_(text), diags_(diags) {}
+Lexer::Lexer(std::string_view text, Diagnostics& diags) : text_(text), diags_(diags) {
+  // A UTF-8 byte order mark at the start of the file is not part of the program.
+  if (text_.substr(0, 3) == "\xEF\xBB\xBF") pos_ = 3;
+}
 
 Token Lexer::Make(TokenKind kind, uint32_t begin) const {
   return {kind, {begin, pos_}, text_.substr(begin, pos_ - begin)};

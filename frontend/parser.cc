@@ -10,6 +10,7 @@
 
 #include "frontend/lexer.h"
 #include "frontend/parser_codes.h"
+#include "frontend/suggest.h"
 
 namespace ps1x {
 namespace {
@@ -137,7 +138,7 @@ class Parser {
                         Span start);
   bool ParseInstructionModifiers(const Token& tok, std::string_view lower, size_t first_mod,
                                  ir::Instruction& inst);
-  bool ParseOperandList(std::vector<RawOperand>& out);
+  bool ParseOperandList(std::vector<RawOperand>& out, size_t& given);
   bool ParseRawOperand(RawOperand& out);
   bool ParseRegisterToken(const Token& tok, RawOperand& out);
   bool ToDst(const RawOperand& raw, ir::DstOperand& dst);
@@ -235,7 +236,8 @@ bool Parser::ParseStatement() {
   std::optional<Opcode> op = ir::LookupMnemonic(base);
   if (!op) {
     Error({tok.span.begin, tok.span.begin + static_cast<uint32_t>(base.size())},
-          pc::kUnknownInstruction, "unknown instruction " + Quote(base));
+          pc::kUnknownInstruction,
+          "unknown instruction " + Quote(base) + DidYouMean(NearestMnemonic(base)));
     return false;
   }
   return ParseInstruction(tok, lower, *op, coissue, coissue ? plus_span : tok.span);
@@ -486,16 +488,17 @@ bool Parser::ParseInstruction(const Token& tok, const std::string& lower, Opcode
   }
 
   std::vector<RawOperand> operands;
-  if (!ParseOperandList(operands)) return false;
+  size_t given = 0;
+  if (!ParseOperandList(operands, given)) return false;
   size_t expected = (info.has_dst ? 1u : 0u) + info.num_src;
-  if (operands.size() != expected) {
+  if (given != expected) {
     std::string what = expected == 0   ? "no operands"
                        : expected == 1 ? "1 operand"
                                        : std::to_string(expected) + " operands";
     Span span = operands.size() > expected ? operands[expected].span : tok.span;
     Error(span, pc::kOperandCount,
-          Quote(info.mnemonic) + " takes " + what + ", but " + std::to_string(operands.size()) +
-              (operands.size() == 1 ? " was" : " were") + " given");
+          Quote(info.mnemonic) + " takes " + what + ", but " + std::to_string(given) +
+              (given == 1 ? " was" : " were") + " given");
     return false;
   }
   size_t next = 0;
@@ -513,16 +516,14 @@ bool Parser::ParseInstruction(const Token& tok, const std::string& lower, Opcode
   return ExpectEndOfLine();
 }
 
-bool Parser::ParseOperandList(std::vector<RawOperand>& out) {
+bool Parser::ParseOperandList(std::vector<RawOperand>& out, size_t& given) {
   if (IsLineEnd(Peek())) return true;
   while (true) {
     RawOperand op;
     if (!ParseRawOperand(op)) return false;
-    out.push_back(op);
-    if (out.size() > ir::kMaxSources + 1) {
-      // No instruction has more than 4 operands; stop reading a runaway list.
-      return true;
-    }
+    ++given;
+    // No instruction has more than 4 operands: a runaway list is counted, not kept.
+    if (out.size() <= ir::kMaxSources + 1) out.push_back(op);
     if (Peek().kind == TokenKind::kComma) {
       Advance();
       SkipNewlines();  // an operand list may continue on the next line after a ','
@@ -632,8 +633,11 @@ bool Parser::ParseRegisterToken(const Token& tok, RawOperand& out) {
       break;
   }
   if (!all_digits) {
-    Error(name_span, pc::kUnknownRegister,
-          "unknown register " + Quote(name) + "; ps.1.x has the registers r#, t#, c# and v#");
+    Error(
+        name_span, pc::kUnknownRegister,
+        "unknown register " + Quote(name) +
+            (NearestRegister(ToLowerAscii(name)) ? DidYouMean(NearestRegister(ToLowerAscii(name)))
+                                                 : "; ps.1.x has the registers r#, t#, c# and v#"));
     return false;
   }
   if (digits.empty()) {

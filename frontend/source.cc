@@ -1,5 +1,9 @@
 #include "frontend/source.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
@@ -7,32 +11,86 @@
 
 namespace ps1x {
 
+namespace {
+
+// Why `mode` is not a file ps1x reads, or nullptr for a regular file.
+const char* NotRegular(mode_t mode) {
+  if (S_ISREG(mode)) return nullptr;
+  if (S_ISDIR(mode)) return "it is a directory";
+  if (S_ISFIFO(mode)) return "it is a FIFO (named pipe), not a regular file";
+  if (S_ISCHR(mode) || S_ISBLK(mode)) return "it is a device, not a regular file";
+  if (S_ISSOCK(mode)) return "it is a socket, not a regular file";
+  return "it is not a regular file";
+}
+
+std::string Reason(int err) {
+  if (err == ELOOP) return "a loop of symbolic links (too many levels of symbolic links)";
+  return std::strerror(err);
+}
+
+std::string TooLarge() {
+  return "the input is larger than " + std::to_string(kMaxInputBytes >> 20) + " MiB";
+}
+
+}  // namespace
+
 bool ReadInputFile(const std::string& path, std::string* text, std::string* error) {
-  std::FILE* f = path == "-" ? stdin : std::fopen(path.c_str(), "rb");
-  if (f == nullptr) {
-    *error = std::strerror(errno);
-    return false;
-  }
   text->clear();
+  int fd = STDIN_FILENO;
+  if (path != "-") {
+    if (path.find('\0') != std::string::npos) {
+      *error = "the path contains a NUL byte";
+      return false;
+    }
+    // Opened without blocking (a FIFO would wait for a writer) and checked before reading: only
+    // regular files are read, and their size is known.
+    fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) {
+      *error = Reason(errno);
+      return false;
+    }
+    struct stat st;
+    if (::fstat(fd, &st) != 0) {
+      *error = Reason(errno);
+      ::close(fd);
+      return false;
+    }
+    if (const char* why = NotRegular(st.st_mode)) {
+      *error = why;
+      ::close(fd);
+      return false;
+    }
+    if (uint64_t(st.st_size) > kMaxInputBytes) {
+      *error = TooLarge();
+      ::close(fd);
+      return false;
+    }
+    text->reserve(size_t(st.st_size));
+  }
   char buf[65536];
-  size_t n = 0;
   bool too_large = false;
-  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) {
-    if (text->size() + n > kMaxInputBytes) {
+  int failed = 0;
+  for (;;) {
+    ssize_t n = ::read(fd, buf, sizeof buf);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      failed = errno;
+      break;
+    }
+    if (n == 0) break;
+    if (text->size() + size_t(n) > kMaxInputBytes) {
       too_large = true;
       break;
     }
-    text->append(buf, n);
+    text->append(buf, size_t(n));
   }
-  const bool failed = !too_large && std::ferror(f) != 0;
-  const int saved = errno;
-  if (f != stdin) std::fclose(f);
+  if (fd != STDIN_FILENO) ::close(fd);
   if (too_large) {
-    *error = "the input is larger than " + std::to_string(kMaxInputBytes >> 20) + " MiB";
+    *error = TooLarge();
     return false;
   }
-  if (failed) {
-    *error = std::strerror(saved);
+  if (failed != 0) {
+    *error = Reason(failed);
     return false;
   }
   return true;

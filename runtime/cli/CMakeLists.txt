@@ -1,7 +1,7 @@
 # The ps1x executable: a thin layer over the libraries.
 file(GLOB PS1X_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_executable(ps1x ${PS1X_CLI_SOURCES})
-target_link_libraries(ps1x PRIVATE ps1x_frontend CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(ps1x PRIVATE ps1x_frontend ps1x_io CLI11::CLI11 nlohmann_json::nlohmann_json)
 ps1x_target_warnings(ps1x)
 ps1x_sanitizer_executable(ps1x)
 # Commands whose libraries exist are compiled in (each helper adds its line here).

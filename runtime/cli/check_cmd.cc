@@ -1,4 +1,4 @@
-// `ps1x check SCENE... [--precision P] [--report DIR] [--json]`
+// `ps1x check SCENE... [--precision P] [--report DIR [--replace]] [--json] [--jobs N]`
 //
 // The GPU-versus-reference cross-check (runtime/compare/cross_check.h): each scene is drawn on
 // the Vulkan device with input capture, the reference interpreter runs on the captured inputs,
@@ -10,14 +10,23 @@
 // mismatching pixels, 4 no usable Vulkan device.
 #include <CLI/CLI.hpp>
 
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <memory>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <thread>
 #include <vector>
 
+#include "frontend/source.h"
 #include "runtime/cli/commands.h"
 #include "runtime/cli/device_option.h"
+#include "runtime/cli/output.h"
 #include "runtime/compare/cross_check.h"
 #include "runtime/compare/report.h"
 #include "runtime/numeric/numeric_model.h"
@@ -37,7 +46,11 @@ struct CheckOptions {
   std::string precision;
   std::string report;
   std::string device;
+  bool replace = false;
   bool json = false;
+  int jobs = 1;
+  int64_t max_image_pixels = scene::kDefaultMaxImagePixels;
+  int64_t max_frame_pixels = kDefaultMaxFramePixels;
 };
 
 compare::GpuRunner MakeRunner() {
@@ -51,111 +64,221 @@ compare::GpuRunner MakeRunner() {
 #endif
 }
 
+// Precedence of exit codes over several scenes: bad usage, then invalid input, then a failed
+// check.
+int Rank(int c) {
+  return c == kExitUsage ? 3 : c == kExitInvalidInput ? 2 : c == kExitCheckFailed ? 1 : 0;
+}
+
+// Everything one scene produces, kept until it is printed in the order the scenes were named.
+struct SceneOutcome {
+  std::string err;  // standard error text
+  std::string out;  // summary lines
+  std::vector<Json> entries;
+  std::vector<compare::CheckResult> results;
+  int rc = kExitOk;
+  bool no_device = false;
+  std::string no_device_message;
+  size_t failed_checks = 0;
+
+  void Raise(int code) {
+    if (Rank(code) > Rank(rc)) rc = code;
+  }
+  void Error(const std::string& scene, const std::string& precision, const std::string& message) {
+    Json j = {{"scene", scene}};
+    if (!precision.empty()) j["precision"] = precision;
+    j["error"] = message;
+    entries.push_back(std::move(j));
+  }
+};
+
+SceneOutcome CheckScene(const std::string& path, const CheckOptions& o,
+                        const compare::GpuRunner& runner) {
+  SceneOutcome r;
+  std::string text, error;
+  if (!ReadInputFile(path, &text, &error)) {
+    r.err += "ps1x: error: cannot read '" + io::ShowPath(path) + "': " + error + "\n";
+    r.Error(path, "", "cannot read the file: " + error);
+    r.Raise(kExitUsage);
+    return r;
+  }
+  scene::LoadOptions load_options;
+  load_options.read_image = BudgetedImageReader(o.max_image_pixels);
+  load_options.max_frame_pixels = o.max_frame_pixels;
+  scene::LoadResult loaded = scene::LoadSceneText(path, std::move(text), load_options);
+  r.err += loaded.messages;
+  if (!loaded.scene) {
+    r.Error(path, "", "the scene or its shader is invalid");
+    r.Raise(kExitInvalidInput);
+    return r;
+  }
+  const scene::LoadedScene& ls = *loaded.scene;
+  const int version = ls.program.version.code();
+  std::vector<std::string> names;
+  if (!o.precision.empty())
+    names.push_back(o.precision);
+  else
+    names = scene::ScenePrecisions(ls.scene);
+  for (const std::string& name : names) {
+    std::optional<NumericModel> model = ResolveNumericModel(name, version, &error);
+    if (!model) {
+      r.err += path + ": error: precision '" + name + "': " + error + "\n";
+      r.Error(path, name, error);
+      r.Raise(o.precision.empty() ? kExitInvalidInput : kExitUsage);
+      continue;
+    }
+    compare::CheckResult result;
+    compare::GpuStatus status =
+        compare::CrossCheck(ls, *model, runner, compare::CheckOptions{}, &result, &error);
+    if (status == compare::GpuStatus::kNoDevice) {
+      r.no_device = true;
+      r.no_device_message = error;
+      return r;
+    }
+    if (status != compare::GpuStatus::kOk) {
+      r.err += path + ": " + Describe(*model) + ": error: " + error + "\n";
+      r.Error(path, Describe(*model), error);
+      r.Raise(kExitInvalidInput);
+      continue;
+    }
+    if (!result.passed()) {
+      r.err += compare::FailureText(result);
+      r.Raise(kExitCheckFailed);
+      ++r.failed_checks;
+    }
+    if (!o.json) r.out += compare::SummaryLine(result) + "\n";
+    r.entries.push_back(compare::CheckToJson(result));
+    r.results.push_back(std::move(result));
+  }
+  return r;
+}
+
+// "12/40 scenes, 1 failed, about 8 s left" on one line of a terminal.
+class Progress {
+ public:
+  Progress(size_t total, bool enabled)
+      : total_(total), enabled_(enabled), start_(std::chrono::steady_clock::now()) {}
+  void Clear() {
+    if (shown_) std::fputs("\r\033[K", stderr);
+    shown_ = false;
+  }
+  void Show(size_t done, size_t failed) {
+    if (!enabled_ || done >= total_) return;
+    double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    double left = done ? elapsed / double(done) * double(total_ - done) : 0.0;
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "\r\033[Kps1x check: %zu/%zu scenes, %zu failed", done, total_,
+                  failed);
+    std::string line = buf;
+    if (done) {
+      std::snprintf(buf, sizeof buf, ", about %.0f s left", left);
+      line += buf;
+    }
+    std::fputs(line.c_str(), stderr);
+    std::fflush(stderr);
+    shown_ = true;
+  }
+
+ private:
+  size_t total_;
+  bool enabled_;
+  std::chrono::steady_clock::time_point start_;
+  bool shown_ = false;
+};
+
 int CheckCommand(const CheckOptions& o) {
   // A --precision value must be valid for some version; it is resolved per scene below.
   if (!o.precision.empty()) {
     std::string error;
     if (!ResolveNumericModel(o.precision, 11, &error) &&
-        !ResolveNumericModel(o.precision, 14, &error)) {
-      std::fprintf(stderr, "ps1x: error: --precision: %s\n", error.c_str());
-      return kExitUsage;
-    }
+        !ResolveNumericModel(o.precision, 14, &error))
+      return Fail(kExitUsage, "--precision: " + error);
   }
-  const compare::GpuRunner runner = MakeRunner();
+  compare::ReportWriteOptions report_options;
+  report_options.replace = o.replace;
+  if (!o.report.empty()) {
+    // Refused before any work is done; checked again when the report is moved into place.
+    std::string error;
+    if (!compare::CheckReportFolder(o.report, report_options, &error))
+      return Fail(kExitUsage, error);
+  }
+
+  // Scenes are checked in parallel; the draws share the one device and are serialized, while
+  // loading, the reference interpreter and the comparison run on every core.
+  const compare::GpuRunner device_runner = MakeRunner();
+  std::mutex device_mutex;
+  const compare::GpuRunner runner = [&](const compare::GpuRequest& req, compare::GpuRun* run,
+                                        std::string* error) {
+    std::lock_guard<std::mutex> lock(device_mutex);
+    return device_runner(req, run, error);
+  };
+
+  const size_t total = o.scenes.size();
+  std::vector<SceneOutcome> outcomes(total);
+  std::vector<bool> finished(total, false);
+  std::mutex mutex;  // guards `finished`, the printing position and the progress line
+  size_t printed = 0, done = 0, failed = 0;
+  std::atomic<size_t> next{0};
+  std::atomic<bool> stop{false};
+  Progress progress(total, ::isatty(STDERR_FILENO) == 1);
+
+  auto worker = [&] {
+    for (;;) {
+      size_t i = next.fetch_add(1);
+      if (i >= total || stop.load()) return;
+      SceneOutcome r = CheckScene(o.scenes[i], o, runner);
+      std::lock_guard<std::mutex> lock(mutex);
+      if (r.no_device) stop = true;
+      failed += r.failed_checks + (Rank(r.rc) >= Rank(kExitInvalidInput) ? 1 : 0);
+      outcomes[i] = std::move(r);
+      finished[i] = true;
+      ++done;
+      // Print every finished scene that follows the last one printed, in command-line order.
+      progress.Clear();
+      for (; printed < total && finished[printed] && !stop; ++printed) {
+        std::fputs(outcomes[printed].err.c_str(), stderr);
+        std::fputs(outcomes[printed].out.c_str(), stdout);
+        std::fflush(stdout);
+      }
+      progress.Show(done, failed);
+    }
+  };
+  const size_t jobs = std::min<size_t>(size_t(o.jobs), std::max<size_t>(total, 1));
+  std::vector<std::thread> threads;
+  for (size_t t = 1; t < jobs; ++t) threads.emplace_back(worker);
+  worker();
+  for (std::thread& t : threads) t.join();
+  progress.Clear();
+
+  for (const SceneOutcome& r : outcomes)
+    if (r.no_device) return Fail(kExitNoDevice, r.no_device_message);
+
   std::vector<compare::CheckResult> results;
   Json scenes = Json::array();
   int rc = kExitOk;
-  auto raise = [&rc](int code) {
-    // Precedence: bad usage, then invalid input, then a failed check.
-    auto rank = [](int c) {
-      return c == kExitUsage ? 3 : c == kExitInvalidInput ? 2 : c == kExitCheckFailed ? 1 : 0;
-    };
-    if (rank(code) > rank(rc)) rc = code;
-  };
-  auto scene_error = [&](const std::string& scene, const std::string& precision,
-                         const std::string& message) {
-    Json j = {{"scene", scene}};
-    if (!precision.empty()) j["precision"] = precision;
-    j["error"] = message;
-    scenes.push_back(std::move(j));
-  };
-
-  for (const std::string& path : o.scenes) {
-    if (std::FILE* f = std::fopen(path.c_str(), "rb")) {
-      std::fclose(f);
-    } else {
-      std::fprintf(stderr, "ps1x: error: cannot read '%s'\n", path.c_str());
-      scene_error(path, "", "cannot read the file");
-      raise(kExitUsage);
-      continue;
-    }
-    scene::LoadOptions load_options;
-    load_options.read_image = &scene::ReadImage;
-    scene::LoadResult loaded = scene::LoadScene(path, load_options);
-    std::fputs(loaded.messages.c_str(), stderr);
-    if (!loaded.scene) {
-      scene_error(path, "", "the scene or its shader is invalid");
-      raise(kExitInvalidInput);
-      continue;
-    }
-    const scene::LoadedScene& ls = *loaded.scene;
-    const int version = ls.program.version.code();
-    std::vector<std::string> names;
-    if (!o.precision.empty())
-      names.push_back(o.precision);
-    else
-      names = scene::ScenePrecisions(ls.scene);
-    for (const std::string& name : names) {
-      std::string error;
-      std::optional<NumericModel> model = ResolveNumericModel(name, version, &error);
-      if (!model) {
-        std::fprintf(stderr, "%s: error: precision '%s': %s\n", path.c_str(), name.c_str(),
-                     error.c_str());
-        scene_error(path, name, error);
-        raise(o.precision.empty() ? kExitInvalidInput : kExitUsage);
-        continue;
-      }
-      compare::CheckResult result;
-      compare::GpuStatus status =
-          compare::CrossCheck(ls, *model, runner, compare::CheckOptions{}, &result, &error);
-      if (status == compare::GpuStatus::kNoDevice) {
-        std::fprintf(stderr, "ps1x: error: %s\n", error.c_str());
-        return kExitNoDevice;
-      }
-      if (status != compare::GpuStatus::kOk) {
-        std::fprintf(stderr, "%s: %s: error: %s\n", path.c_str(), Describe(*model).c_str(),
-                     error.c_str());
-        scene_error(path, Describe(*model), error);
-        raise(kExitInvalidInput);
-        continue;
-      }
-      if (!result.passed()) {
-        std::fputs(compare::FailureText(result).c_str(), stderr);
-        raise(kExitCheckFailed);
-      }
-      if (!o.json) std::printf("%s\n", compare::SummaryLine(result).c_str());
-      scenes.push_back(compare::CheckToJson(result));
-      results.push_back(std::move(result));
-    }
+  for (SceneOutcome& r : outcomes) {
+    if (Rank(r.rc) > Rank(rc)) rc = r.rc;
+    for (Json& j : r.entries) scenes.push_back(std::move(j));
+    for (compare::CheckResult& c : r.results) results.push_back(std::move(c));
   }
-
   if (!o.json && !results.empty()) std::printf("device: %s\n", results.front().device.c_str());
   if (!o.report.empty()) {
     std::string error;
-    if (!compare::WriteReport(o.report, results, &error)) {
-      std::fprintf(stderr, "ps1x: error: %s\n", error.c_str());
-      raise(kExitUsage);
+    if (!compare::WriteReport(o.report, results, report_options, &error)) {
+      Fail(kExitUsage, error);
+      rc = kExitUsage;
     }
   }
   if (o.json) {
-    size_t failed = 0;
-    for (const compare::CheckResult& r : results) failed += r.passed() ? 0 : 1;
+    size_t failed_checks = 0;
+    for (const compare::CheckResult& r : results) failed_checks += r.passed() ? 0 : 1;
     Json top;
     top["device"] = results.empty() ? "" : results.front().device;
     top["device_info"] = DeviceJson();
     top["passed"] = rc == kExitOk;
     top["checks"] = results.size();
-    top["failed"] = failed;
+    top["failed"] = failed_checks;
     top["scenes"] = std::move(scenes);
     std::printf("%s\n", top.dump(-1, ' ', false, Json::error_handler_t::replace).c_str());
   }
@@ -174,14 +297,27 @@ Action AddCheckCommand(CLI::App& root) {
                   "(default: every profile each scene lists)");
   sub->add_option("--report", o->report,
                   "write reference, GPU and diff images and an index.html into this folder");
+  sub->add_flag("--replace", o->replace,
+                "let --report replace a folder holding an earlier report (without it such a "
+                "folder is refused)");
   sub->add_flag("--json", o->json, "print one JSON object with every check");
+  o->jobs = int(std::max(1u, std::thread::hardware_concurrency()));
+  sub->add_option("--jobs,-j", o->jobs,
+                  "scenes checked at once (default: one per core); output and report keep the "
+                  "order of the scenes on the command line")
+      ->check(CLI::Range(1, 1024));
+  sub->add_option("--max-frame-pixels", o->max_frame_pixels,
+                  "largest framebuffer, in pixels (default 2048x2048; the schema allows 4096 "
+                  "per edge)")
+      ->check(CLI::Range(int64_t(1), int64_t(4096) * 4096));
+  sub->add_option("--max-image-pixels", o->max_image_pixels,
+                  "largest image texture decoded, in pixels (default 2048x2048); checked "
+                  "against the file's header before decoding")
+      ->check(CLI::Range(int64_t(1), int64_t(1) << 28));
   AddDeviceOption(sub, &o->device);
   return [o] {
     std::string error;
-    if (!ApplyDeviceOption(o->device, &error)) {
-      std::fprintf(stderr, "ps1x: error: %s\n", error.c_str());
-      return int(kExitUsage);
-    }
+    if (!ApplyDeviceOption(o->device, &error)) return Fail(kExitUsage, error);
     return CheckCommand(*o);
   };
 }

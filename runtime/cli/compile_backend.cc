@@ -12,25 +12,14 @@
 #include "backend/glsl/writer.h"
 #include "backend/spirv/compiler.h"
 #include "runtime/cli/commands.h"
+#include "runtime/cli/output.h"
 #include "runtime/numeric/numeric_model.h"
 
 namespace ps1x::cli {
 namespace {
 
 bool WriteBytes(const std::string& path, const void* data, size_t size) {
-  FILE* f = path.empty() ? stdout : std::fopen(path.c_str(), "wb");
-  if (!f) {
-    std::fprintf(stderr, "ps1x: error: cannot write '%s': %s\n", path.c_str(),
-                 std::strerror(errno));
-    return false;
-  }
-  bool ok = std::fwrite(data, 1, size, f) == size;
-  int saved = errno;
-  ok = (f == stdout ? std::fflush(f) : std::fclose(f)) == 0 && ok;
-  if (!ok)
-    std::fprintf(stderr, "ps1x: error: cannot write '%s': %s\n",
-                 path.empty() ? "<stdout>" : path.c_str(), std::strerror(saved));
-  return ok;
+  return WriteOutput(path, std::string_view(static_cast<const char*>(data), size));
 }
 
 // "STAGE=VALUE" with STAGE in 0..5; returns false with a message for anything else.

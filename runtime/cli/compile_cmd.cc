@@ -25,6 +25,7 @@
 #include "frontend/source.h"
 #include "runtime/cli/commands.h"
 #include "runtime/cli/compile_backend.h"
+#include "runtime/cli/output.h"
 #include "runtime/numeric/numeric_model.h"
 
 namespace ps1x::cli {
@@ -42,31 +43,9 @@ struct CompileOptions {
   bool skip_validation = false;
 };
 
-bool WriteAll(const std::string& path, const std::string& text, std::string& error) {
-  if (path.empty()) {
-    std::fwrite(text.data(), 1, text.size(), stdout);
-    std::fflush(stdout);
-    return true;
-  }
-  FILE* f = std::fopen(path.c_str(), "wb");
-  if (!f) {
-    error = std::strerror(errno);
-    return false;
-  }
-  bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  int saved = errno;
-  ok = std::fclose(f) == 0 && ok;
-  if (!ok) error = std::strerror(saved);
-  return ok;
-}
-
 int RunCompile(const CompileOptions& o) {
-  std::string error;
   std::string text;
-  if (!ReadInputFile(o.shader, &text, &error)) {
-    std::fprintf(stderr, "ps1x: error: cannot read '%s': %s\n", o.shader.c_str(), error.c_str());
-    return kExitUsage;
-  }
+  if (!ReadCommandLineFile(o.shader, &text)) return kExitUsage;
   if (o.skip_validation && (o.emit == EmitKind::kGlsl || o.emit == EmitKind::kSpirv ||
                             o.emit == EmitKind::kSpirvAsm || !o.reflect.empty())) {
     std::fprintf(stderr,
@@ -102,10 +81,7 @@ int RunCompile(const CompileOptions& o) {
     std::string out = o.emit == EmitKind::kIr         ? ir::Print(program)
                       : o.emit == EmitKind::kBytecode ? bytecode::ToBytes(bytecode::Write(program))
                                                       : bytecode::ToHex(bytecode::Write(program));
-    if (!WriteAll(o.output, out, error)) {
-      std::fprintf(stderr, "ps1x: error: cannot write '%s': %s\n", o.output.c_str(), error.c_str());
-      return kExitUsage;
-    }
+    if (!WriteOutput(o.output, out)) return kExitUsage;
     if (o.reflect.empty()) return kExitOk;
   }
 #ifdef PS1X_HAVE_BACKEND

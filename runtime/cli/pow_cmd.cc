@@ -23,6 +23,8 @@
 #include <vector>
 
 #include "runtime/cli/commands.h"
+#include "runtime/cli/output.h"
+#include "runtime/numeric/numeric_model.h"
 #include "runtime/pow/emit.h"
 #include "runtime/pow/fit.h"
 #include "runtime/pow/range.h"
@@ -54,8 +56,7 @@ int UsageError(const std::string& message) {
 void PrintJson(const nlohmann::json& j) {
   std::string s = j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
   s += '\n';
-  std::fwrite(s.data(), 1, s.size(), stdout);
-  std::fflush(stdout);
+  std::fwrite(s.data(), 1, s.size(), stdout);  // checked when the command ends (main.cc)
 }
 
 // A short aligned table: one "key  value" row per entry.
@@ -64,7 +65,6 @@ void PrintTable(const std::vector<std::pair<std::string, std::string>>& rows) {
   for (const auto& [key, value] : rows) width = std::max(width, key.size());
   for (const auto& [key, value] : rows)
     std::printf("%-*s  %s\n", static_cast<int>(width), key.c_str(), value.c_str());
-  std::fflush(stdout);
 }
 
 std::string Num(double v, const char* format = "%.9g") {
@@ -98,7 +98,20 @@ int RunFit(const PowOptions& o) {
   return kExitOk;
 }
 
-int RunRange(const PowOptions& o) {
+// The table has one entry per instruction: the mad and log2(m) squarings.
+std::optional<std::string> TableLengthError(const pow::MultiplierTable& t, int m) {
+  if (t.m() == m) return std::nullopt;
+  return "--m " + std::to_string(m) + " needs " + std::to_string(pow::SquaringsOf(m) + 1) +
+         " multipliers (the mad and log2(m) squarings), but the list has " +
+         std::to_string(t.shifts.size());
+}
+
+std::string BadM(int m) {
+  return "m must be a power of two from 1 to " + std::to_string(pow::kMaxM) + " (got " +
+         std::to_string(m) + ")";
+}
+
+int RunRange(const PowOptions& o, bool has_m) {
   std::string error;
   std::optional<int> version;
   if (!o.version.empty()) {
@@ -108,14 +121,9 @@ int RunRange(const PowOptions& o) {
   std::optional<pow::MultiplierTable> table =
       pow::ParseMultiplierTable(o.modifiers, version, &error);
   if (!table) return UsageError(error);
-  if (o.m != 0 && !pow::IsValidM(o.m))
-    return UsageError("m must be a power of two from 1 to " + std::to_string(pow::kMaxM) +
-                      " (got " + std::to_string(o.m) + ")");
-  if (o.m != 0 && o.m != table->m())
-    return UsageError("--m " + std::to_string(o.m) + " needs " +
-                      std::to_string(pow::SquaringsOf(o.m) + 1) +
-                      " multipliers (the mad and log2(m) squarings), but the list has " +
-                      std::to_string(table->shifts.size()));
+  if (has_m && !pow::IsValidM(o.m)) return UsageError(BadM(o.m));
+  if (has_m)
+    if (std::optional<std::string> why = TableLengthError(*table, o.m)) return UsageError(*why);
   std::optional<double> max_n = pow::LargestExponent(*table);
   if (o.json) {
     nlohmann::json mods = nlohmann::json::array();
@@ -158,9 +166,12 @@ int RunEmit(const PowOptions& o, bool has_n) {
     if (!pp) return UsageError("--per-pixel: " + error);
     req.per_pixel = *pp;
   }
+  if (!pow::IsValidM(o.m)) return UsageError(BadM(o.m));
   if (!o.modifiers.empty()) {
     req.table = pow::ParseMultiplierTable(o.modifiers, *version, &error);
     if (!req.table) return UsageError("--modifiers: " + error);
+    if (std::optional<std::string> why = TableLengthError(*req.table, o.m))
+      return UsageError("--modifiers: " + *why);
   }
   pow::EmitError emit_error;
   std::optional<pow::EmittedShader> shader = pow::EmitPowerShader(req, &emit_error);
@@ -168,18 +179,7 @@ int RunEmit(const PowOptions& o, bool has_n) {
     std::fprintf(stderr, "ps1x: error: %s\n", emit_error.message.c_str());
     return emit_error.kind == pow::EmitErrorKind::kDoesNotFit ? kExitInvalidInput : kExitUsage;
   }
-  if (o.output.empty()) {
-    std::fwrite(shader->text.data(), 1, shader->text.size(), stdout);
-    std::fflush(stdout);
-    return kExitOk;
-  }
-  FILE* f = std::fopen(o.output.c_str(), "wb");
-  bool ok = f && std::fwrite(shader->text.data(), 1, shader->text.size(), f) == shader->text.size();
-  int saved = errno;
-  if (f) ok = std::fclose(f) == 0 && ok;
-  if (!ok)
-    return UsageError("cannot write '" + o.output + "': " + std::strerror(saved ? saved : EIO));
-  return kExitOk;
+  return WriteOutput(o.output, shader->text) ? kExitOk : kExitUsage;
 }
 
 #ifdef PS1X_HAVE_POW_OPTIMIZE
@@ -193,10 +193,15 @@ int RunOptimize(const PowOptions& o) {
   std::optional<int> version = pow::ParseVersion(o.version.empty() ? "ps.1.1" : o.version);
   if (!version) return UsageError("unknown version '" + o.version + "'; use ps.1.0 ... ps.1.4");
   req.version_code = *version;
+  if (!pow::IsValidM(o.m)) return UsageError(BadM(o.m));
   if (!o.modifiers.empty()) {
     req.table = pow::ParseMultiplierTable(o.modifiers, *version, &error);
     if (!req.table) return UsageError("--modifiers: " + error);
+    if (std::optional<std::string> why = TableLengthError(*req.table, o.m))
+      return UsageError("--modifiers: " + *why);
   }
+  if (!ResolveNumericModel(o.precision, *version, &error))
+    return UsageError("invalid --precision '" + o.precision + "': " + error);
   if (!pow::FitPower(o.n, o.m, &error)) return UsageError(error);
   std::optional<pow::OptimizeResult> r = pow::OptimizeConstants(req, &error);
   if (!r) {
@@ -240,13 +245,7 @@ int RunOptimize(const PowOptions& o) {
               Num(b.measured_error, "%.6f") + " at x = " + Num(b.worst_code / 255.0, "%.4f"))},
          {"fit max_error", Num(r->fit.max_error, "%.6f") + " (exact arithmetic, continuous x)"}});
   }
-  if (!o.output.empty()) {
-    FILE* f = std::fopen(o.output.c_str(), "wb");
-    bool ok =
-        f && std::fwrite(r->best_text.data(), 1, r->best_text.size(), f) == r->best_text.size();
-    if (f) ok = std::fclose(f) == 0 && ok;
-    if (!ok) return UsageError("cannot write '" + o.output + "'");
-  }
+  if (!o.output.empty() && !WriteOutput(o.output, r->best_text)) return kExitUsage;
   return kExitOk;
 }
 #endif
@@ -267,7 +266,7 @@ Action AddPowCommand(CLI::App& root) {
   CLI::App* range = pow->add_subcommand("range", "factor K, A/B range and largest n of a table");
   range->add_option("--modifiers", o->modifiers, "result modifiers, mad first: e.g. x4,x4,x4")
       ->required();
-  range->add_option("--m", o->m, "power of two m (must match the list)");
+  CLI::Option* range_m = range->add_option("--m", o->m, "power of two m (must match the list)");
   range->add_option("--version", o->version, "reject modifiers the version lacks (ps.1.x)");
   range->add_flag("--json", o->json, "print one JSON object");
 
@@ -297,7 +296,7 @@ Action AddPowCommand(CLI::App& root) {
 
   return [=]() -> int {
     if (fit->parsed()) return RunFit(*o);
-    if (range->parsed()) return RunRange(*o);
+    if (range->parsed()) return RunRange(*o, range_m->count() > 0);
     if (emit->parsed()) return RunEmit(*o, n_opt->count() > 0);
 #ifdef PS1X_HAVE_POW_OPTIMIZE
     if (optimize->parsed()) return RunOptimize(*o);

@@ -21,6 +21,7 @@
 
 #include "runtime/cli/commands.h"
 #include "runtime/cli/device_option.h"
+#include "runtime/cli/output.h"
 #include "runtime/numeric/numeric_model.h"
 #include "runtime/scene/image_io.h"
 #include "runtime/scene/scene_loader.h"
@@ -41,6 +42,9 @@ struct RunOptions {
   std::string device;
   bool json = false;
   int repeat = 1;
+  std::string alpha = "separate";
+  int64_t max_image_pixels = scene::kDefaultMaxImagePixels;
+  int64_t max_frame_pixels = kDefaultMaxFramePixels;
 };
 
 struct RunRecord {
@@ -65,6 +69,16 @@ std::string ImagePathFor(const std::string& path, const std::string& name, bool 
     return path + "." + profile;
   return path.substr(0, dot) + "." + profile + path.substr(dot);
 }
+
+}  // namespace
+
+scene::ImageReader BudgetedImageReader(int64_t max_pixels) {
+  return [max_pixels](const std::string& path, scene::Image* image, std::string* error) {
+    return scene::ReadImageWithin(path, max_pixels, image, error);
+  };
+}
+
+namespace {
 
 Json RunToJson(const RunOptions& o, const scene::Scene& s, const RunRecord& r) {
   Json j;
@@ -107,17 +121,12 @@ int RunSceneCommand(const RunOptions& o) {
     std::fprintf(stderr, "ps1x: error: --repeat must be at least 1\n");
     return kExitUsage;
   }
-  {
-    std::FILE* f = std::fopen(o.scene.c_str(), "rb");
-    if (!f) {
-      std::fprintf(stderr, "ps1x: error: cannot read '%s'\n", o.scene.c_str());
-      return kExitUsage;
-    }
-    std::fclose(f);
-  }
+  std::string scene_text;
+  if (!ReadCommandLineFile(o.scene, &scene_text)) return kExitUsage;
   scene::LoadOptions load_options;
-  load_options.read_image = &scene::ReadImage;
-  scene::LoadResult loaded = scene::LoadScene(o.scene, load_options);
+  load_options.read_image = BudgetedImageReader(o.max_image_pixels);
+  load_options.max_frame_pixels = o.max_frame_pixels;
+  scene::LoadResult loaded = scene::LoadSceneText(o.scene, std::move(scene_text), load_options);
   std::fputs(loaded.messages.c_str(), stderr);
   if (!loaded.scene) return kExitInvalidInput;
   const scene::LoadedScene& ls = *loaded.scene;
@@ -194,10 +203,19 @@ int RunSceneCommand(const RunOptions& o) {
       pixels.reserve(r.frame.rgba8.size() * 4);
       for (const auto& px : r.frame.rgba8) pixels.insert(pixels.end(), px.begin(), px.end());
       std::string error;
-      if (!scene::WriteRgba8Image(path, r.frame.width, r.frame.height, pixels.data(), &error)) {
-        std::fprintf(stderr, "ps1x: error: %s\n", error.c_str());
-        return kExitUsage;
+      const int w = r.frame.width, h = r.frame.height;
+      if (o.alpha == "keep") {
+        if (!scene::WriteRgba8Image(path, w, h, pixels.data(), &error))
+          return Fail(kExitUsage, error);
+        continue;
       }
+      // Colour as an opaque image and alpha as a grey one: shaders often write data (an
+      // exponent, a mask) to alpha, which would otherwise show as a washed-out picture.
+      std::vector<uint8_t> rgb, alpha;
+      scene::SplitAlpha(pixels.data(), r.frame.rgba8.size(), &rgb, &alpha);
+      if (!scene::WriteImage8(path, w, h, 3, rgb.data(), &error) ||
+          !scene::WriteImage8(scene::AlphaImagePath(path), w, h, 1, alpha.data(), &error))
+        return Fail(kExitUsage, error);
     }
   }
 
@@ -243,6 +261,18 @@ Action AddRunCommand(CLI::App& root) {
   sub->add_flag("--json", o->json, "print one JSON object with the probes and timings");
   sub->add_option("--repeat", o->repeat, "render N times and report the timings")
       ->check(CLI::Range(1, 1000000));
+  sub->add_option("--alpha", o->alpha,
+                  "with -o: 'separate' (default) writes colour as opaque RGB to IMAGE and alpha "
+                  "as a grey IMAGE.alpha.EXT; 'keep' writes one RGBA image")
+      ->check(CLI::IsMember({"separate", "keep"}));
+  sub->add_option("--max-frame-pixels", o->max_frame_pixels,
+                  "largest framebuffer, in pixels (default 2048x2048; the schema allows 4096 "
+                  "per edge)")
+      ->check(CLI::Range(int64_t(1), int64_t(4096) * 4096));
+  sub->add_option("--max-image-pixels", o->max_image_pixels,
+                  "largest image texture decoded, in pixels (default 2048x2048); checked "
+                  "against the file's header before decoding")
+      ->check(CLI::Range(int64_t(1), int64_t(1) << 28));
   AddDeviceOption(sub, &o->device);
   return [o] {
     std::string error;

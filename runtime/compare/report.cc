@@ -1,10 +1,18 @@
 #include "runtime/compare/report.h"
 
+#include <fcntl.h>
+#include <stdio.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "runtime/io/file_io.h"
 #include "runtime/scene/image_io.h"
 
 namespace ps1x::compare {
@@ -230,41 +238,194 @@ std::string FailureText(const CheckResult& r) {
 ReportImages ReportImageNames(const CheckResult& r, size_t index) {
   std::string stem = Sanitize(std::filesystem::path(r.scene).stem().string());
   std::string base = std::to_string(index) + "-" + stem + "-" + Sanitize(r.precision);
-  return {base + "-reference.png", base + "-gpu.png", base + "-diff.png"};
+  return {base + "-reference.png", base + "-gpu.png", base + "-diff.png",
+          base + "-reference-alpha.png", base + "-gpu-alpha.png"};
 }
+
+namespace {
+
+// Frames of more pixels than this are shown without the per-pixel inspector's data.
+constexpr size_t kMaxInspectedPixels = size_t(1) << 20;
+
+std::string Base64(const std::vector<uint8_t>& bytes) {
+  static const char kAlphabet[] =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  for (size_t i = 0; i < bytes.size(); i += 3) {
+    uint32_t v = uint32_t(bytes[i]) << 16;
+    if (i + 1 < bytes.size()) v |= uint32_t(bytes[i + 1]) << 8;
+    if (i + 2 < bytes.size()) v |= bytes[i + 2];
+    out += kAlphabet[(v >> 18) & 63];
+    out += kAlphabet[(v >> 12) & 63];
+    out += i + 1 < bytes.size() ? kAlphabet[(v >> 6) & 63] : '=';
+    out += i + 2 < bytes.size() ? kAlphabet[v & 63] : '=';
+  }
+  return out;
+}
+
+std::vector<uint8_t> Flatten(const interp::Output& o) {
+  std::vector<uint8_t> px;
+  px.reserve(o.rgba8.size() * 4);
+  for (const auto& p : o.rgba8) px.insert(px.end(), p.begin(), p.end());
+  return px;
+}
+
+// A JSON string inside a <script> element: "</" must not end the element.
+std::string ScriptJson(const Json& j) {
+  std::string s = j.dump(-1, ' ', false, Json::error_handler_t::replace);
+  for (size_t at; (at = s.find("</")) != std::string::npos;) s.replace(at, 2, "<\\/");
+  return s;
+}
+
+// The inspector's data for one check: both frames' codes and a per-pixel state byte
+// (1 mismatch, 2 arithmetic, 4 filtering, 8 discarded by one side only, 16 not covered).
+Json InspectorData(const CheckResult& r) {
+  Json j;
+  j["width"] = r.width;
+  j["height"] = r.height;
+  const size_t pixels = size_t(r.width) * size_t(r.height);
+  const bool complete = pixels > 0 && pixels <= kMaxInspectedPixels &&
+                        r.reference.rgba8.size() == pixels && r.gpu.rgba8.size() == pixels;
+  j["complete"] = complete;
+  if (!complete) return j;
+  j["reference"] = Base64(Flatten(r.reference));
+  j["gpu"] = Base64(Flatten(r.gpu));
+  std::vector<uint8_t> state(pixels, 0);
+  for (size_t p = 0; p < pixels; ++p) {
+    if (p < r.diff.mismatch_mask.size() && r.diff.mismatch_mask[p]) {
+      state[p] |= 1;
+      if (p < r.kinds.size()) state[p] |= r.kinds[p] == MismatchKind::kFiltering ? 4 : 2;
+    }
+    if (p < r.diff.discard_mask.size() && r.diff.discard_mask[p]) state[p] |= 8;
+  }
+  j["state"] = Base64(state);
+  j["tolerance"] = r.tolerance_8bit;
+  if (r.first_mismatch) {
+    j["first"] = {{"x", r.first_mismatch->pixel.x},
+                  {"y", r.first_mismatch->pixel.y},
+                  {"text", FailureText(r)}};
+  }
+  return j;
+}
+
+constexpr char kInspectorScript[] = R"JS(
+(function () {
+  'use strict';
+  function decode(b64) {
+    var s = atob(b64), a = new Uint8Array(s.length);
+    for (var i = 0; i < s.length; ++i) a[i] = s.charCodeAt(i);
+    return a;
+  }
+  var explain = {
+    2: 'arithmetic: on identical inputs the two executions computed the shader\'s ps.1.x arithmetic differently',
+    4: 'filtering: the pixel matches with llvmpipe-style 8-bit filter weights or with point sampling, so the difference lies in the texture unit\'s filter arithmetic'
+  };
+  document.querySelectorAll('section.check').forEach(function (section) {
+    var data = JSON.parse(section.querySelector('script.pixels').textContent);
+    var panel = section.querySelector('.inspector');
+    if (!data.complete) {
+      panel.textContent = 'The per-pixel inspector is not available for frames of more than 1048576 pixels.';
+      return;
+    }
+    var ref = decode(data.reference), gpu = decode(data.gpu), state = decode(data.state);
+    var pinned = false;
+    function codes(a, p) { return '(' + [a[4 * p], a[4 * p + 1], a[4 * p + 2], a[4 * p + 3]].join(', ') + ')'; }
+    function show(x, y) {
+      var p = y * data.width + x, st = state[p], diff = 0;
+      for (var c = 0; c < 4; ++c) diff = Math.max(diff, Math.abs(ref[4 * p + c] - gpu[4 * p + c]));
+      var lines = ['pixel (' + x + ', ' + y + ')' + (pinned ? ' (pinned; click again to release)' : ''),
+                   'reference rgba8 ' + codes(ref, p), 'gpu       rgba8 ' + codes(gpu, p),
+                   'largest channel difference ' + diff + ' (tolerance ' + data.tolerance + ')'];
+      if (st & 8) lines.push('discarded by one execution only');
+      if (st & 1) {
+        lines.push('MISMATCH, ' + (explain[st & 6] || 'unclassified'));
+        if (data.first && data.first.x === x && data.first.y === y) lines.push('', data.first.text);
+        else if (data.first) lines.push('(the first mismatch, pixel (' + data.first.x + ', ' + data.first.y + '), is traced instruction by instruction below)');
+      } else {
+        lines.push(diff ? 'within tolerance' : 'equal');
+      }
+      panel.textContent = lines.join('\n');
+    }
+    function locate(ev) {
+      var img = ev.currentTarget, rect = img.getBoundingClientRect();
+      var x = Math.floor((ev.clientX - rect.left) / rect.width * data.width);
+      var y = Math.floor((ev.clientY - rect.top) / rect.height * data.height);
+      return [Math.min(Math.max(x, 0), data.width - 1), Math.min(Math.max(y, 0), data.height - 1)];
+    }
+    section.querySelectorAll('img.frame').forEach(function (img) {
+      img.addEventListener('mousemove', function (ev) { if (!pinned) { var q = locate(ev); show(q[0], q[1]); } });
+      img.addEventListener('click', function (ev) { pinned = !pinned; var q = locate(ev); show(q[0], q[1]); });
+    });
+    show(data.first ? data.first.x : 0, data.first ? data.first.y : 0);
+  });
+  document.body.setAttribute('data-inspector', 'ready');
+})();
+)JS";
+
+}  // namespace
 
 std::string ReportHtml(const std::vector<CheckResult>& results) {
   size_t failed = 0;
   for (const CheckResult& r : results) failed += r.passed() ? 0 : 1;
   std::ostringstream h;
   h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
-    << "<title>ps1x cross-check report</title>\n<style>\n"
+    << "<meta name=\"generator\" content=\"ps1x\">\n"
+    << "<title>ps1x cross-check report</title>\n"
+    // Script errors are recorded on the page itself (data-script-errors on <html>), so a
+    // headless browser's DOM shows whether the page ran cleanly.
+    << "<script>window.addEventListener('error', function (e) { var d = "
+       "document.documentElement; d.setAttribute('data-script-errors', "
+       "(d.getAttribute('data-script-errors') || '') + (e.message || 'resource failed: ' + "
+       "(e.target && e.target.src)) + '; '); }, true);</script>\n<style>\n"
     << "body { font-family: sans-serif; margin: 1em 2em; }\n"
     << "section { border-top: 1px solid #ccc; padding: 0.5em 0; }\n"
     << ".pass { color: #070; } .fail { color: #b00; }\n"
-    << "figure { display: inline-block; margin: 0 1em 0 0; text-align: center; }\n"
+    << "figure { display: inline-block; margin: 0 1em 0 0; text-align: center; "
+    << "vertical-align: top; }\n"
     << "img { width: 256px; image-rendering: pixelated; border: 1px solid #888; "
-    << "background: repeating-conic-gradient(#ddd 0 25%, #fff 0 50%) 0 0 / 16px 16px; }\n"
+    << "cursor: crosshair; }\n"
     << "table { border-collapse: collapse; } td, th { padding: 0 0.6em; text-align: left; }\n"
+    << "table.summary td, table.summary th { border-bottom: 1px solid #ddd; }\n"
     << "pre { background: #f4f4f4; padding: 0.5em; overflow-x: auto; }\n"
+    << "pre.inspector { min-height: 6em; }\n"
     << "</style>\n</head>\n<body>\n<h1>ps1x cross-check report</h1>\n";
   h << "<p>" << results.size() << " checks, <span class=\"" << (failed ? "fail" : "pass") << "\">"
     << failed << " failed</span>"
     << (results.empty() ? "" : ", device " + HtmlEscape(results.front().device)) << ".</p>\n";
-  h << "<p>Heat map: black equal; dark blue different within tolerance; yellow to red "
-       "mismatch by 1 to 8 or more 8-bit units; magenta discarded by one execution only; cyan "
-       "depth only.</p>\n";
+  // The summary first: one row per check, linking to its section.
+  h << "<table class=\"summary\">\n<tr><th>#</th><th>scene</th><th>profile</th><th>pixels</th>"
+    << "<th>mismatched</th><th>max diff</th><th>result</th></tr>\n";
+  for (size_t i = 0; i < results.size(); ++i) {
+    const CheckResult& r = results[i];
+    h << "<tr><td>" << i << "</td><td><a href=\"#check-" << i << "\">" << HtmlEscape(r.scene)
+      << "</a></td><td>" << HtmlEscape(r.precision) << "</td><td>" << r.diff.pixels << "</td><td>"
+      << r.diff.mismatched << "</td><td>" << r.diff.max_abs_diff_8bit << "</td><td class=\""
+      << (r.passed() ? "pass\">passed" : "fail\">FAILED") << "</td></tr>\n";
+  }
+  h << "</table>\n";
+  h << "<p>Colour is shown opaque and alpha as its own grey image. Hover over an image to see "
+       "both executions' values at that pixel; click to pin it. Heat map: black equal; dark "
+       "blue different within tolerance; yellow to red mismatch by 1 to 8 or more 8-bit units; "
+       "magenta discarded by one execution only; cyan depth only.</p>\n";
   for (size_t i = 0; i < results.size(); ++i) {
     const CheckResult& r = results[i];
     ReportImages im = ReportImageNames(r, i);
-    h << "<section>\n<h2>" << HtmlEscape(r.scene) << " &mdash; " << HtmlEscape(r.precision)
-      << " <span class=\"" << (r.passed() ? "pass\">passed" : "fail\">FAILED") << "</span></h2>\n";
-    h << "<figure><img src=\"" << im.reference << "\" alt=\"reference\"><figcaption>reference"
-      << "</figcaption></figure>\n";
-    h << "<figure><img src=\"" << im.gpu << "\" alt=\"gpu\"><figcaption>GPU</figcaption>"
-      << "</figure>\n";
-    h << "<figure><img src=\"" << im.diff << "\" alt=\"diff\"><figcaption>difference"
-      << "</figcaption></figure>\n";
+    h << "<section class=\"check\" id=\"check-" << i << "\">\n<h2>" << HtmlEscape(r.scene)
+      << " &mdash; " << HtmlEscape(r.precision) << " <span class=\""
+      << (r.passed() ? "pass\">passed" : "fail\">FAILED") << "</span></h2>\n";
+    auto figure = [&](const std::string& src, const std::string& caption) {
+      h << "<figure><img class=\"frame\" src=\"" << src << "\" alt=\"" << caption
+        << "\"><figcaption>" << caption << "</figcaption></figure>\n";
+    };
+    figure(im.reference, "reference");
+    figure(im.gpu, "GPU");
+    figure(im.diff, "difference");
+    figure(im.reference_alpha, "reference alpha");
+    figure(im.gpu_alpha, "GPU alpha");
+    h << "<pre class=\"inspector\"></pre>\n";
+    h << "<script type=\"application/json\" class=\"pixels\">" << ScriptJson(InspectorData(r))
+      << "</script>\n";
     h << "<table>\n";
     auto row = [&](const std::string& k, const std::string& v) {
       h << "<tr><th>" << HtmlEscape(k) << "</th><td>" << HtmlEscape(v) << "</td></tr>\n";
@@ -301,51 +462,164 @@ std::string ReportHtml(const std::vector<CheckResult>& results) {
     if (r.first_mismatch) h << "<pre>" << HtmlEscape(FailureText(r)) << "</pre>\n";
     h << "</section>\n";
   }
+  h << "<script>" << kInspectorScript << "</script>\n";
   h << "</body>\n</html>\n";
   return h.str();
 }
 
-bool WriteReport(const std::string& dir, const std::vector<CheckResult>& results,
-                 std::string* error) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) {
-    *error = "cannot create the report folder '" + dir + "': " + ec.message();
-    return false;
-  }
-  const std::filesystem::path root(dir);
-  for (size_t i = 0; i < results.size(); ++i) {
-    const CheckResult& r = results[i];
-    ReportImages im = ReportImageNames(r, i);
-    auto flatten = [](const interp::Output& o) {
-      std::vector<uint8_t> px;
-      px.reserve(o.rgba8.size() * 4);
-      for (const auto& p : o.rgba8) px.insert(px.end(), p.begin(), p.end());
-      return px;
-    };
-    const std::vector<uint8_t> ref = flatten(r.reference), gpu = flatten(r.gpu);
-    const std::vector<uint8_t> heat = HeatMap(r.diff);
-    const struct {
-      const std::string& name;
-      const std::vector<uint8_t>& px;
-      int w, h;
-    } files[] = {{im.reference, ref, r.reference.width, r.reference.height},
-                 {im.gpu, gpu, r.gpu.width, r.gpu.height},
-                 {im.diff, heat, r.diff.width, r.diff.height}};
-    for (const auto& f : files) {
-      if (f.w <= 0 || f.h <= 0 || f.px.size() != size_t(f.w) * size_t(f.h) * 4) continue;
-      if (!scene::WriteRgba8Image((root / f.name).string(), f.w, f.h, f.px.data(), error))
-        return false;
-    }
-  }
-  std::ofstream html(root / "index.html", std::ios::binary);
-  html << ReportHtml(results);
-  html.close();
-  if (!html) {
-    *error = "cannot write '" + (root / "index.html").string() + "'";
-    return false;
+namespace {
+
+namespace fs = std::filesystem;
+
+// Whether `dir` holds a ps1x report: an index.html that ps1x wrote.
+bool HoldsReport(const fs::path& dir) {
+  std::ifstream in(dir / "index.html", std::ios::binary);
+  if (!in) return false;
+  std::string head(4096, '\0');
+  in.read(head.data(), std::streamsize(head.size()));
+  head.resize(size_t(in.gcount()));
+  return head.find("<title>ps1x cross-check report</title>") != std::string::npos;
+}
+
+// Writes one check's images into `root`.
+bool WriteCheckImages(const fs::path& root, const CheckResult& r, size_t index,
+                      std::string* error) {
+  ReportImages im = ReportImageNames(r, index);
+  auto write_frame = [&](const interp::Output& o, const std::string& colour,
+                         const std::string& alpha) {
+    if (o.width <= 0 || o.height <= 0 || o.rgba8.size() != size_t(o.width) * size_t(o.height))
+      return true;
+    std::vector<uint8_t> px;
+    px.reserve(o.rgba8.size() * 4);
+    for (const auto& p : o.rgba8) px.insert(px.end(), p.begin(), p.end());
+    std::vector<uint8_t> rgb, a;
+    scene::SplitAlpha(px.data(), o.rgba8.size(), &rgb, &a);
+    return scene::WriteImage8((root / colour).string(), o.width, o.height, 3, rgb.data(), error) &&
+           scene::WriteImage8((root / alpha).string(), o.width, o.height, 1, a.data(), error);
+  };
+  if (!write_frame(r.reference, im.reference, im.reference_alpha)) return false;
+  if (!write_frame(r.gpu, im.gpu, im.gpu_alpha)) return false;
+  const std::vector<uint8_t> heat = HeatMap(r.diff);
+  if (r.diff.width > 0 && r.diff.height > 0 &&
+      heat.size() == size_t(r.diff.width) * size_t(r.diff.height) * 4) {
+    std::vector<uint8_t> rgb, a;
+    scene::SplitAlpha(heat.data(), heat.size() / 4, &rgb, &a);
+    if (!scene::WriteImage8((root / im.diff).string(), r.diff.width, r.diff.height, 3, rgb.data(),
+                            error))
+      return false;
   }
   return true;
+}
+
+}  // namespace
+
+bool CheckReportFolder(const std::string& dir, const ReportWriteOptions& options,
+                       std::string* error) {
+  const std::string shown = io::ShowPath(dir);
+  if (dir.empty() || dir.find('\0') != std::string::npos) {
+    *error = "cannot write the report folder '" + shown + "': invalid path";
+    return false;
+  }
+  std::error_code ec;
+  fs::file_status st = fs::status(dir, ec);
+  if (!fs::exists(st)) return true;
+  if (!fs::is_directory(st)) {
+    *error = "cannot write the report folder '" + shown + "': a file of that name exists";
+    return false;
+  }
+  if (fs::is_empty(dir, ec) && !ec) return true;
+  if (HoldsReport(dir)) {
+    if (options.replace) return true;
+    *error = "the report folder '" + shown +
+             "' holds an earlier report; pass --replace to replace it, or choose another folder";
+    return false;
+  }
+  *error = "the report folder '" + shown +
+           "' is not empty and holds no ps1x report; choose a new or empty folder";
+  return false;
+}
+
+bool WriteReport(const std::string& dir, const std::vector<CheckResult>& results,
+                 std::string* error) {
+  return WriteReport(dir, results, ReportWriteOptions{}, error);
+}
+
+bool WriteReport(const std::string& dir, const std::vector<CheckResult>& results,
+                 const ReportWriteOptions& options, std::string* error) {
+  if (!CheckReportFolder(dir, options, error)) return false;
+  const std::string shown = io::ShowPath(dir);
+  fs::path target = fs::path(dir).lexically_normal();
+  if (target.filename().empty()) target = target.parent_path();  // "out/" -> "out"
+  const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  if (!io::CreateFolder(parent.string(), error)) return false;
+
+  // The report is built in a folder of its own beside the target...
+  std::string tmpl = (parent / ("." + target.filename().string() + ".tmpXXXXXX")).string();
+  std::vector<char> buf(tmpl.begin(), tmpl.end());
+  buf.push_back('\0');
+  if (!::mkdtemp(buf.data())) {
+    *error = "cannot write the report folder '" + shown + "': " + std::strerror(errno);
+    return false;
+  }
+  const fs::path work(buf.data());
+  auto abandon = [&] {
+    std::error_code ignored;
+    fs::remove_all(work, ignored);
+    // A message about a file being built names it where it was meant to go.
+    const std::string prefix = work.string() + "/";
+    for (size_t at; (at = error->find(prefix)) != std::string::npos;)
+      error->replace(at, prefix.size(), io::ShowPath(target.string()) + "/");
+    return false;
+  };
+  ::chmod(
+      work.c_str(), 0777 & ~[] {
+        mode_t m = ::umask(0);
+        ::umask(m);
+        return m;
+      }());
+  for (size_t i = 0; i < results.size(); ++i)
+    if (!WriteCheckImages(work, results[i], i, error)) return abandon();
+  if (!io::WriteFileAtomic((work / "index.html").string(), ReportHtml(results), error))
+    return abandon();
+
+  // ...and moved into place whole: onto a missing or empty folder by rename, over an earlier
+  // report by exchanging the two folders and removing the old one.
+  if (::rename(work.c_str(), target.c_str()) == 0) return true;
+  int err = errno;
+  if ((err == ENOTEMPTY || err == EEXIST) && options.replace && HoldsReport(target)) {
+    if (::renameat2(AT_FDCWD, work.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE) == 0) {
+      std::error_code ignored;
+      fs::remove_all(work, ignored);  // now the earlier report
+      return true;
+    }
+    err = errno;
+    if (err == EINVAL || err == ENOSYS) {
+      // A file system without exchange: the earlier report is moved aside first.
+      std::string old_tmpl = (parent / ("." + target.filename().string() + ".oldXXXXXX")).string();
+      std::vector<char> old(old_tmpl.begin(), old_tmpl.end());
+      old.push_back('\0');
+      if (::mkdtemp(old.data()) && ::rename(target.c_str(), old.data()) == 0) {
+        if (::rename(work.c_str(), target.c_str()) == 0) {
+          std::error_code ignored;
+          fs::remove_all(old.data(), ignored);
+          return true;
+        }
+        err = errno;
+        ::rename(old.data(), target.c_str());  // put the earlier report back
+      } else {
+        err = errno;
+      }
+      ::rmdir(old.data());
+    }
+  }
+  abandon();
+  if (err == ENOTEMPTY || err == EEXIST)
+    *error = "the report folder '" + shown +
+             "' was filled by another program while this report was written; nothing was "
+             "replaced";
+  else
+    *error = "cannot write the report folder '" + shown + "': " + std::strerror(err);
+  return false;
 }
 
 }  // namespace ps1x::compare

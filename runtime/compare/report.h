@@ -38,9 +38,11 @@ std::string FailureText(const CheckResult& r);
 
 /// File names (inside the report folder) of one check's images.
 struct ReportImages {
-  std::string reference;  ///< "<n>-<scene stem>-<precision>-reference.png"
+  std::string reference;  ///< "<n>-<scene stem>-<precision>-reference.png" (opaque RGB)
   std::string gpu;
   std::string diff;
+  std::string reference_alpha;  ///< "...-reference-alpha.png": alpha as a grey image
+  std::string gpu_alpha;
 };
 /// The names for check number `index` of a report.
 ReportImages ReportImageNames(const CheckResult& r, size_t index);
@@ -48,9 +50,25 @@ ReportImages ReportImageNames(const CheckResult& r, size_t index);
 /// The index.html text for `results` (images named by ReportImageNames).
 std::string ReportHtml(const std::vector<CheckResult>& results);
 
-/// Creates `dir` if needed and writes every check's three PNG files and index.html. On failure
-/// returns false and sets `error`.
+/// How WriteReport treats a folder that already exists.
+struct ReportWriteOptions {
+  /// Replace a folder holding an earlier ps1x report. Without it such a folder is refused. A
+  /// folder holding anything else (not empty, no ps1x index.html) is always refused.
+  bool replace = false;
+};
+
+/// Whether `dir` can receive a report (missing, empty, or an earlier report with
+/// options.replace). On refusal returns false and sets `error`.
+bool CheckReportFolder(const std::string& dir, const ReportWriteOptions& options,
+                       std::string* error);
+
+/// Writes every check's PNG files (colour, alpha, diff) and index.html into `dir`. The report
+/// is built in a fresh folder beside `dir` and moved into place when complete, so `dir` always
+/// holds one whole report: never a mix of two runs, never a half-written one. On failure
+/// returns false and sets `error` (nothing is left behind).
 bool WriteReport(const std::string& dir, const std::vector<CheckResult>& results,
                  std::string* error);
+bool WriteReport(const std::string& dir, const std::vector<CheckResult>& results,
+                 const ReportWriteOptions& options, std::string* error);
 
 }  // namespace ps1x::compare

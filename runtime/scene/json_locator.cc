@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <unordered_set>
 #include <vector>
 
 namespace ps1x::scene {
@@ -57,8 +58,9 @@ size_t ScalarStart(std::string_view text, size_t p) {
 
 class Sax : public nlohmann::json_sax<nlohmann::json> {
  public:
-  Sax(std::string_view text, const char** last_read, std::unordered_map<std::string, uint32_t>* out)
-      : text_(text), last_read_(last_read), out_(out) {}
+  Sax(std::string_view text, const char** last_read, std::unordered_map<std::string, uint32_t>* out,
+      std::optional<JsonLocator::Duplicate>* duplicate)
+      : text_(text), last_read_(last_read), out_(out), duplicate_(duplicate) {}
 
   bool null() override { return Scalar(); }
   bool boolean(bool) override { return Scalar(); }
@@ -69,17 +71,27 @@ class Sax : public nlohmann::json_sax<nlohmann::json> {
   bool binary(binary_t&) override { return Scalar(); }
   bool start_object(std::size_t) override {
     Record(Cursor(), /*scalar=*/false);
-    stack_.push_back({true, "", 0});
+    stack_.push_back({true, "", 0, {}});
     return true;
   }
   bool key(string_t& k) override {
-    if (!stack_.empty()) stack_.back().key = k;
+    if (stack_.empty()) return true;
+    Level& l = stack_.back();
+    l.key = k;
+    if (!l.keys.insert(k).second && !*duplicate_) {
+      std::string path;
+      for (const Level& s : stack_) {
+        if (!path.empty()) path += '.';
+        path += s.object ? s.key : std::to_string(s.index);
+      }
+      *duplicate_ = JsonLocator::Duplicate{path, uint32_t(StringStart())};
+    }
     return true;
   }
   bool end_object() override { return Pop(); }
   bool start_array(std::size_t) override {
     Record(Cursor(), /*scalar=*/false);
-    stack_.push_back({false, "", 0});
+    stack_.push_back({false, "", 0, {}});
     return true;
   }
   bool end_array() override { return Pop(); }
@@ -92,6 +104,7 @@ class Sax : public nlohmann::json_sax<nlohmann::json> {
     bool object;
     std::string key;
     size_t index;
+    std::unordered_set<std::string> keys;  // of an object, so far
   };
 
   size_t Cursor() const { return *last_read_ ? size_t(*last_read_ - text_.data()) : 0; }
@@ -130,6 +143,7 @@ class Sax : public nlohmann::json_sax<nlohmann::json> {
   std::string_view text_;
   const char** last_read_;
   std::unordered_map<std::string, uint32_t>* out_;
+  std::optional<JsonLocator::Duplicate>* duplicate_;
   std::vector<Level> stack_;
 };
 
@@ -194,7 +208,7 @@ uint32_t JsonErrorOffset(std::string_view text) {
 
 JsonLocator::JsonLocator(std::string_view text) {
   const char* last_read = nullptr;
-  Sax sax(text, &last_read, &offsets_);
+  Sax sax(text, &last_read, &offsets_, &duplicate_);
   TrackingIterator first(text.data(), &last_read), last(text.data() + text.size(), &last_read);
   nlohmann::json::sax_parse(first, last, &sax, nlohmann::json::input_format_t::json,
                             /*strict=*/true, /*ignore_comments=*/false);

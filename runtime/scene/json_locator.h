@@ -23,8 +23,16 @@ class JsonLocator {
   /// Whether a value exists at `path`.
   bool Has(const std::string& path) const { return offsets_.count(path) > 0; }
 
+  /// The first key that an object names twice: its path and the offset of the second one.
+  struct Duplicate {
+    std::string path;
+    uint32_t offset = 0;
+  };
+  const std::optional<Duplicate>& duplicate() const { return duplicate_; }
+
  private:
   std::unordered_map<std::string, uint32_t> offsets_;
+  std::optional<Duplicate> duplicate_;
 };
 
 /// Offset of the first '[' or '{' (outside strings) that opens a container nested more than

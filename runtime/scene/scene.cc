@@ -238,6 +238,15 @@ class Reader {
 
   const SourceFile& file() const { return file_; }
 
+  // JSON lets a later key silently replace an earlier one; a scene names each key once.
+  bool NoDuplicateKeys() {
+    const std::optional<JsonLocator::Duplicate>& d = loc_.duplicate();
+    if (!d) return true;
+    diags_.AddError({d->offset, d->offset + 1}, kDuplicateKey,
+                    "duplicate key '" + d->path + "'; each key may appear once in an object");
+    return false;
+  }
+
  private:
   const SourceFile& file_;
   Diagnostics& diags_;
@@ -480,6 +489,9 @@ std::optional<Texture> ParseTexture(Reader& r, const Json& j, const std::string&
       t.solid = *v;
     else
       fail();
+    if (j.contains("size"))
+      r.Warning(Join(path, "size"), kUnknownKey,
+                "a solid texture is one texel; 'size' is ignored beside 'solid'");
     t.size = {1, 1, 1};
   } else if (source == "generate") {
     t.source = TextureSource::kGenerate;
@@ -963,6 +975,7 @@ std::optional<Scene> ParseScene(const SourceFile& file, Diagnostics& diags) {
   }
 
   Reader r(file, diags);
+  if (!r.NoDuplicateKeys()) return std::nullopt;
   if (!r.Object(root, "")) return std::nullopt;
   r.CheckKeys(root, "",
               {"shader", "shader_source", "size", "precision", "precisions", "constants", "inputs",

@@ -44,6 +44,7 @@ enum Code : uint16_t {
   kBadValue = 4004,         ///< a value is out of range or not one of the allowed names
   kUnknownKey = 4005,       ///< warning: a key the schema does not know
   kShaderChoice = 4006,     ///< neither or both of shader / shader_source
+  kDuplicateKey = 4007,     ///< an object names the same key twice
   kMissingResource = 4010,  ///< the shader reads something the scene does not supply
   kUnusedResource = 4011,   ///< warning: the scene supplies something the shader never reads
   kFileError = 4020,        ///< a shader or image file cannot be read

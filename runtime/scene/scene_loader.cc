@@ -9,6 +9,7 @@
 #include "frontend/source.h"
 #include "runtime/geometry/raster.h"
 #include "runtime/interpreter/semantics.h"
+#include "runtime/io/file_io.h"
 #include "runtime/scene/json_locator.h"
 
 namespace ps1x::scene {
@@ -19,7 +20,7 @@ using ir::RegFile;
 
 bool ReadFile(const std::string& path, std::string* text, std::string* error) {
   if (ReadInputFile(path, text, error)) return true;
-  *error = "cannot read '" + path + "': " + *error;
+  *error = "cannot read '" + io::ShowPath(path) + "': " + *error;
   return false;
 }
 
@@ -375,6 +376,17 @@ LoadResult LoadSceneText(const std::string& name, std::string text, const LoadOp
     return result;
   };
   if (!scene) return finish(nullptr, nullptr);
+  if (options.max_frame_pixels > 0 &&
+      int64_t(scene->width) * scene->height > options.max_frame_pixels) {
+    JsonLocator loc(scene_file->text());
+    uint32_t at = loc.Find("size");
+    scene_diags.AddError({at, at + 1}, kBadValue,
+                         "size: " + std::to_string(scene->width) + "x" +
+                             std::to_string(scene->height) + " is more than the budget of " +
+                             std::to_string(options.max_frame_pixels) +
+                             " pixels (--max-frame-pixels raises it)");
+    return finish(nullptr, nullptr);
+  }
 
   // The shader.
   std::string shader_text, error;

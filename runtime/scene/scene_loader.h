@@ -85,6 +85,9 @@ struct LoadOptions {
   /// Reads `image` textures. Pass scene::ReadImage (image_io.h, library ps1x_image, which
   /// links OpenImageIO); when empty, a scene with an image texture is an error.
   ImageReader read_image;
+  /// Refuse a framebuffer of more than this many pixels (0: only the schema's limit of 4096 per
+  /// edge). Memory grows with the frame: `ps1x check` needs about 200 bytes per pixel.
+  int64_t max_frame_pixels = 0;
 };
 
 /// Reads and prepares the scene at `path`.

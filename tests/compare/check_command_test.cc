@@ -65,12 +65,12 @@ TEST(CheckCommandTest, EveryCorpusSceneAgreesInEveryProfile) {
   EXPECT_EQ(r.rc, 0);
   EXPECT_GE(j["checks"].get<size_t>(), scenes.size());
   EXPECT_TRUE(std::filesystem::exists(report / "index.html"));
-  // Three images per check.
+  // Five images per check: reference and GPU colour and alpha, and the difference.
   size_t pngs = 0;
   std::error_code ec;
   for (const auto& e : std::filesystem::directory_iterator(report, ec))
     pngs += e.path().extension() == ".png";
-  EXPECT_EQ(pngs, 3 * j["checks"].get<size_t>());
+  EXPECT_EQ(pngs, 5 * j["checks"].get<size_t>());
   std::filesystem::remove_all(report);
 }
 

@@ -99,10 +99,10 @@ TEST_F(CompileCmdTest, UnreadableShaderIsUsageError) {
   RunResult d = Ps1x("compile folder");
   EXPECT_EQ(d.exit_code, 2);
   EXPECT_EQ(d.err.rfind("ps1x: error: cannot read 'folder': ", 0), 0u) << d.err;
-  // A device that never ends is read up to the input limit, then refused.
+  // A device that never ends is refused at once, before anything is read.
   RunResult z = Ps1x("compile /dev/zero");
   EXPECT_EQ(z.exit_code, 2);
-  EXPECT_EQ(z.err, "ps1x: error: cannot read '/dev/zero': the input is larger than 256 MiB\n");
+  EXPECT_EQ(z.err, "ps1x: error: cannot read '/dev/zero': it is a device, not a regular file\n");
 }
 
 TEST_F(CompileCmdTest, UnwritableOutputIsUsageError) {

@@ -5,5 +5,6 @@ ps1x_add_test(ps1x_pow_test
   LIBS ps1x_pow ps1x_pow_optimize ps1x_frontend ps1x_interp ps1x_numeric)
 ps1x_add_test(ps1x_pow_cli_test
   SOURCES pow_cmd_test.cc ${PROJECT_SOURCE_DIR}/runtime/cli/pow_cmd.cc
-  LIBS ps1x_pow ps1x_pow_optimize CLI11::CLI11 nlohmann_json::nlohmann_json)
+          ${PROJECT_SOURCE_DIR}/runtime/cli/output.cc
+  LIBS ps1x_pow ps1x_pow_optimize ps1x_io CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(ps1x_pow_cli_test PRIVATE PS1X_HAVE_POW_OPTIMIZE)

@@ -62,7 +62,7 @@ TEST(ImageIoTest, DeviceIsNotReadAsAnImage) {
   Image img;
   std::string error;
   EXPECT_FALSE(ReadImage("/dev/zero", &img, &error));
-  EXPECT_EQ(error, "cannot read image '/dev/zero': not a regular file");
+  EXPECT_EQ(error, "cannot read image '/dev/zero': it is a device, not a regular file");
 }
 
 TEST(ImageIoTest, SceneSamplesAnImageFile) {

@@ -1,0 +1,32 @@
+#include "runtime/cli/output.h"
+
+#include <cstdio>
+
+#include "frontend/source.h"
+
+namespace ps1x::cli {
+
+int Fail(int code, const std::string& message) {
+  std::string line = "ps1x: error: " + message + "\n";
+  std::fwrite(line.data(), 1, line.size(), stderr);
+  return code;
+}
+
+bool WriteOutput(const std::string& path, std::string_view data) {
+  std::string error;
+  bool ok = path.empty() || path == "-" ? io::WriteStream(stdout, data, "standard output", &error)
+                                        : io::WriteFileAtomic(path, data, &error);
+  if (!ok) Fail(kExitUsage, error);
+  return ok;
+}
+
+bool ReadCommandLineFile(const std::string& path, std::string* text) {
+  std::string error;
+  if (ReadInputFile(path, text, &error)) return true;
+  Fail(kExitUsage, (path == "-" ? std::string("cannot read standard input")
+                                : "cannot read '" + io::ShowPath(path) + "'") +
+                       ": " + error);
+  return false;
+}
+
+}  // namespace ps1x::cli

@@ -1,0 +1,44 @@
+// What every ps1x subcommand shares for its messages and outputs: one error format
+// ("ps1x: error: ..."), checked and atomic output files (runtime/io/file_io.h), and the
+// input checks that come before anything is read.
+//
+// The exit-code rule (architecture.md): 0 success; 1 invalid content (a shader, scene or image
+// that was read but is wrong); 2 bad usage, and any file named on the command line that cannot
+// be read or written (missing, a directory, a FIFO or device, too large, a full disk); 3 an
+// expectation or cross-check failed; 4 no usable Vulkan device.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "runtime/cli/commands.h"
+#include "runtime/io/file_io.h"
+
+namespace ps1x::cli {
+
+/// Prints "ps1x: error: MESSAGE" on standard error and returns `code`.
+int Fail(int code, const std::string& message);
+
+/// Writes `data` to `path`, or to standard output when `path` is empty or "-". The file is
+/// replaced atomically; on failure prints the error (file and reason) and returns false.
+bool WriteOutput(const std::string& path, std::string_view data);
+
+/// Reads the file named on the command line (`-` is standard input) within the input budget
+/// (frontend/source.h kMaxInputBytes), refusing directories, FIFOs and devices before reading.
+/// On failure prints "ps1x: error: cannot read 'PATH': REASON" and returns false.
+bool ReadCommandLineFile(const std::string& path, std::string* text);
+
+}  // namespace ps1x::cli
+
+#if defined(PS1X_HAVE_RUN_COMMAND)
+#include "runtime/scene/image_io.h"
+#include "runtime/scene/scene_loader.h"
+namespace ps1x::cli {
+/// The largest framebuffer `run` and `check` accept unless --max-frame-pixels raises it:
+/// 2048 x 2048 (`check` then needs about 800 MB).
+inline constexpr int64_t kDefaultMaxFramePixels = int64_t(2048) * 2048;
+/// The image reader of `run` and `check`: scene::ReadImageWithin with the pixel budget
+/// `max_pixels` (--max-image-pixels).
+scene::ImageReader BudgetedImageReader(int64_t max_pixels);
+}  // namespace ps1x::cli
+#endif

@@ -1,0 +1,5 @@
+# ps1x_io: checked, atomic output files and path display, shared by the command line, the
+# image writer and the HTML report.
+add_library(ps1x_io STATIC file_io.cc)
+target_include_directories(ps1x_io PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+ps1x_target_warnings(ps1x_io)

@@ -16,3 +16,9 @@ endif()
 if(TARGET ps1x_compare)
   ps1x_add_test(report_browser_test SOURCES report_browser_test.cc LIBS ps1x_compare ps1x_image)
 endif()
+# The README's pictures: the script that makes them runs (into a scratch folder) and succeeds.
+if(TARGET ps1x)
+  add_test(NAME readme_images
+           COMMAND bash ${PROJECT_SOURCE_DIR}/docs/images/make-images.sh $<TARGET_FILE:ps1x>
+                   ${CMAKE_CURRENT_BINARY_DIR}/readme_images)
+endif()

@@ -14,9 +14,15 @@ if(TARGET ps1x)
   target_compile_definitions(fuzz_commands_test PRIVATE PS1X_BINARY="$<TARGET_FILE:ps1x>")
   add_dependencies(fuzz_commands_test ps1x)
   # The CI campaign on lavapipe: 300 programs in the four profiles (docs/fuzz.md); the
-  # metamorphic variants are tested above and in longer runs.
-  add_test(NAME fuzz_campaign_300
-           COMMAND ps1x fuzz --count 300 --seed 2026 --precision fixed8,fixed12,clamp,float
-                   --variants 0 --jobs 2 --quiet)
-  set_tests_properties(fuzz_campaign_300 PROPERTIES TIMEOUT 1200)
+  # metamorphic variants are tested above and in longer runs. The sanitizer build, which runs
+  # the same code several times slower, takes the first 40 programs of the same seed.
+  if(PS1X_SANITIZE)
+    set(PS1X_FUZZ_CAMPAIGN_COUNT 40)
+  else()
+    set(PS1X_FUZZ_CAMPAIGN_COUNT 300)
+  endif()
+  add_test(NAME fuzz_campaign
+           COMMAND ps1x fuzz --count ${PS1X_FUZZ_CAMPAIGN_COUNT} --seed 2026
+                   --precision fixed8,fixed12,clamp,float --variants 0 --jobs 2 --quiet)
+  set_tests_properties(fuzz_campaign PROPERTIES TIMEOUT 1200)
 endif()

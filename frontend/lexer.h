@@ -38,7 +38,8 @@ enum class TokenKind : uint8_t {
 struct Token {
   TokenKind kind = TokenKind::kEnd;
   Span span;
-  std::string_view text;  ///< the token's bytes in the source
+  std::string_view text;    ///< the token's bytes in the source
+  bool line_start = false;  ///< first token of its line (set by the parser, which skips kNewline)
 };
 
 class Lexer {

@@ -50,8 +50,24 @@ std::string Describe(const Token& t) {
   }
 }
 
-bool IsLineEnd(const Token& t) {
-  return t.kind == TokenKind::kNewline || t.kind == TokenKind::kEnd;
+// Whether an identifier is spelled like a register (r#, t#, c#, v#, any case), so that one at
+// the start of a line is still read as an operand of the instruction before it.
+bool LooksLikeRegister(std::string_view text) {
+  if (text.size() < 2 || !IsDigit(text[1])) return false;
+  char c = text[0];
+  return c == 'r' || c == 't' || c == 'c' || c == 'v' || c == 'R' || c == 'T' || c == 'C' ||
+         c == 'V';
+}
+
+// Whether an identifier names a statement: an instruction mnemonic (with or without
+// modifiers), `def`, `phase` or a version spelling.
+bool IsStatementWord(std::string_view text) {
+  std::string lower = ToLowerAscii(text);
+  if (lower.size() >= 3 && (lower[0] == 'p' || lower[0] == 'v') && lower[1] == 's' &&
+      (lower[2] == '.' || lower[2] == '_'))
+    return true;
+  std::string_view base = std::string_view(lower).substr(0, lower.find('_'));
+  return base == "def" || base == "phase" || ir::LookupMnemonic(base).has_value();
 }
 
 Span Join(Span a, Span b) {
@@ -106,29 +122,63 @@ std::optional<Letter> ReadLetter(char c) {
 class Parser {
  public:
   Parser(const SourceFile& file, Diagnostics& diags) : diags_(diags), lexer_(file.text(), diags) {
-    next_ = lexer_.Next();
+    next_ = Fetch();
+    next_.line_start = true;
+    after_ = Fetch();
   }
 
   ir::Program Run();
 
  private:
   const Token& Peek() const { return next_; }
-  Token Advance() {
-    Token t = next_;
-    if (t.kind != TokenKind::kNewline) last_end_ = t.span.end;
-    next_ = lexer_.Next();
+  // Line breaks are blanks (the native assembler separates statements by operand counts); a
+  // token only remembers whether it is the first of its line, which guides error recovery.
+  Token Fetch() {
+    Token t = lexer_.Next();
+    bool line_start = false;
+    while (t.kind == TokenKind::kNewline) {
+      line_start = true;
+      t = lexer_.Next();
+    }
+    t.line_start = line_start;
     return t;
   }
-  void SkipLine() {
-    while (!IsLineEnd(Peek())) Advance();
+  Token Advance() {
+    Token t = next_;
+    last_end_ = t.span.end;
+    next_ = after_;
+    after_ = Fetch();
+    return t;
   }
-  void SkipNewlines() {
-    while (Peek().kind == TokenKind::kNewline) Advance();
+  // A token that begins a statement: '+', '#', a statement word, the end of the text, or an
+  // identifier first on its line that is not spelled like a register (an unknown mnemonic).
+  bool IsStatementStart(const Token& t) const {
+    switch (t.kind) {
+      case TokenKind::kPlus:
+      case TokenKind::kHash:
+      case TokenKind::kEnd:
+        return true;
+      case TokenKind::kIdentifier:
+        return IsStatementWord(t.text) || (t.line_start && !LooksLikeRegister(t.text));
+      default:
+        return false;
+    }
+  }
+  bool AtStatementEnd() const { return IsStatementStart(Peek()); }
+  // After an error: skip to the next token that begins a statement; there a '+' counts only
+  // when an instruction follows it (`1 + r0` is a broken operand, not a co-issue), and a '#'
+  // only first on its line.
+  void Resynchronize() {
+    while (!IsStatementStart(Peek()) ||
+           (Peek().kind == TokenKind::kPlus &&
+            !(after_.kind == TokenKind::kIdentifier && IsStatementWord(after_.text))) ||
+           (Peek().kind == TokenKind::kHash && !Peek().line_start))
+      Advance();
   }
   Diagnostic& Error(Span span, uint16_t code, std::string message) {
     return diags_.AddError(span, code, std::move(message));
   }
-  bool ExpectEndOfLine();
+  bool ExpectStatementEnd();
 
   bool ParseStatement();
   bool ParseVersion(const Token& tok, bool coissue, Span plus_span);
@@ -149,7 +199,8 @@ class Parser {
   Diagnostics& diags_;
   Lexer lexer_;
   Token next_;
-  uint32_t last_end_ = 0;  // end of the last token read that is not a line break
+  Token after_;            // the token after next_
+  uint32_t last_end_ = 0;  // end of the last token read
 
   ir::Program program_;
   bool have_version_ = false;      // a version line was read
@@ -162,32 +213,27 @@ class Parser {
 };
 
 ir::Program Parser::Run() {
-  SkipNewlines();
   if (Peek().kind == TokenKind::kEnd) {
     Error({0, 0}, pc::kMissingVersion,
           "the shader is empty; it must start with a version line such as 'ps.1.1'");
     return std::move(program_);
   }
   while (Peek().kind != TokenKind::kEnd && !diags_.TooManyErrors()) {
-    if (Peek().kind == TokenKind::kNewline) {
-      Advance();
-      continue;
-    }
-    if (!ParseStatement()) SkipLine();
+    if (!ParseStatement()) Resynchronize();
   }
   return std::move(program_);
 }
 
-bool Parser::ExpectEndOfLine() {
+bool Parser::ExpectStatementEnd() {
+  // A token first on its line is read as the next statement, so that one that starts none is
+  // reported as such ("expected an instruction").
+  if (AtStatementEnd() || Peek().line_start) return true;
   const Token& t = Peek();
-  if (t.kind == TokenKind::kNewline) {
-    Advance();
-    return true;
-  }
-  if (t.kind == TokenKind::kEnd) return true;
-  Error(t.span, pc::kExpectedEndOfLine,
-        "expected end of line after the statement, found " + Describe(t) +
-            "; write one statement per line");
+  if (t.kind == TokenKind::kInvalid)
+    Error(t.span, pc::kUnexpectedCharacter, Describe(t));
+  else
+    Error(t.span, pc::kExpectedEndOfLine,
+          "expected the next instruction after a complete statement, found " + Describe(t));
   return false;
 }
 
@@ -204,9 +250,14 @@ void Parser::NoteStatementSeen(Span span) {
 bool Parser::ParseStatement() {
   Token start = Peek();
   if (start.kind == TokenKind::kHash) {
+    // Directives are the preprocessor's (frontend/preprocess.h); a '#' that reaches the
+    // parser is one the preprocessor did not see as a directive. Skip the rest of its line.
     Error(start.span, pc::kPreprocessorDirective,
-          "preprocessor directives are not supported; expand macros and includes before "
-          "compiling");
+          start.line_start ? "preprocessor directives are not read here; compile the shader "
+                             "through the front end, which runs the preprocessor first"
+                           : "'#' starts a preprocessor directive only at the start of a line");
+    Advance();
+    while (!Peek().line_start && Peek().kind != TokenKind::kEnd) Advance();
     return false;
   }
   bool coissue = false;
@@ -217,6 +268,12 @@ bool Parser::ParseStatement() {
   }
   Token tok = Peek();
   if (tok.kind != TokenKind::kIdentifier) {
+    if (coissue && tok.kind == TokenKind::kPlus) {
+      // A run of '+' is one mistake.
+      while (Peek().kind == TokenKind::kPlus) Advance();
+      Error(tok.span, pc::kUnknownInstruction, "expected an instruction after '+'");
+      return false;
+    }
     if (tok.kind == TokenKind::kInvalid)
       Error(tok.span, pc::kUnexpectedCharacter, Describe(tok));
     else
@@ -278,7 +335,7 @@ bool Parser::ParseVersion(const Token& tok, bool coissue, Span plus_span) {
   }
   program_.version.major = 1;
   program_.version.minor = static_cast<uint8_t>(lower[5] - '0');
-  return ExpectEndOfLine();
+  return ExpectStatementEnd();
 }
 
 bool Parser::ParseDef(const Token& tok, std::string_view lower, bool coissue, Span plus_span) {
@@ -299,7 +356,7 @@ bool Parser::ParseDef(const Token& tok, std::string_view lower, bool coissue, Sp
   }
   ir::Constant def;
   RawOperand reg;
-  if (IsLineEnd(Peek())) {
+  if (AtStatementEnd()) {
     Error(mnemonic, pc::kInvalidDef, "'def' takes a constant register and 4 numbers");
     return false;
   }
@@ -320,13 +377,17 @@ bool Parser::ParseDef(const Token& tok, std::string_view lower, bool coissue, Sp
   }
   def.index = reg.reg.index;
   for (int i = 0; i < 4; ++i) {
-    if (Peek().kind != TokenKind::kComma) {
-      Error(IsLineEnd(Peek()) ? Span{last_end_, last_end_} : Peek().span, pc::kInvalidDef,
+    if (i == 0 && (Peek().kind == TokenKind::kNumber || Peek().kind == TokenKind::kMinus)) {
+      // `def c0 1, 0, 0, 1`: Microsoft's assembler reads it (docs/assembler-syntax.md).
+      diags_.AddWarning({last_end_, last_end_}, pc::kDefWithoutComma,
+                        "missing ',' after the register in 'def'; write 'def c#, x, y, z, w'");
+    } else if (Peek().kind != TokenKind::kComma) {
+      Error(AtStatementEnd() ? Span{last_end_, last_end_} : Peek().span, pc::kInvalidDef,
             "'def' takes a constant register and 4 numbers, found " + Describe(Peek()));
       return false;
+    } else {
+      Advance();
     }
-    Advance();
-    SkipNewlines();
     bool negative = false;
     if (Peek().kind == TokenKind::kMinus || Peek().kind == TokenKind::kPlus) {
       negative = Peek().kind == TokenKind::kMinus;
@@ -347,7 +408,7 @@ bool Parser::ParseDef(const Token& tok, std::string_view lower, bool coissue, Sp
   }
   def.span = {tok.span.begin, last_end_};
   program_.defs.push_back(def);
-  return ExpectEndOfLine();
+  return ExpectStatementEnd();
 }
 
 std::optional<float> Parser::ParseNumber(bool negative, const Token& tok) {
@@ -391,7 +452,7 @@ bool Parser::ParsePhase(const Token& tok, std::string_view lower, bool coissue, 
         .notes.push_back({program_.phase_span, "the first 'phase' is here"});
     return false;
   }
-  if (!IsLineEnd(Peek())) {
+  if (!AtStatementEnd()) {
     Error(Peek().span, pc::kOperandCount, "'phase' takes no operands");
     return false;
   }
@@ -400,7 +461,7 @@ bool Parser::ParsePhase(const Token& tok, std::string_view lower, bool coissue, 
   program_.phase_span = tok.span;
   if (!have_instruction_) first_instruction_span_ = tok.span;
   have_instruction_ = true;
-  return ExpectEndOfLine();
+  return ExpectStatementEnd();
 }
 
 bool Parser::ParseInstructionModifiers(const Token& tok, std::string_view lower, size_t first_mod,
@@ -513,11 +574,11 @@ bool Parser::ParseInstruction(const Token& tok, const std::string& lower, Opcode
   if (!have_instruction_) first_instruction_span_ = inst.span;
   have_instruction_ = true;
   program_.instructions.push_back(inst);
-  return ExpectEndOfLine();
+  return ExpectStatementEnd();
 }
 
 bool Parser::ParseOperandList(std::vector<RawOperand>& out, size_t& given) {
-  if (IsLineEnd(Peek())) return true;
+  if (AtStatementEnd()) return true;
   while (true) {
     RawOperand op;
     if (!ParseRawOperand(op)) return false;
@@ -526,12 +587,15 @@ bool Parser::ParseOperandList(std::vector<RawOperand>& out, size_t& given) {
     if (out.size() <= ir::kMaxSources + 1) out.push_back(op);
     if (Peek().kind == TokenKind::kComma) {
       Advance();
-      SkipNewlines();  // an operand list may continue on the next line after a ','
       continue;
     }
-    if (IsLineEnd(Peek())) return true;
+    if (AtStatementEnd()) return true;
+    if (Peek().kind == TokenKind::kInvalid) {
+      Error(Peek().span, pc::kUnexpectedCharacter, Describe(Peek()));
+      return false;
+    }
     Error(Peek().span, pc::kExpectedEndOfLine,
-          "expected ',' or end of line after an operand, found " + Describe(Peek()));
+          "expected ',' or the next instruction after an operand, found " + Describe(Peek()));
     return false;
   }
 }
@@ -567,8 +631,8 @@ bool Parser::ParseRawOperand(RawOperand& out) {
     if (tok.kind == TokenKind::kInvalid)
       Error(tok.span, pc::kUnexpectedCharacter, Describe(tok));
     else
-      Error(IsLineEnd(tok) ? Span{last_end_, last_end_} : tok.span, pc::kExpectedOperand,
-            "expected a register, found " + Describe(tok));
+      Error(tok.kind == TokenKind::kEnd ? Span{last_end_, last_end_} : tok.span,
+            pc::kExpectedOperand, "expected a register, found " + Describe(tok));
     return false;
   }
   Advance();

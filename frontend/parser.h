@@ -6,9 +6,11 @@
 // version (which registers, modifiers, masks and instructions are legal where) is the
 // validator's job (frontend/validate).
 //
-// Statements end at a line break; after a ',' the operand list may continue on the next line.
-// After an error the parser skips to the end of the line and goes on, so one run reports
-// many errors (codes in parser_codes.h).
+// Line breaks are blanks, as in Microsoft's assembler: a statement ends where its operand list
+// does (an operand not followed by ','), so `ps.1.1 tex t0 mov r0, t0` is three statements and
+// a co-issue '+' may end the line before its instruction. After an error the parser skips to
+// the next token that starts a statement (a '+', a mnemonic, or a word first on its line that
+// is not a register) and goes on, so one run reports many errors (codes in parser_codes.h).
 #pragma once
 
 #include "frontend/diagnostics.h"

@@ -9,7 +9,7 @@ namespace ps1x::parse_codes {
 enum : uint16_t {
   kUnexpectedCharacter = 1001,           ///< a byte that starts no token (NUL, '@', non-ASCII...)
   kUnterminatedComment = 1002,           ///< `/*` without `*/`
-  kPreprocessorDirective = 1003,         ///< a `#` line
+  kPreprocessorDirective = 1003,         ///< a `#` that starts no directive
   kMissingVersion = 1004,                ///< no `ps.1.x` line before the first statement
   kUnsupportedVersion = 1005,            ///< `ps.2.0`, `vs.1.1`, `ps.1.9`...
   kDuplicateVersion = 1006,              ///< a second version line
@@ -30,9 +30,10 @@ enum : uint16_t {
   kMisplacedDef = 1021,                  ///< `def` after an instruction or `phase`
   kDuplicatePhase = 1022,                ///< a second `phase`
   kMisplacedCoissue = 1023,   ///< `+` on the first instruction, on `def`/`phase`, after `phase`
-  kExpectedEndOfLine = 1024,  ///< extra tokens after a complete statement
+  kExpectedEndOfLine = 1024,  ///< a token that starts no statement after a complete one
   kSourceTooLarge = 1025,     ///< the text exceeds the size limit
   kInvalidComplement = 1026,  ///< `2 - r0`, `1 + r0`
+  kDefWithoutComma = 1027,    ///< warning: `def c0 1, 0, 0, 1` (no ',' after the register)
 };
 
 }  // namespace ps1x::parse_codes

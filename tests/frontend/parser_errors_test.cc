@@ -35,7 +35,15 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"ps.1\n", "1:1 E1005\n"}, ErrorCase{"ps_1_4x\n", "1:1 E1005\n"},
         ErrorCase{"ps.1.1\nps.1.1\n", "2:1 E1006\n"},
         ErrorCase{"nop\nps.1.1\n", "1:1 E1004\n2:1 E1006\n"},
-        ErrorCase{"ps.1.1 nop\n", "1:8 E1024\n"},
+        // line breaks are blanks: a statement ends where its operands do
+        ErrorCase{"ps.1.1 nop\n", ""}, ErrorCase{"ps.1.1 tex t0 mov r0, t0\n", ""},
+        ErrorCase{"ps.1.1\nmov r0.rgb, v0 +\nmov r0.a, v1\n", ""},
+        ErrorCase{"ps.1.1\nmov r0.rgb, v0\n+\nmov r0.a, v1\n", ""},
+        ErrorCase{"ps.1.1 mov r0, v0 foo r0 mov r1, v1\n", "1:19 E1024\n"},
+        ErrorCase{"ps.1.1 mov r0, r999 mov r1, v1 add r0, r1\n", "1:16 E1013\n1:32 E1010\n"},
+        ErrorCase{"ps.1.1\nmov r0\nmov r1, v1\n", "2:1 E1010\n"},
+        ErrorCase{"ps.1.1\nmov r0, r1 2\n", "2:12 E1024\n"},
+        ErrorCase{"ps.1.1\nnop\nfoo r0\n", "3:1 E1007\n"}, ErrorCase{"ps.1.1\ntex\nt0\n", ""},
         // mnemonics and instruction modifiers
         ErrorCase{"ps.1.1\nfoo r0\n", "2:1 E1007\n"},
         ErrorCase{"ps.1.1\nrcp r0, r1\n", "2:1 E1007\n"},
@@ -87,7 +95,11 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"ps.1.1\nmov r0, 2 - r1\n", "2:9 E1026\n"},
         ErrorCase{"ps.1.1\nmov r0, 1.0 - r1\n", "2:9 E1026\n"},
         ErrorCase{"ps.1.1\nmov r0, 1 + r1\n", "2:11 E1026\n"},
-        // def
+        // def (the comma after the register may be left out, with a warning)
+        ErrorCase{"ps.1.1\ndef c0 1, 2, 3, 4\n", "2:7 W1027\n"},
+        ErrorCase{"ps.1.1\ndef c0 -1, 2, 3, 4 mov r0, c0\n", "2:7 W1027\n"},
+        ErrorCase{"ps.1.1\ndef c0 1 2 3 4\n", "2:7 W1027\n2:10 E1020\n"},
+        ErrorCase{"ps.1.1\ndef c0, 1, 2, 3\nmov r0, c0\n", "2:16 E1020\n"},
         ErrorCase{"ps.1.1\ndef c0, 1, 2, 3, 1e99\n", "2:18 E1019\n"},
         ErrorCase{"ps.1.1\ndef c0, 1, 2, 3, 1.2.3\n", "2:18 E1019\n"},
         ErrorCase{"ps.1.1\ndef c0, 1, 2, 3, 0x10\n", "2:18 E1019\n"},
@@ -111,7 +123,9 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"ps.1.1\nmov r0, r999\n+mov r0.a, r1\n", "2:9 E1013\n"},
         // end of statement, characters, comments, directives
         ErrorCase{"ps.1.1\nmov r0, r1 r2\n", "2:12 E1024\n"},
-        ErrorCase{"ps.1.1\nmov r0.a, r1 +mov r0.rgb, r1\n", "2:14 E1024\n"},
+        ErrorCase{"ps.1.1\nmov r0.a, r1 +mov r0.rgb, r1\n", ""},
+        ErrorCase{"ps.1.1\nmov r0.a, r1 + + +\nmov r0, r1\n", "2:16 E1007\n"},
+        ErrorCase{"ps.1.1\nnop # x\nnop\n", "2:5 E1003\n"},
         ErrorCase{"ps.1.1\n#define X 1\nmov r0, v0\n", "2:1 E1003\n"},
         ErrorCase{"ps.1.1\n  #include \"a.h\"\n", "2:3 E1003\n"},
         ErrorCase{"ps.1.1\nmov r0, #\n", "2:9 E1011\n"},
@@ -123,7 +137,7 @@ TEST(ParserErrorsTest, NulByteIsAnError) {
   EXPECT_EQ(Positions(std::string("ps.1.1\nmov r0,\0 r1\n", 19)), "2:8 E1001\n");
 }
 
-TEST(ParserErrorsTest, RecoversAtEndOfLineAndReportsEveryLine) {
+TEST(ParserErrorsTest, RecoversAtTheNextStatementAndReportsEveryLine) {
   // One error per broken line; the valid line in between is parsed.
   const char* text =
       "ps.1.1\n"

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <string>
 
+#include "frontend/parser_codes.h"
 #include "tests/frontend/test_util.h"
 
 namespace ps1x {
@@ -229,6 +230,44 @@ TEST(ParserTest, CrLfAndCommentsAndContinuation) {
   ASSERT_FALSE(p.diags.HasErrors()) << p.formatted;
   ASSERT_EQ(p.program.instructions.size(), 2u);
   EXPECT_EQ(p.program.instructions[1].src[2].reg, (ir::Register{RegFile::kConst, 0}));
+}
+
+TEST(ParserTest, LineBreaksAreBlanks) {
+  // A whole shader on one line: statements end where their operand lists do.
+  testing::Parsed one = ParseText("ps.1.1 def c0, 1, 0, 0, 1 tex t0 mul r0, t0, c0");
+  ASSERT_FALSE(one.diags.HasErrors()) << one.formatted;
+  EXPECT_EQ(one.program.version.minor, 1);
+  EXPECT_EQ(one.program.defs.size(), 1u);
+  ASSERT_EQ(one.program.instructions.size(), 2u);
+  EXPECT_EQ(one.program.instructions[0].op, ir::Opcode::kTex);
+  EXPECT_EQ(one.program.instructions[1].op, ir::Opcode::kMul);
+  // A co-issue '+' at the end of a line belongs to the instruction on the next one.
+  const char* text = "ps.1.1\nmul r0.rgb, v0, v1 +\n  mov r0.a, v0\nnop\n";
+  testing::Parsed co = ParseText(text);
+  ASSERT_FALSE(co.diags.HasErrors()) << co.formatted;
+  ASSERT_EQ(co.program.instructions.size(), 3u);
+  EXPECT_FALSE(co.program.instructions[0].coissue);
+  EXPECT_TRUE(co.program.instructions[1].coissue);
+  EXPECT_FALSE(co.program.instructions[2].coissue);
+  // The pair's span starts at its '+' (line 2) and its mnemonic stays on line 3.
+  SourceFile file("t.psh", text);
+  EXPECT_EQ(file.Locate(co.program.instructions[1].span.begin).line, 2u);
+  EXPECT_EQ(file.Locate(co.program.instructions[1].mnemonic_span.begin).line, 3u);
+  // Operands may be spread over lines, with or without the ',' ending a line.
+  testing::Parsed spread = ParseText("ps.1.1\nmad r0, v0\n , v1,\n v0\n");
+  ASSERT_FALSE(spread.diags.HasErrors()) << spread.formatted;
+  EXPECT_EQ(spread.program.instructions.size(), 1u);
+}
+
+TEST(ParserTest, DefWithoutCommaAfterTheRegister) {
+  testing::Parsed p = ParseText("ps.1.1\ndef c1  0.5,0,0,1\nmov r0, c1\n");
+  ASSERT_FALSE(p.diags.HasErrors()) << p.formatted;
+  ASSERT_EQ(p.diags.warning_count(), 1u);
+  EXPECT_EQ(p.diags.list()[0].code, parse_codes::kDefWithoutComma);
+  ASSERT_EQ(p.program.defs.size(), 1u);
+  EXPECT_EQ(p.program.defs[0].index, 1);
+  EXPECT_EQ(p.program.defs[0].value[0], 0.5f);
+  EXPECT_EQ(p.program.defs[0].value[3], 1.0f);
 }
 
 TEST(ParserTest, NoTrailingNewline) {

@@ -31,8 +31,13 @@ void CheckScene(const std::string& path) {
   options.read_image = &ReadImage;
   LoadResult r = LoadScene(path, options);
   ASSERT_TRUE(r.scene) << r.messages;
-  // Corpus scenes supply exactly what their shader reads.
-  EXPECT_EQ(r.warnings, 0u) << r.messages;
+  // Corpus scenes supply exactly what their shader reads; the only warnings allowed are the
+  // ones a shader draws on purpose for a spelling it shows (W1027, a def without ',').
+  size_t spelling = 0;
+  for (size_t at = r.messages.find("[W1027]"); at != std::string::npos;
+       at = r.messages.find("[W1027]", at + 1))
+    ++spelling;
+  EXPECT_EQ(r.warnings, spelling) << r.messages;
   const LoadedScene& s = *r.scene;
   ASSERT_FALSE(s.scene.expect.empty()) << "a corpus scene must check something";
   ASSERT_FALSE(s.scene.precisions.empty()) << "a corpus scene lists its profiles";

@@ -6,6 +6,9 @@ find_package(Vulkan REQUIRED)
 find_package(glm CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+# Boost.Wave: the C preprocessor in front of the ps.1.x parser (frontend/preprocess.h). Its
+# CMake package needs those of Boost.Thread and its dependencies (libboost-thread-dev).
+find_package(Boost 1.74 CONFIG REQUIRED COMPONENTS wave)
 find_package(PkgConfig REQUIRED)
 # find_package(OpenImageIO CONFIG) is broken on Debian 12; use pkg-config.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)

@@ -56,6 +56,7 @@ find_dependency(SPIRV-Tools CONFIG)
 find_dependency(Vulkan)
 find_dependency(glm CONFIG)
 find_dependency(nlohmann_json CONFIG)
+find_dependency(Boost 1.74 CONFIG COMPONENTS wave)
 find_dependency(PkgConfig)
 # OpenImageIO's CMake package is broken on Debian 12; the libraries use its pkg-config file.
 if(NOT TARGET PkgConfig::OIIO)

@@ -8,4 +8,5 @@ file(GLOB PS1X_FRONTEND_SOURCES CONFIGURE_DEPENDS
 add_library(ps1x_frontend STATIC ${PS1X_FRONTEND_SOURCES})
 target_include_directories(ps1x_frontend PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
+target_link_libraries(ps1x_frontend PRIVATE Boost::wave)
 ps1x_target_warnings(ps1x_frontend)

@@ -29,9 +29,9 @@ std::string Printable(std::string_view s) {
   return out;
 }
 
-void FormatOne(std::string& out, const SourceFile& file, Severity sev, Span span,
-               const std::string& message, const std::string& code) {
-  LineCol lc = file.Locate(span.begin);
+void FormatAt(std::string& out, const SourceFile& file, uint32_t begin, uint32_t len, Severity sev,
+              const std::string& message, const std::string& code) {
+  LineCol lc = file.Locate(begin);
   // A token stream's listing is located by the byte offset of the token a line shows.
   std::string gutter = std::to_string(lc.line);
   std::string where = gutter + ":" + std::to_string(lc.column);
@@ -50,11 +50,26 @@ void FormatOne(std::string& out, const SourceFile& file, Severity sev, Span span
   for (uint32_t i = 1; i < lc.column && i <= line.size(); ++i)
     out += line[i - 1] == '\t' ? '\t' : ' ';
   out += '^';
-  uint32_t len = span.end > span.begin ? span.end - span.begin : 1;
   uint32_t room = lc.column <= line.size() ? uint32_t(line.size()) - (lc.column - 1) : 1;
   len = std::min(len, room);
   if (len > 1) out += std::string(len - 1, '~');
   out += "\n";
+}
+
+// A span of `file` printed at the place it was written (through the preprocessor's map), then
+// one note for each #include that brought that place in.
+void FormatOne(std::string& out, const SourceFile& file, Severity sev, Span span,
+               const std::string& message, const std::string& code) {
+  SourceOrigin begin = file.Origin(span.begin);
+  uint32_t len = 1;
+  if (span.end > span.begin) {
+    SourceOrigin end = file.Origin(span.end);
+    len = end.file == begin.file && end.offset > begin.offset ? end.offset - begin.offset : 1;
+  }
+  FormatAt(out, *begin.file, begin.offset, len, sev, message, code);
+  for (const SourceOrigin& from : file.IncludedFrom(begin))
+    FormatAt(out, *from.file, from.offset, 1, Severity::kNote, "in the file included from here",
+             "");
 }
 
 }  // namespace

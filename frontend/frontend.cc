@@ -19,7 +19,14 @@ FrontendResult CompileText(const SourceFile& file, const FrontendOptions& option
                                 "the shader source is larger than 64 MiB");
     return result;
   }
-  ir::Program program = Parse(file, result.diagnostics);
+  const SourceFile* text = &file;
+  if (NeedsPreprocessing(file.text(), options.preprocess)) {
+    result.preprocessed = std::make_shared<const SourceFile>(
+        Preprocess(file, options.preprocess, result.diagnostics));
+    if (result.diagnostics.HasErrors()) return result;
+    text = result.preprocessed.get();
+  }
+  ir::Program program = Parse(*text, result.diagnostics);
   if (result.diagnostics.HasErrors()) return result;
   if (!options.skip_validation) Validate(program, options.validate, result.diagnostics);
   if (!result.diagnostics.HasErrors()) result.program = std::move(program);

@@ -9,7 +9,7 @@ namespace ps1x::parse_codes {
 enum : uint16_t {
   kUnexpectedCharacter = 1001,           ///< a byte that starts no token (NUL, '@', non-ASCII...)
   kUnterminatedComment = 1002,           ///< `/*` without `*/`
-  kPreprocessorDirective = 1003,         ///< a `#` that starts no directive
+  kPreprocessorDirective = 1003,         ///< a `#` the preprocessor did not take
   kMissingVersion = 1004,                ///< no `ps.1.x` line before the first statement
   kUnsupportedVersion = 1005,            ///< `ps.2.0`, `vs.1.1`, `ps.1.9`...
   kDuplicateVersion = 1006,              ///< a second version line
@@ -34,6 +34,13 @@ enum : uint16_t {
   kSourceTooLarge = 1025,     ///< the text exceeds the size limit
   kInvalidComplement = 1026,  ///< `2 - r0`, `1 + r0`
   kDefWithoutComma = 1027,    ///< warning: `def c0 1, 0, 0, 1` (no ',' after the register)
+  // The preprocessor (frontend/preprocess.h).
+  kPreprocessorError = 1030,  ///< a malformed directive, expression or macro use
+  kIncludeNotFound = 1031,    ///< an #include that names no readable file
+  kIncludeLimit = 1032,       ///< #include nested or repeated past the limits
+  kErrorDirective = 1033,     ///< `#error`
+  kWarningDirective = 1034,   ///< warning: `#warning`
+  kExpansionLimit = 1035,     ///< macro expansion, parenthesis nesting or output too large
 };
 
 }  // namespace ps1x::parse_codes

@@ -106,7 +106,42 @@ SourceFile::SourceFile(std::string name, std::string text)
   }
 }
 
+SourceFile::SourceFile(std::string name, std::string text, std::shared_ptr<const SourceMap> map)
+    : SourceFile(std::move(name), std::move(text)) {
+  map_ = std::move(map);
+}
+
+SourceOrigin SourceFile::Origin(uint32_t offset) const {
+  if (!map_ || map_->instances.empty()) return {this, offset, -1};
+  const std::vector<SourceMap::Segment>& segs = map_->segments;
+  auto it = std::upper_bound(segs.begin(), segs.end(), offset,
+                             [](uint32_t o, const SourceMap::Segment& s) { return o < s.begin; });
+  if (it == segs.begin()) return {map_->instances[0].file.get(), 0, 0};
+  const SourceMap::Segment& seg = *(it - 1);
+  uint32_t delta = std::min(offset - seg.begin, seg.length);
+  return {map_->instances[seg.instance].file.get(), seg.offset + delta, int(seg.instance)};
+}
+
+std::vector<SourceOrigin> SourceFile::IncludedFrom(const SourceOrigin& origin) const {
+  std::vector<SourceOrigin> chain;
+  if (!map_ || origin.instance < 0) return chain;
+  int i = origin.instance;
+  // Instances form a tree (a parent is always created before its children).
+  while (i > 0 && size_t(i) < map_->instances.size() && chain.size() < map_->instances.size()) {
+    const SourceMap::Instance& inst = map_->instances[size_t(i)];
+    if (inst.parent < 0) break;
+    chain.push_back(
+        {map_->instances[size_t(inst.parent)].file.get(), inst.parent_offset, inst.parent});
+    i = inst.parent;
+  }
+  return chain;
+}
+
 LineCol SourceFile::Locate(uint32_t offset) const {
+  if (map_ && !map_->instances.empty()) {
+    SourceOrigin o = Origin(offset);
+    if (o.file != this) return o.file->Locate(o.offset);
+  }
   offset = std::min<uint32_t>(offset, static_cast<uint32_t>(text_.size()));
   auto it = std::upper_bound(line_starts_.begin(), line_starts_.end(), offset);
   auto line = static_cast<uint32_t>(it - line_starts_.begin());  // 1-based

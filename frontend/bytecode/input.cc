@@ -182,7 +182,8 @@ CompiledInput CompileInput(std::string name, std::string bytes, InputFormat form
       FrontendResult r = CompileText(*file, options);
       out.program = std::move(r.program);
       out.diagnostics = std::move(r.diagnostics);
-      out.file = file;
+      // Spans refer to the preprocessed text when the preprocessor ran.
+      out.file = r.preprocessed ? r.preprocessed : file;
       return out;
     }
     case InputFormat::kBytecode: {

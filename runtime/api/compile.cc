@@ -38,12 +38,14 @@ Message::Severity ToPublic(Severity s) {
 Message Locate(const SourceFile& file, Message::Severity severity, Span span, std::string text) {
   Message m;
   m.severity = severity;
-  m.file = file.name();
-  LineCol lc = file.Locate(span.begin);
+  SourceOrigin origin = file.Origin(span.begin);
+  m.file = origin.file->name();
+  LineCol lc = origin.file->Locate(origin.offset);
   m.line = lc.line;
   m.column = lc.column;
-  m.begin = span.begin;
-  m.end = span.end;
+  m.begin = origin.offset;
+  SourceOrigin end = file.Origin(span.end);
+  m.end = end.file == origin.file && end.offset >= origin.offset ? end.offset : origin.offset;
   m.text = std::move(text);
   if (file.IsListing()) m.stream_offset = file.StreamOffset(lc.line);
   return m;
@@ -59,6 +61,16 @@ void FillDiagnostics(const SourceFile& file, const Diagnostics& diags, CompileRe
   for (const Diagnostic* d : sorted) {
     Message m = Locate(file, ToPublic(d->severity), d->span, d->message);
     m.code = CodeName(*d);
+    for (const SourceOrigin& from : file.IncludedFrom(file.Origin(d->span.begin))) {
+      Message note;
+      note.severity = Message::Severity::kNote;
+      note.file = from.file->name();
+      LineCol at = from.file->Locate(from.offset);
+      note.line = at.line;
+      note.column = at.column;
+      note.text = "in the file included from here";
+      m.notes.push_back(std::move(note));
+    }
     for (const DiagnosticNote& n : d->notes)
       m.notes.push_back(Locate(file, Message::Severity::kNote, n.span, n.message));
     out->messages.push_back(std::move(m));
@@ -112,6 +124,10 @@ FrontendOptions ToFrontend(const CompileOptions& options) {
   FrontendOptions frontend;
   frontend.validate.strict_d9 = options.strict;
   frontend.skip_validation = options.skip_validation;
+  for (const MacroDefine& d : options.defines)
+    frontend.preprocess.defines.push_back({d.name, d.value});
+  frontend.preprocess.include_dirs = options.include_dirs;
+  frontend.preprocess.include = options.include;
   return frontend;
 }
 
@@ -209,7 +225,9 @@ CompileResult Compile(std::string_view source, std::string_view file_name,
                       const CompileOptions& options) {
   auto file = std::make_shared<SourceFile>(std::string(file_name), std::string(source));
   FrontendResult parsed = CompileText(*file, ToFrontend(options));
-  return Finish(file, std::move(parsed.program), parsed.diagnostics, options);
+  // Spans refer to the preprocessed text when the preprocessor ran.
+  std::shared_ptr<const SourceFile> spans = parsed.preprocessed ? parsed.preprocessed : file;
+  return Finish(spans, std::move(parsed.program), parsed.diagnostics, options);
 }
 
 CompileResult CompileBytecode(std::span<const uint32_t> tokens, std::string_view file_name,

@@ -1,6 +1,7 @@
 // `ps1x compile SHADER [-o OUT] [--emit ir|glsl|spirv|spirv-asm|bytecode|bytecode-hex]
 //                      [--input-format text|bytecode|hex] [--skip-validation] [--precision P]
-//                      [--reflect FILE] [--sampler STAGE=TYPE]... [--projected STAGE=N]...`
+//                      [--reflect FILE] [--sampler STAGE=TYPE]... [--projected STAGE=N]...
+//                      [-D NAME[=VALUE]]... [-I DIR]...`
 //
 // SHADER is a path or `-` for standard input: ps.1.x text, a binary token stream or a hex
 // token list, recognised by content unless --input-format names the form (docs/bytecode.md).
@@ -41,7 +42,21 @@ struct CompileOptions {
   std::vector<std::string> projected;
   bytecode::InputFormat input_format = bytecode::InputFormat::kAuto;
   bool skip_validation = false;
+  std::vector<std::string> defines;       // -D NAME[=VALUE]
+  std::vector<std::string> include_dirs;  // -I DIR
 };
+
+// `NAME[=VALUE]` of -D: NAME alone defines it as 1, as the C preprocessor does.
+bool ParseDefine(const std::string& arg, MacroDefinition* out) {
+  size_t eq = arg.find('=');
+  out->name = arg.substr(0, eq);
+  out->value = eq == std::string::npos ? "1" : arg.substr(eq + 1);
+  if (out->name.empty() || (out->name[0] >= '0' && out->name[0] <= '9')) return false;
+  for (char c : out->name)
+    if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_'))
+      return false;
+  return true;
+}
 
 int RunCompile(const CompileOptions& o) {
   std::string text;
@@ -55,6 +70,16 @@ int RunCompile(const CompileOptions& o) {
   }
   FrontendOptions frontend;
   frontend.skip_validation = o.skip_validation;
+  for (const std::string& d : o.defines) {
+    MacroDefinition def;
+    if (!ParseDefine(d, &def)) {
+      std::fprintf(stderr, "ps1x: error: invalid -D '%s': expected NAME or NAME=VALUE\n",
+                   d.c_str());
+      return kExitUsage;
+    }
+    frontend.preprocess.defines.push_back(def);
+  }
+  frontend.preprocess.include_dirs = o.include_dirs;
   bytecode::CompiledInput input = bytecode::CompileInput(o.shader == "-" ? "<stdin>" : o.shader,
                                                          std::move(text), o.input_format, frontend);
   std::fputs(input.Format().c_str(), stderr);
@@ -144,6 +169,11 @@ Action AddCompileCommand(CLI::App& root) {
   cmd->add_option("--projected", options->projected,
                   "D3DTTFF_PROJECTED coordinate count of a stage (ps.1.0-1.3 tex, texbem), "
                   "STAGE=0|2|3|4 (default 0; repeatable)");
+  cmd->add_option("-D,--define", options->defines,
+                  "define a macro for the preprocessor, NAME or NAME=VALUE (repeatable)");
+  cmd->add_option("-I,--include-dir", options->include_dirs,
+                  "search this folder for #include files (repeatable; \"x\" is first looked "
+                  "up beside the including file)");
   return [options] { return RunCompile(*options); };
 }
 

@@ -1,6 +1,7 @@
 #include "runtime/scene/scene.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <initializer_list>
@@ -979,7 +980,7 @@ std::optional<Scene> ParseScene(const SourceFile& file, Diagnostics& diags) {
   if (!r.Object(root, "")) return std::nullopt;
   r.CheckKeys(root, "",
               {"shader", "shader_source", "size", "precision", "precisions", "constants", "inputs",
-               "textures", "clear", "expect", "comment", "geometry"});
+               "textures", "clear", "expect", "comment", "geometry", "defines", "include_dirs"});
   Scene s;
   s.path = file.name();
   std::filesystem::path base = std::filesystem::path(file.name()).parent_path();
@@ -1006,6 +1007,52 @@ std::optional<Scene> ParseScene(const SourceFile& file, Diagnostics& diags) {
     if (t) {
       s.shader_source = *t;
       s.has_shader_source = true;
+    }
+  }
+
+  // Preprocessor macros and include folders.
+  if (root.contains("defines")) {
+    const Json& d = root["defines"];
+    if (!d.is_object()) {
+      r.Error("defines", kWrongType,
+              "expected an object of macros such as {\"NAME\": \"VALUE\"}, got " + TypeName(d));
+    } else {
+      for (auto it = d.begin(); it != d.end(); ++it) {
+        std::string key = Join("defines", it.key());
+        bool identifier =
+            !it.key().empty() && !std::isdigit(static_cast<unsigned char>(it.key()[0]));
+        for (char c : it.key())
+          if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') identifier = false;
+        if (!identifier) {
+          r.Error(key, kBadValue, "'" + it.key() + "' is not a macro name");
+          continue;
+        }
+        const Json& v = it.value();
+        if (v.is_string())
+          s.defines.emplace_back(it.key(), v.get<std::string>());
+        else if (v.is_number_integer())
+          s.defines.emplace_back(it.key(), std::to_string(v.get<int64_t>()));
+        else if (v.is_number())
+          s.defines.emplace_back(it.key(), v.dump());
+        else if (v.is_boolean() && v.get<bool>())
+          s.defines.emplace_back(it.key(), "1");
+        else
+          r.Error(key, kWrongType,
+                  "expected the macro's text (a string or a number), got " + TypeName(v));
+      }
+    }
+  }
+  if (root.contains("include_dirs")) {
+    const Json& d = root["include_dirs"];
+    if (!d.is_array()) {
+      r.Error("include_dirs", kWrongType, "expected an array of folders, got " + TypeName(d));
+    } else {
+      for (size_t i = 0; i < d.size(); ++i) {
+        auto p = r.String(d[i], Join("include_dirs", std::to_string(i)));
+        if (!p) continue;
+        std::filesystem::path dp(*p);
+        s.include_dirs.push_back((dp.is_absolute() ? dp : base / dp).lexically_normal().string());
+      }
     }
   }
 

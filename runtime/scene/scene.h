@@ -153,6 +153,10 @@ struct Scene {
   std::string shader_path;
   std::string shader_source;
   bool has_shader_source = false;
+  /// "defines": macros for the preprocessor ({"NAME": "VALUE"}, a number or true for 1).
+  std::vector<std::pair<std::string, std::string>> defines;
+  /// "include_dirs": folders searched by #include, resolved against the scene file's folder.
+  std::vector<std::string> include_dirs;
 
   int width = 0;
   int height = 0;

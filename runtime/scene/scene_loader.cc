@@ -404,18 +404,23 @@ LoadResult LoadSceneText(const std::string& name, std::string text, const LoadOp
     }
   }
   // The shader may be text, a binary token stream (.pso) or a hex token list, recognised by
-  // content as `ps1x compile` does.
-  bytecode::CompiledInput compiled =
-      bytecode::CompileInput(shader_name, std::move(shader_text), bytecode::InputFormat::kAuto);
+  // content as `ps1x compile` does; text is preprocessed with the scene's macros and folders.
+  FrontendOptions frontend;
+  for (const auto& [macro, value] : scene->defines)
+    frontend.preprocess.defines.push_back({macro, value});
+  frontend.preprocess.include_dirs = scene->include_dirs;
+  bytecode::CompiledInput compiled = bytecode::CompileInput(shader_name, std::move(shader_text),
+                                                            bytecode::InputFormat::kAuto, frontend);
   std::shared_ptr<const SourceFile> shader_file = compiled.file;
-  if (!compiled.program) return finish(&compiled.diagnostics, shader_file.get());
+  const SourceFile* spans = shader_file.get();
+  if (!compiled.program) return finish(&compiled.diagnostics, spans);
 
   LoadedScene loaded;
   loaded.program = std::move(*compiled.program);
   loaded.use = FindShaderUse(loaded.program);
   CheckResources(*scene, loaded.use, *scene_file, scene_diags);
   CheckPrecisions(*scene, loaded.program.version.code(), *scene_file, scene_diags);
-  if (scene_diags.HasErrors()) return finish(&compiled.diagnostics, shader_file.get());
+  if (scene_diags.HasErrors()) return finish(&compiled.diagnostics, spans);
 
   // Textures and stage state.
   JsonLocator loc(scene_file->text());
@@ -440,7 +445,7 @@ LoadResult LoadSceneText(const std::string& name, std::string text, const LoadOp
     if (t.loffset) st.loffset = *t.loffset;
     st.projected = t.projected;
   }
-  if (scene_diags.HasErrors()) return finish(&compiled.diagnostics, shader_file.get());
+  if (scene_diags.HasErrors()) return finish(&compiled.diagnostics, spans);
 
   // Gradients, evaluated once per pixel.
   auto fill = [&](const Input& in, std::vector<interp::Float4>* px) {
@@ -462,7 +467,7 @@ LoadResult LoadSceneText(const std::string& name, std::string text, const LoadOp
     if (!mesh) {
       uint32_t at = loc.Find("geometry");
       scene_diags.AddError({at, at + 1}, kBadValue, "geometry: " + geometry_error);
-      return finish(&compiled.diagnostics, shader_file.get());
+      return finish(&compiled.diagnostics, spans);
     }
     geometry::RasterResult raster = geometry::Rasterize(*mesh, scene->width, scene->height);
     for (int reg = 0; reg < 8; ++reg) {
@@ -478,7 +483,7 @@ LoadResult LoadSceneText(const std::string& name, std::string text, const LoadOp
   loaded.scene = std::move(*scene);
   loaded.scene_file = scene_file;
   loaded.shader_file = shader_file;
-  finish(&compiled.diagnostics, shader_file.get());
+  finish(&compiled.diagnostics, spans);
   result.scene = std::move(loaded);
   return result;
 }

@@ -20,6 +20,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -53,10 +54,10 @@ struct Message {
   enum class Severity : uint8_t { kError, kWarning, kNote };
   Severity severity = Severity::kError;
   std::string code;     ///< "E2003", "W2301"; empty for a note
-  std::string file;     ///< the file name given to Compile
+  std::string file;     ///< the file name given to Compile, or the #include file it is in
   uint32_t line = 1;    ///< 1-based
   uint32_t column = 1;  ///< 1-based, counting bytes
-  uint32_t begin = 0;   ///< byte range [begin, end) of the text the message points at
+  uint32_t begin = 0;   ///< byte range [begin, end) of `file`'s text the message points at
   uint32_t end = 0;
   std::string text;            ///< lower-case, one sentence, no final period
   std::vector<Message> notes;  ///< further locations (severity kNote)
@@ -109,7 +110,29 @@ enum class TextureType : uint8_t { k1d, k2d, k3d, kCube };
 /// "1d", "2d", "3d", "cube".
 std::string_view TextureTypeName(TextureType type);
 
+/// A macro for the preprocessor, as `-D NAME=VALUE` on the command line.
+struct MacroDefine {
+  std::string name;
+  std::string value = "1";
+};
+
+/// Reads the file an `#include` names instead of the file system: `name` as written between
+/// the quotes or brackets, `system` for the <...> form, `includer` the name of the including
+/// file as diagnostics show it. On success sets `path` (the name diagnostics will show for the
+/// file; equal paths are the same file) and `text`; otherwise returns false with a reason in
+/// `error`. Called on the thread that runs Compile.
+using IncludeCallback =
+    std::function<bool(const std::string& name, bool system, const std::string& includer,
+                       std::string* path, std::string* text, std::string* error)>;
+
 struct CompileOptions {
+  /// Macros for the C preprocessor, which runs first when the source has a `#` directive
+  /// line or when macros are given (docs/assembler-syntax.md).
+  std::vector<MacroDefine> defines;
+  /// Folders searched by `#include` ("x" is first looked up beside the including file).
+  std::vector<std::string> include_dirs;
+  /// When set, reads every `#include` instead of the file system (include_dirs is unused).
+  IncludeCallback include;
   /// A profile name, "default" or a custom list (see NumericProfile). Ignored when `numeric`
   /// is set.
   std::string precision = "default";

@@ -91,6 +91,38 @@ TEST_F(CompileCmdTest, ErrorsExitOneWithDiagnosticsOnStderr) {
   EXPECT_NE(r.err.find("<stdin>:3:11: error: unknown source modifier"), std::string::npos) << r.err;
 }
 
+TEST_F(CompileCmdTest, PreprocessorDefinesAndIncludeFolders) {
+  fs::create_directories(dir_ / "inc");
+  Write("inc/colours.inc", "#define LIGHT c2\nmov r1, r999\n");
+  Write("a.psh",
+        "ps.1.1\n#include \"colours.inc\"\n#if MODE == 2\nmov r0, LIGHT\n#else\nmov r0, "
+        "v0\n#endif\n");
+  // Without -I the include is not found; the message says where it looked.
+  RunResult missing = Ps1x("compile a.psh");
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.err.find("a.psh:2:1: error: cannot include 'colours.inc': not found in"),
+            std::string::npos)
+      << missing.err;
+  // With it, the error in the included file names that file and the #include.
+  RunResult r = Ps1x("compile a.psh -I inc -D MODE=2");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("inc/colours.inc:2:9: error: register number '999' is out of range"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("a.psh:2:1: note: in the file included from here"), std::string::npos)
+      << r.err;
+  Write("inc/colours.inc", "#define LIGHT c2\n");
+  RunResult ok = Ps1x("compile a.psh -Iinc -DMODE=2");
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_EQ(ok.out, "ps.1.1\nmov r0, c2\n");
+  RunResult other = Ps1x("compile a.psh --include-dir inc --define MODE");
+  EXPECT_EQ(other.exit_code, 0) << other.err;
+  EXPECT_EQ(other.out, "ps.1.1\nmov r0, v0\n");
+  RunResult bad = Ps1x("compile a.psh -I inc -D 2X=1");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(bad.err, "ps1x: error: invalid -D '2X=1': expected NAME or NAME=VALUE\n");
+}
+
 TEST_F(CompileCmdTest, UnreadableShaderIsUsageError) {
   RunResult r = Ps1x("compile missing.psh");
   EXPECT_EQ(r.exit_code, 2);

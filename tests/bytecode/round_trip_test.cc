@@ -15,6 +15,7 @@
 #include "frontend/bytecode/writer.h"
 #include "frontend/frontend.h"
 #include "frontend/ir/printer.h"
+#include "frontend/parser_codes.h"
 #include "runtime/numeric/numeric_model.h"
 #include "tests/bytecode/test_corpus.h"
 
@@ -48,7 +49,12 @@ TEST(RoundTripTest, EveryValidProgramOfTheCorpus) {
     EXPECT_TRUE(*read.program == *text.program) << s.name;
     EXPECT_EQ(ir::Print(*read.program), ir::Print(*text.program)) << s.name;
     EXPECT_EQ(bytecode::Write(*read.program), tokens) << s.name;
-    EXPECT_EQ(read.diagnostics.warning_count(), text.diagnostics.warning_count()) << s.name;
+    // The same warnings, except those about how the text spells a statement (W1027).
+    size_t spelling = 0;
+    for (const Diagnostic& d : text.diagnostics.list())
+      spelling += d.severity == Severity::kWarning && d.code == parse_codes::kDefWithoutComma;
+    EXPECT_EQ(read.diagnostics.warning_count(), text.diagnostics.warning_count() - spelling)
+        << s.name;
     // The binary form reads the same.
     bytecode::ReadResult bytes = bytecode::ReadBytes(s.name + ".pso", bytecode::ToBytes(tokens));
     ASSERT_TRUE(bytes.program) << s.name;

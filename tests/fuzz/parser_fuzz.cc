@@ -40,8 +40,10 @@ std::string CheckParserInvariants(const uint8_t* data, size_t size) {
   parse_only.skip_validation = true;
   for (const FrontendOptions& options : {parse_only, FrontendOptions{}}) {
     FrontendResult r = CompileText(file, options);
-    (void)r.diagnostics.Format(file);
-    if (std::string s = CheckSpans(r.diagnostics, size); !s.empty()) return s;
+    // Spans refer to the preprocessed text when the preprocessor ran, to `file` otherwise.
+    const SourceFile& spans = r.SpanFile(file);
+    (void)r.diagnostics.Format(spans);
+    if (std::string s = CheckSpans(r.diagnostics, spans.text().size()); !s.empty()) return s;
     if (r.program.has_value() == r.diagnostics.HasErrors())
       return "a program was returned together with errors, or neither";
     if (r.program)

@@ -13,6 +13,15 @@ namespace {
 using backend::TextureType;
 using ir::Opcode;
 
+// The zero and sign tests of semantics.h, where a denormal counts as zero (kMinNormal): the
+// same branch on a device that flushes denormals and on one that keeps them.
+std::string MinNormal() {
+  return FloatLiteral(interp::sem::kMinNormal);
+}
+std::string IsZero(const std::string& x) {
+  return "(abs(" + x + ") < " + MinNormal() + ")";
+}
+
 // ((a.x * b.x) + (a.y * b.y)) + (a.z * b.z): semantics.h Dp3, for vec3/vec4 variables.
 std::string Dp3(const std::string& a, const std::string& b) {
   return "((" + a + ".x * " + b + ".x) + (" + a + ".y * " + b + ".y)) + (" + a + ".z * " + b +
@@ -123,7 +132,8 @@ struct Printer {
       }
       case Opcode::kCmp: {
         std::string a = src(0);
-        e = "mix(" + src(2) + ", " + src(1) + ", greaterThanEqual(" + a + ", vec4(0.0)))";
+        e = "mix(" + src(2) + ", " + src(1) + ", greaterThan(" + a + ", vec4(-" + MinNormal() +
+            ")))";
         break;
       }
       case Opcode::kBem: {
@@ -167,7 +177,7 @@ struct Printer {
     if (k == 0 || variant.type[m] == TextureType::kCube) return;
     const std::string q = std::string("c.") + "xyzw"[k - 1];
     Line("precise float q = " + q + ";");
-    Line("c.xyz = (q == 0.0) ? vec3(1.0) : (c.xyz / vec3(q));");
+    Line("c.xyz = " + IsZero("q") + " ? vec3(1.0) : (c.xyz / vec3(q));");
   }
 
   void WriteTexture(const ir::Instruction& inst, const std::string& r) {
@@ -192,7 +202,8 @@ struct Printer {
         WriteTexture(inst, "r");
         return;
       case Opcode::kTexkill:
-        Line("if (any(lessThan(" + tc + ".xyz, vec3(0.0)))) " + kKilledFlag + " = true;");
+        Line("if (any(lessThanEqual(" + tc + ".xyz, vec3(-" + MinNormal() + ")))) " + kKilledFlag +
+             " = true;");
         return;
       case Opcode::kTexbem:
       case Opcode::kTexbeml: {
@@ -258,8 +269,8 @@ struct Printer {
         WriteTexture(inst, "r");
         return;
       case Opcode::kTexm3x2depth:
-        Line("precise float z = (d == 0.0) ? 1.0 : " +
-             num.SaturateScalar("(" + PadName(m - 1) + " / d)") + ";");
+        Line("precise float z = " + IsZero("d") +
+             " ? 1.0 : " + num.SaturateScalar("(" + PadName(m - 1) + " / d)") + ";");
         Line("gl_FragDepth = z;");
         return;
       case Opcode::kTexm3x3tex:
@@ -281,7 +292,7 @@ struct Printer {
                TexcoordInputName(m - 1) + ".w, " + tc + ".w);");
         Line("precise float ne = " + Dp3("n", "e") + ";");
         Line("precise float nn = " + Dp3("n", "n") + ";");
-        Line("precise float k = (nn > 0.0) ? ((2.0 * ne) / nn) : 0.0;");
+        Line("precise float k = (nn >= " + MinNormal() + ") ? ((2.0 * ne) / nn) : 0.0;");
         Line("precise vec4 c = vec4((k * n) - e, 1.0);");
         Line("precise vec4 r = " + Sample(m, "c") + ";");
         WriteTexture(inst, "r");
@@ -311,7 +322,7 @@ struct Printer {
         if (src.mod == ir::SrcMod::kDz || src.mod == ir::SrcMod::kDw) {
           Line(std::string("precise float d = v.") + (src.mod == ir::SrcMod::kDz ? "z" : "w") +
                ";");
-          Line("v.xy = (d == 0.0) ? vec2(1.0) : (v.xy / vec2(d));");
+          Line("v.xy = " + IsZero("d") + " ? vec2(1.0) : (v.xy / vec2(d));");
         }
         if (inst.op == Opcode::kTexld) {
           Line("precise vec4 r = " + Sample(m, "v") + ";");
@@ -322,13 +333,13 @@ struct Printer {
         return;
       }
       case Opcode::kTexkill:
-        Line("if (any(lessThan(" + RegisterName(inst.dst.reg, version) + ".xyz, vec3(0.0)))) " +
-             kKilledFlag + " = true;");
+        Line("if (any(lessThanEqual(" + RegisterName(inst.dst.reg, version) + ".xyz, vec3(-" +
+             MinNormal() + ")))) " + kKilledFlag + " = true;");
         return;
       case Opcode::kTexdepth: {
         const std::string r = RegisterName(inst.dst.reg, version);
-        Line("precise float z = (" + r +
-             ".y == 0.0) ? 1.0 : " + num.SaturateScalar("(" + r + ".x / " + r + ".y)") + ";");
+        Line("precise float z = " + IsZero(r + ".y") +
+             " ? 1.0 : " + num.SaturateScalar("(" + r + ".x / " + r + ".y)") + ";");
         Line("gl_FragDepth = z;");
         return;
       }

@@ -28,11 +28,17 @@
 //                                                     Quantize only with
 //                                                     quantize_register_writes)
 //
-// -0 AND NaN. Negation and modifiers may produce -0; every comparison treats -0 as 0
-// (cmp: -0 >= 0 is true; cnd: -0 > 0.5 is false; texkill: -0 < 0 is false; "== 0" tests in
+// -0, DENORMALS AND NaN. Negation and modifiers may produce -0; every comparison treats -0 as
+// 0 (cmp: -0 >= 0 is true; cnd: -0 > 0.5 is false; texkill: -0 < 0 is false; "== 0" tests in
 // _dz/_dw/depth are true for -0), Quantize keeps it, and the UNORM output maps it to 0, so it
-// is never visible. A division by zero that no rule catches gives +-inf or NaN as IEEE says;
-// clamps map NaN to their lower bound and the sampler reads a NaN coordinate as 0.
+// is never visible. A denormal (0 < |x| < 2^-126, kMinNormal) counts as zero in every
+// comparison with zero: cmp selects s1 for s0 > -kMinNormal, texkill discards for
+// x <= -kMinNormal, and the zero tests of divisions are |d| < kMinNormal. Vulkan lets a device
+// flush denormals to zero or keep them; with these tests both kinds of device, and this
+// interpreter, take the same branch. Elsewhere a denormal stays as IEEE computes it; no
+// instruction can scale it to a visible 8-bit difference. A division by zero that no rule
+// catches gives +-inf or NaN as IEEE says; clamps map NaN to their lower bound and the sampler
+// reads a NaN coordinate as 0.
 //
 // INPUTS (once per pixel, before the first instruction)
 //   c#  : Clamp(c, -1, 1), then Quantize if quantize_constants. `def` values replace the API
@@ -62,7 +68,7 @@
 //   cnd  s0_i > 0.5f ? s1_i : s2_i   (ps.1.0-1.3: s0 is r0.a replicated, so this is the
 //        documented r0.a test; ps.1.4 per channel). Quirk quirk_coissued_cnd_selects_src1:
 //        in ps.1.0-1.3 a cnd carrying the co-issue flag `+` whose mask has no alpha writes s1.
-//   cmp  s0_i >= 0.0f ? s1_i : s2_i
+//   cmp  s0_i > -kMinNormal ? s1_i : s2_i   (s0_i >= 0, a negative denormal counting as 0)
 //   bem  (stage n = destination register number, M = its bumpenv):
 //        r = s0.r + ((M00 * s1.r) + (M10 * s1.g));   g = s0.g + ((M01 * s1.r) + (M11 * s1.g))
 //   Then RESULT PIPELINE, every instruction that writes a register (texture ones included):
@@ -74,11 +80,12 @@
 // TEXTURE ADDRESSING (F = the sampled RGBA; then F = Quantize(F) if quantize_texture_fetches;
 // the result then goes through the result pipeline above; S = the source operand after step 3)
 //   tex t(m)        : c = TC(m); if stage m is projected (count k = 2, 3, 4) and not a cube
-//                     map: q = c[k-1]; c.x = c.x / q; c.y = c.y / q; c.z = c.z / q (IEEE, no
-//                     zero test); F = Sample(m, c)
+//                     map: q = c[k-1]; IsZero(q) ? c.xyz = (1, 1, 1) : (c.x = c.x / q;
+//                     c.y = c.y / q; c.z = c.z / q) (ProjectedDivide); F = Sample(m, c)
 //   texcoord t(m)   : (Saturate(TC.x), Saturate(TC.y), Saturate(TC.z), 1.0f), then Quantize
 //                     if quantize_texcoords
-//   texkill         : discard when x < 0 || y < 0 || z < 0 of TC(m) (ps.1.0-1.3), of the
+//   texkill         : discard when x, y or z <= -kMinNormal (< 0, a negative denormal
+//                     counting as 0) of TC(m) (ps.1.0-1.3), of the
 //                     register or TC (ps.1.4). The pixel still runs to the end.
 //   texbem t(m),S   : c = TC(m), projected as for tex (the base coordinate only);
 //                     u' = c.x + ((M00 * S.r) + (M10 * S.g));
@@ -90,24 +97,24 @@
 //   texreg2rgb      : F = Sample(m, (S.r, S.g, S.b, 1))
 //   texm3x2pad t(m) : u' = Dp3(TC(m), S); the register is not written
 //   texm3x2tex      : v' = Dp3(TC(m+1), S); F = Sample(m+1, (u', v', 0, 1))
-//   texm3x2depth    : z = u', w = Dp3(TC(m+1), S); depth = (w == 0) ? 1.0f : Saturate(z / w);
+//   texm3x2depth    : z = u', w = Dp3(TC(m+1), S); depth = IsZero(w) ? 1.0f : Saturate(z / w);
 //                     the register is not written
 //   texm3x3pad x2   : u', v' as above (Dp3 with TC(m), TC(m+1))
 //   texm3x3tex      : w' = Dp3(TC(m+2), S); F = Sample(m+2, (u', v', w', 1))
 //   texm3x3         : result = (u', v', w', 1.0f)
 //   texm3x3spec     : N = (u', v', w'), E = c#.xyz (the loaded constant);
 //   texm3x3vspec    :   E = (TC(m).w, TC(m+1).w, TC(m+2).w);  for both:
-//                     ne = Dp3(N, E); nn = Dp3(N, N); k = (2.0f * ne) / nn;
-//                     R_i = (k * N_i) - E_i;  F = Sample(m+2, (R.x, R.y, R.z, 1))
+//                     ne = Dp3(N, E); nn = Dp3(N, N); k = nn >= kMinNormal ? (2.0f * ne) / nn :
+//                     0.0f; R_i = (k * N_i) - E_i;  F = Sample(m+2, (R.x, R.y, R.z, 1))
 //   texdp3 t(m)     : d = Dp3(TC(m), S); result = (d, d, d, d)
 //   texdp3tex       : F = Sample(m, (Dp3(TC(m), S), 0, 0, 1))
 //   (Dp3(P, Q) = ((P.x * Q.x) + (P.y * Q.y)) + (P.z * Q.z).)
 //   ps.1.4 texld r(m), src / texcrd r(m), src: v = src after swizzle (t(n) reads TC(n), r(n)
 //                     the register); _dz: d = v.z, _dw: d = v.w;
-//                     d == 0 ? (v.x = 1, v.y = 1) : (v.x = v.x / d, v.y = v.y / d); z, w keep
+//                     IsZero(d) ? (v.x = 1, v.y = 1) : (v.x = v.x / d, v.y = v.y / d); z, w keep
 //                     their values. texld: F = Sample(m, v) (projection is ignored in 1.4).
 //                     texcrd: result = v, Quantize if quantize_texcoords (no clamp to [0,1]).
-//   texdepth r5     : depth = (r5.g == 0) ? 1.0f : Saturate(r5.r / r5.g)
+//   texdepth r5     : depth = IsZero(r5.g) ? 1.0f : Saturate(r5.r / r5.g)
 //   Sampling an unbound stage gives F = (0, 0, 0, 1). The coordinate's meaning follows the
 //   bound texture: 1d reads x, 2d x y, 3d x y z, cube the direction x y z (sampler.h).
 //
@@ -264,8 +271,17 @@ inline float Dp4(const float* a, const float* b) {
 inline float Cnd(float s0, float s1, float s2) {
   return s0 > 0.5f ? s1 : s2;
 }
+/// The smallest normal float32, 2^-126: magnitudes below it are denormals, which count as zero
+/// in every comparison with zero (see -0, DENORMALS AND NaN above).
+inline constexpr float kMinNormal = 1.17549435e-38f;
+
+/// x == 0 with -0 and denormals counting as zero (false for NaN).
+inline bool IsZero(float x) {
+  return std::fabs(x) < kMinNormal;
+}
+
 inline float Cmp(float s0, float s1, float s2) {
-  return s0 >= 0.0f ? s1 : s2;
+  return s0 > -kMinNormal ? s1 : s2;
 }
 
 /// bem / texbem displacement: base + ((m_du * du) + (m_dv * dv)).
@@ -275,14 +291,14 @@ inline float BumpOffset(float base, float m_du, float du, float m_dv, float dv) 
 
 /// texm3x2depth / texdepth: numerator / denominator, 1.0 for a zero denominator, in [0, 1].
 inline float DepthRatio(float num, float den) {
-  return den == 0.0f ? 1.0f : Saturate(num / den);
+  return IsZero(den) ? 1.0f : Saturate(num / den);
 }
 
 /// ps.1.0-1.3 D3DTTFF_PROJECTED: divides x, y and z by q in place. A zero q makes all three
 /// 1.0, the rule of _dz/_dw below (the reference leaves this case undefined; ps1x's choice
 /// keeps both backends finite and equal).
 inline void ProjectedDivide(float* v, float q) {
-  if (q == 0.0f) {
+  if (IsZero(q)) {
     v[0] = 1.0f;
     v[1] = 1.0f;
     v[2] = 1.0f;
@@ -295,7 +311,7 @@ inline void ProjectedDivide(float* v, float q) {
 
 /// ps.1.4 _dz / _dw: divides x and y by d in place, both 1.0 when d is zero.
 inline void ProjectiveDivide(float* v, float d) {
-  if (d == 0.0f) {
+  if (IsZero(d)) {
     v[0] = 1.0f;
     v[1] = 1.0f;
   } else {
@@ -310,12 +326,12 @@ inline void ProjectiveDivide(float* v, float d) {
 inline void Reflect(const float* n, const float* e, float* r) {
   float ne = Dp3(n, e);
   float nn = Dp3(n, n);
-  float k = nn > 0.0f ? (2.0f * ne) / nn : 0.0f;
+  float k = nn >= kMinNormal ? (2.0f * ne) / nn : 0.0f;
   for (int i = 0; i < 3; ++i) r[i] = (k * n[i]) - e[i];
 }
 
 inline bool Killed(const float* v) {
-  return v[0] < 0.0f || v[1] < 0.0f || v[2] < 0.0f;
+  return v[0] <= -kMinNormal || v[1] <= -kMinNormal || v[2] <= -kMinNormal;
 }
 
 /// The UNORM8 output code of a final r0 channel.

@@ -87,7 +87,7 @@ void main() {
   }
   // texdepth r5
   {
-    precise float z = (R5.y == 0.0) ? 1.0 : ps1x_saturate1((R5.x / R5.y));
+    precise float z = (abs(R5.y) < 1.1754944e-38) ? 1.0 : ps1x_saturate1((R5.x / R5.y));
     gl_FragDepth = z;
   }
   if (ps1x_trace_here) {

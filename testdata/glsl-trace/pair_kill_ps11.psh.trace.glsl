@@ -71,7 +71,7 @@ void main() {
   }
   // texkill t1
   {
-    if (any(lessThan(ps1x_tc1.xyz, vec3(0.0)))) ps1x_killed = true;
+    if (any(lessThanEqual(ps1x_tc1.xyz, vec3(-1.1754944e-38)))) ps1x_killed = true;
   }
   if (ps1x_trace_here) {
     ps1x_trace.regs[33] = R0;

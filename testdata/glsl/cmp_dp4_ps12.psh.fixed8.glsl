@@ -65,7 +65,7 @@ void main() {
   }
   // cmp r1, r0, t0, v0
   {
-    precise vec4 ra = mix(V0, T0, greaterThanEqual(R0, vec4(0.0)));
+    precise vec4 ra = mix(V0, T0, greaterThan(R0, vec4(-1.1754944e-38)));
     ra = ps1x_store(ra);
     R1 = ra;
   }

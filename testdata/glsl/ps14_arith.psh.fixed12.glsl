@@ -65,7 +65,7 @@ void main() {
   }
   // cmp r3, c0.b, r2, -r0_x2
   {
-    precise vec4 ra = mix((-(2.0 * R0)), R2, greaterThanEqual(C0.zzzz, vec4(0.0)));
+    precise vec4 ra = mix((-(2.0 * R0)), R2, greaterThan(C0.zzzz, vec4(-1.1754944e-38)));
     ra = ps1x_store(ra);
     R3 = ra;
   }

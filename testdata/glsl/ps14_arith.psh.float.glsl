@@ -47,7 +47,7 @@ void main() {
   }
   // cmp r3, c0.b, r2, -r0_x2
   {
-    precise vec4 ra = mix((-(2.0 * R0)), R2, greaterThanEqual(C0.zzzz, vec4(0.0)));
+    precise vec4 ra = mix((-(2.0 * R0)), R2, greaterThan(C0.zzzz, vec4(-1.1754944e-38)));
     R3 = ra;
   }
   // dp4_d4 r4.rg, r2, r3

@@ -61,15 +61,15 @@ void main() {
   }
   // texkill r1
   {
-    if (any(lessThan(R1.xyz, vec3(0.0)))) ps1x_killed = true;
+    if (any(lessThanEqual(R1.xyz, vec3(-1.1754944e-38)))) ps1x_killed = true;
   }
   // texkill t2
   {
-    if (any(lessThan(ps1x_tc2.xyz, vec3(0.0)))) ps1x_killed = true;
+    if (any(lessThanEqual(ps1x_tc2.xyz, vec3(-1.1754944e-38)))) ps1x_killed = true;
   }
   // texdepth r5
   {
-    precise float z = (R5.y == 0.0) ? 1.0 : ps1x_saturate1((R5.x / R5.y));
+    precise float z = (abs(R5.y) < 1.1754944e-38) ? 1.0 : ps1x_saturate1((R5.x / R5.y));
     gl_FragDepth = z;
   }
   // mov r0, v0

@@ -79,7 +79,7 @@ void main() {
   {
     precise vec4 v = R4.xyzz;
     precise float d = v.z;
-    v.xy = (d == 0.0) ? vec2(1.0) : (v.xy / vec2(d));
+    v.xy = (abs(d) < 1.1754944e-38) ? vec2(1.0) : (v.xy / vec2(d));
     precise vec4 r = textureLod(ps1x_s4, v.xy, 0.0);
     R4 = r;
   }
@@ -87,7 +87,7 @@ void main() {
   {
     precise vec4 v = ps1x_tc3.xyww;
     precise float d = v.w;
-    v.xy = (d == 0.0) ? vec2(1.0) : (v.xy / vec2(d));
+    v.xy = (abs(d) < 1.1754944e-38) ? vec2(1.0) : (v.xy / vec2(d));
     precise vec4 r = textureLod(ps1x_s3, v.xy, 0.0);
     R3 = r;
   }

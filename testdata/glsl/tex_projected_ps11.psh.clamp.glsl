@@ -34,7 +34,7 @@ void main() {
   {
     precise vec4 c = ps1x_tc0;
     precise float q = c.w;
-    c.xyz = (q == 0.0) ? vec3(1.0) : (c.xyz / vec3(q));
+    c.xyz = (abs(q) < 1.1754944e-38) ? vec3(1.0) : (c.xyz / vec3(q));
     precise vec4 r = textureLod(ps1x_s0, c.xy, 0.0);
     r = ps1x_store(r);
     T0 = r;
@@ -43,7 +43,7 @@ void main() {
   {
     precise vec4 c = ps1x_tc1;
     precise float q = c.z;
-    c.xyz = (q == 0.0) ? vec3(1.0) : (c.xyz / vec3(q));
+    c.xyz = (abs(q) < 1.1754944e-38) ? vec3(1.0) : (c.xyz / vec3(q));
     precise vec4 r = textureLod(ps1x_s1, c.xyz, 0.0);
     r = ps1x_store(r);
     T1 = r;
@@ -59,7 +59,7 @@ void main() {
   {
     precise vec4 c = ps1x_tc3;
     precise float q = c.y;
-    c.xyz = (q == 0.0) ? vec3(1.0) : (c.xyz / vec3(q));
+    c.xyz = (abs(q) < 1.1754944e-38) ? vec3(1.0) : (c.xyz / vec3(q));
     precise vec4 r = textureLod(ps1x_s3, c.x, 0.0);
     r = ps1x_store(r);
     T3 = r;

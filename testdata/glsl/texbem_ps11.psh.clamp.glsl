@@ -44,7 +44,7 @@ void main() {
     precise vec4 s = T0;
     precise vec4 c = ps1x_tc1;
     precise float q = c.z;
-    c.xyz = (q == 0.0) ? vec3(1.0) : (c.xyz / vec3(q));
+    c.xyz = (abs(q) < 1.1754944e-38) ? vec3(1.0) : (c.xyz / vec3(q));
     precise vec4 m = ps1x_u.bumpenv[1];
     precise vec4 b = vec4(c.x + ((m.x * s.x) + (m.z * s.y)), c.y + ((m.y * s.x) + (m.w * s.y)), 0.0, 1.0);
     precise vec4 r = textureLod(ps1x_s1, b.xy, 0.0);

@@ -19,7 +19,7 @@ void main() {
   bool ps1x_killed = false;
   // texkill t0
   {
-    if (any(lessThan(ps1x_tc0.xyz, vec3(0.0)))) ps1x_killed = true;
+    if (any(lessThanEqual(ps1x_tc0.xyz, vec3(-1.1754944e-38)))) ps1x_killed = true;
   }
   // texcoord t1
   {

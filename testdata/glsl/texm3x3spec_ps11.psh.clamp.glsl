@@ -54,7 +54,7 @@ void main() {
     precise vec3 e = C0.xyz;
     precise float ne = ((n.x * e.x) + (n.y * e.y)) + (n.z * e.z);
     precise float nn = ((n.x * n.x) + (n.y * n.y)) + (n.z * n.z);
-    precise float k = (nn > 0.0) ? ((2.0 * ne) / nn) : 0.0;
+    precise float k = (nn >= 1.1754944e-38) ? ((2.0 * ne) / nn) : 0.0;
     precise vec4 c = vec4((k * n) - e, 1.0);
     precise vec4 r = textureLod(ps1x_s3, c.xyz, 0.0);
     r = ps1x_store(r);

@@ -56,7 +56,7 @@ void main() {
     precise vec3 e = vec3(ps1x_tc1.w, ps1x_tc2.w, ps1x_tc3.w);
     precise float ne = ((n.x * e.x) + (n.y * e.y)) + (n.z * e.z);
     precise float nn = ((n.x * n.x) + (n.y * n.y)) + (n.z * n.z);
-    precise float k = (nn > 0.0) ? ((2.0 * ne) / nn) : 0.0;
+    precise float k = (nn >= 1.1754944e-38) ? ((2.0 * ne) / nn) : 0.0;
     precise vec4 c = vec4((k * n) - e, 1.0);
     precise vec4 r = textureLod(ps1x_s3, c.xyz, 0.0);
     T3 = r;

@@ -118,7 +118,8 @@ TEST(Writer, CoissuedCndQuirkOnlyInQuirkProfiles) {
 
 TEST(Writer, CmpSelectsOnGreaterOrEqualZero) {
   const std::string g = Glsl("ps.1.2\ndef c0, 0, 0, 0, 0\ncmp r0, v0_bias, v0, c0\n", "float");
-  EXPECT_TRUE(Has(g, "precise vec4 ra = mix(C0, V0, greaterThanEqual((V0 - 0.5), vec4(0.0)));"))
+  EXPECT_TRUE(
+      Has(g, "precise vec4 ra = mix(C0, V0, greaterThan((V0 - 0.5), vec4(-1.1754944e-38)));"))
       << g;
 }
 
@@ -131,7 +132,7 @@ TEST(Writer, Ps14DivideModifiersUseTheZeroRule) {
   EXPECT_TRUE(Has(g, "precise vec4 v = ps1x_tc0.xyww;")) << g;
   EXPECT_TRUE(Has(g, "precise float d = v.w;")) << g;
   EXPECT_TRUE(Has(g, "precise float d = v.z;")) << g;
-  EXPECT_TRUE(Has(g, "v.xy = (d == 0.0) ? vec2(1.0) : (v.xy / vec2(d));")) << g;
+  EXPECT_TRUE(Has(g, "v.xy = (abs(d) < 1.1754944e-38) ? vec2(1.0) : (v.xy / vec2(d));")) << g;
   // texcrd quantizes its coordinates in fixed12 and writes only .rg.
   EXPECT_TRUE(Has(g, "precise vec4 r = ps1x_quantize(v);")) << g;
   EXPECT_TRUE(Has(g, "R3.xy = r.xy;")) << g;
@@ -151,7 +152,8 @@ TEST(Writer, OutputIsQuantizedTo8BitsBeforeTheUnormWrite) {
 
 TEST(Writer, TexkillDiscardsAfterTheLastInstruction) {
   const std::string g = Glsl("ps.1.1\ntexkill t0\nmov r0, v0\n", "float");
-  const size_t flag = g.find("if (any(lessThan(ps1x_tc0.xyz, vec3(0.0)))) ps1x_killed = true;");
+  const size_t flag =
+      g.find("if (any(lessThanEqual(ps1x_tc0.xyz, vec3(-1.1754944e-38)))) ps1x_killed = true;");
   const size_t discard = g.find("if (ps1x_killed) discard;");
   const size_t last = g.find("// mov r0, v0");
   ASSERT_NE(flag, std::string::npos) << g;

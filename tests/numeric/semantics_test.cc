@@ -101,6 +101,40 @@ TEST(SemanticsTest, DivisionRules) {
   EXPECT_EQ(DepthRatio(2, 1), 1.0f);
 }
 
+// A denormal counts as zero in every comparison with zero, whatever its sign; the smallest
+// normal float does not.
+TEST(SemanticsTest, DenormalsCountAsZeroInComparisons) {
+  const float tiny = 1e-40f, neg_tiny = -3e-39f, min_normal = 0x1p-126f;
+  ASSERT_EQ(kMinNormal, min_normal);
+  ASSERT_EQ(std::fpclassify(neg_tiny), FP_SUBNORMAL);
+  EXPECT_EQ(Cmp(neg_tiny, 1, 2), 1.0f);  // as for 0
+  EXPECT_EQ(Cmp(-0.0f, 1, 2), 1.0f);
+  EXPECT_EQ(Cmp(-min_normal, 1, 2), 2.0f);  // a normal negative value
+  EXPECT_EQ(Cmp(NAN, 1, 2), 2.0f);          // NaN >= 0 is false
+  const float kill_tiny[3] = {neg_tiny, tiny, -tiny};
+  EXPECT_FALSE(Killed(kill_tiny));
+  const float kill_normal[3] = {0, -min_normal, 0};
+  EXPECT_TRUE(Killed(kill_normal));
+  EXPECT_TRUE(IsZero(neg_tiny) && IsZero(tiny) && IsZero(-0.0f));
+  EXPECT_FALSE(IsZero(min_normal) || IsZero(NAN));
+  EXPECT_EQ(DepthRatio(0.5f, tiny), 1.0f);  // a zero denominator
+  float v[4] = {0.5f, 0.25f, 0, neg_tiny};
+  ProjectiveDivide(v, v[3]);
+  EXPECT_EQ(v[0], 1.0f);
+  EXPECT_EQ(v[1], 1.0f);
+  float p[4] = {0.5f, 0.25f, 0.125f, tiny};
+  ProjectedDivide(p, p[3]);
+  EXPECT_EQ(p[0], 1.0f);
+  EXPECT_EQ(p[2], 1.0f);
+  // A denormal normal vector reflects as a zero one: k = 0, R = -E.
+  const float n[3] = {tiny, 0, 0}, e[3] = {0.5f, 0.25f, 1};
+  float r[3];
+  Reflect(n, e, r);
+  EXPECT_EQ(r[0], -0.5f);
+  EXPECT_EQ(r[1], -0.25f);
+  EXPECT_EQ(r[2], -1.0f);
+}
+
 TEST(SemanticsTest, OutputConversion) {
   EXPECT_EQ(OutputUnorm8(0.5f), 128);  // 127.5 -> 128
   EXPECT_EQ(OutputUnorm8(-0.0f), 0);

@@ -1,10 +1,10 @@
 #include "backend/reflection.h"
 
 #include <algorithm>
-#include <cassert>
 #include <nlohmann/json.hpp>
 
 #include "frontend/ir/program.h"
+#include "frontend/support/check.h"
 #include "runtime/numeric/numeric_model.h"
 
 namespace ps1x::backend {
@@ -135,7 +135,7 @@ struct Collector {
           if (m - k >= 0) ReadCoord(m - k, k == 0 ? 0xF : 0x8);
         break;
       default:
-        assert(false && "not a ps.1.0-1.3 texture instruction");
+        PS1X_UNREACHABLE("not a ps.1.0-1.3 texture instruction");
     }
   }
 
@@ -160,7 +160,7 @@ struct Collector {
         r.writes_depth = true;
         break;
       default:
-        assert(false && "not a ps.1.4 texture instruction");
+        PS1X_UNREACHABLE("not a ps.1.4 texture instruction");
     }
   }
 

@@ -1,10 +1,9 @@
 #include "backend/glsl/instructions.h"
 
-#include <cassert>
-
 #include "backend/glsl/operands.h"
 #include "backend/glsl/trace.h"
 #include "frontend/ir/printer.h"
+#include "frontend/support/check.h"
 #include "runtime/interpreter/semantics.h"
 
 namespace ps1x::glsl {
@@ -145,7 +144,7 @@ struct Printer {
         break;
       }
       default:
-        assert(false && "not an arithmetic instruction");
+        PS1X_UNREACHABLE("not an arithmetic instruction");
         return;
     }
     Line("precise vec4 " + r + " = " + e + ";");
@@ -254,7 +253,7 @@ struct Printer {
         Dependent(inst, m, tc);
         return;
       default:
-        assert(false && "not a ps.1.0-1.3 texture instruction");
+        PS1X_UNREACHABLE("not a ps.1.0-1.3 texture instruction");
     }
   }
 
@@ -308,7 +307,7 @@ struct Printer {
         WriteTexture(inst, "r");
         return;
       default:
-        assert(false && "not a dependent texture instruction");
+        PS1X_UNREACHABLE("not a dependent texture instruction");
     }
   }
 
@@ -344,7 +343,7 @@ struct Printer {
         return;
       }
       default:
-        assert(false && "not a ps.1.4 texture instruction");
+        PS1X_UNREACHABLE("not a ps.1.4 texture instruction");
     }
   }
 

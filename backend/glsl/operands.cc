@@ -1,6 +1,6 @@
 #include "backend/glsl/operands.h"
 
-#include <cassert>
+#include "frontend/support/check.h"
 
 namespace ps1x::glsl {
 
@@ -17,8 +17,7 @@ std::string RegisterName(ir::Register reg, int version_code) {
       // ps.1.4: t# are read-only coordinate iterators; earlier versions: registers.
       return version_code >= 14 ? TexcoordInputName(reg.index) : "T" + n;
   }
-  assert(false && "unknown register file");
-  return "R" + n;
+  PS1X_UNREACHABLE("unknown register file");
 }
 
 std::string TexcoordInputName(int n) {
@@ -70,8 +69,7 @@ std::string SourceExpr(const ir::SrcOperand& src, int version_code) {
     case ir::SrcMod::kX2Neg:
       return "(-(2.0 * " + x + "))";
   }
-  assert(false && "unknown source modifier");
-  return x;
+  PS1X_UNREACHABLE("unknown source modifier");
 }
 
 bool SourceNeedsTemporary(const ir::SrcOperand& src) {

@@ -80,10 +80,14 @@ RunStatus StatusOf(vulkan::ErrorKind kind) {
     case vulkan::ErrorKind::kNoDevice:
       return RunStatus::kNoDevice;
     case vulkan::ErrorKind::kInvalidRequest:
+    case vulkan::ErrorKind::kInvalidInput:
+    case vulkan::ErrorKind::kLimit:
       return RunStatus::kInvalidInput;
     case vulkan::ErrorKind::kUnsupported:
     case vulkan::ErrorKind::kShaderCompile:
     case vulkan::ErrorKind::kVulkan:
+    case vulkan::ErrorKind::kIo:
+    case vulkan::ErrorKind::kInternal:
       return RunStatus::kDeviceError;
   }
   return RunStatus::kDeviceError;

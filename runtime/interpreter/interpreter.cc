@@ -1,10 +1,10 @@
 #include "runtime/interpreter/interpreter.h"
 
 #include <algorithm>
-#include <cassert>
 #include <memory>
 #include <thread>
 
+#include "frontend/support/check.h"
 #include "runtime/interpreter/sampler.h"
 #include "runtime/interpreter/semantics.h"
 
@@ -290,7 +290,7 @@ void Executor::Arith(const ir::Instruction& inst, Vec& res) {
       break;
     }
     default:
-      assert(false && "not an arithmetic opcode");
+      PS1X_UNREACHABLE("not an arithmetic opcode");
       break;
   }
   for (int ch = 0; ch < 4; ++ch)
@@ -516,7 +516,7 @@ void Executor::Texture(const ir::Instruction& inst) {
       }
       break;
     default:
-      assert(false && "not a texture opcode");
+      PS1X_UNREACHABLE("not a texture opcode");
       writes = false;
       break;
   }

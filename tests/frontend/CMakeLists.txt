@@ -7,3 +7,6 @@ ps1x_add_test(ps1x_frontend_test
 ps1x_add_test(ps1x_compile_cmd_test SOURCES compile_cmd_test.cc LIBS ps1x_frontend)
 target_compile_definitions(ps1x_compile_cmd_test PRIVATE PS1X_EXE="$<TARGET_FILE:ps1x>")
 add_dependencies(ps1x_compile_cmd_test ps1x)
+
+# PS1X_CHECK / PS1X_UNREACHABLE (death tests) and Result<T> / Status / Error.
+ps1x_add_test(ps1x_support_test SOURCES support_test.cc LIBS ps1x_support)

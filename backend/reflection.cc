@@ -3,36 +3,16 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
+#include "frontend/ir/analysis.h"
 #include "frontend/ir/program.h"
-#include "frontend/support/check.h"
 #include "runtime/numeric/numeric_model.h"
 
 namespace ps1x::backend {
 namespace {
 
-using ir::Opcode;
-using ir::RegFile;
 using Json = nlohmann::ordered_json;
 
 constexpr uint8_t kXyz = 0x7;
-constexpr uint8_t kXyw = 0xB;
-
-// Components of the source register read by operand `src` of an instruction writing
-// `channels` (bit i = output channel i): the swizzle maps each channel to its source
-// component.
-uint8_t SourceReadMask(const ir::SrcOperand& src, uint8_t channels) {
-  uint8_t mask = 0;
-  for (int ch = 0; ch < 4; ++ch)
-    if (channels & (1u << ch)) mask |= uint8_t(1u << ir::SwizzleComponent(src.swizzle, ch));
-  return mask;
-}
-
-// Output channels an arithmetic instruction computes (dp3/dp4 read fixed components).
-uint8_t ComputedChannels(const ir::Instruction& inst) {
-  if (inst.op == Opcode::kDp3) return kXyz;
-  if (inst.op == Opcode::kDp4) return 0xF;
-  return inst.has_dst ? inst.dst.mask : 0;
-}
 
 struct Collector {
   const ir::Program& program;
@@ -43,31 +23,6 @@ struct Collector {
   std::array<uint8_t, kMaxStages> coord_read{};
   std::array<bool, kMaxStages> sampled{}, bump{}, lum{}, projected_use{};
   std::array<bool, kMaxConstants> const_read{};
-
-  void Sample(int stage, bool projectable) {
-    sampled[stage] = true;
-    // ps.1.0-1.3: D3DTTFF_PROJECTED applies to tex and texbem's base coordinate, not to
-    // cube maps (reference §4.4, §8.2); ps.1.4 ignores it.
-    if (projectable && program.version.code() < 14 && variant.type[stage] != TextureType::kCube &&
-        variant.projected[stage] != 0)
-      projected_use[stage] = true;
-  }
-
-  void ReadCoord(int set, uint8_t mask) { coord_read[set] |= mask; }
-
-  // Coordinate components a projected fetch reads besides xy: the divisor.
-  uint8_t ProjectionMask(int stage) const {
-    if (!projected_use[stage]) return 0;
-    return uint8_t(1u << (variant.projected[stage] - 1));
-  }
-
-  void ReadArithSource(const ir::SrcOperand& src, uint8_t channels) {
-    if (src.reg.file == RegFile::kInput) {
-      color_read[src.reg.index] |= SourceReadMask(src, channels);
-    } else if (src.reg.file == RegFile::kConst) {
-      const_read[src.reg.index] = true;
-    }
-  }
 
   // Coordinate components a 1.0-1.3 fetch of `type` reads from (u, v, w).
   static uint8_t TypeMask(TextureType type) {
@@ -83,107 +38,30 @@ struct Collector {
     return kXyz;
   }
 
-  void Legacy(const ir::Instruction& inst) {
-    const int m = inst.dst.reg.index;
-    switch (inst.op) {
-      case Opcode::kTex:
-        Sample(m, true);
-        ReadCoord(m, TypeMask(variant.type[m]) | ProjectionMask(m));
-        break;
-      case Opcode::kTexcoord:
-      case Opcode::kTexkill:
-        ReadCoord(m, kXyz);
-        if (inst.op == Opcode::kTexkill) r.discards = true;
-        break;
-      case Opcode::kTexbem:
-      case Opcode::kTexbeml:
-        Sample(m, true);
-        ReadCoord(m, 0x3 | ProjectionMask(m));
-        bump[m] = true;
-        if (inst.op == Opcode::kTexbeml) lum[m] = true;
-        break;
-      case Opcode::kTexreg2ar:
-      case Opcode::kTexreg2gb:
-      case Opcode::kTexreg2rgb:
-        Sample(m, false);
-        break;
-      case Opcode::kTexm3x2pad:
-      case Opcode::kTexm3x3pad:
-      case Opcode::kTexm3x3:
-      case Opcode::kTexdp3:
-        ReadCoord(m, kXyz);
-        break;
-      case Opcode::kTexm3x2depth:
-        ReadCoord(m, kXyz);
-        r.writes_depth = true;
-        break;
-      case Opcode::kTexm3x2tex:
-      case Opcode::kTexm3x3tex:
-      case Opcode::kTexdp3tex:
-        ReadCoord(m, kXyz);
-        Sample(m, false);
-        break;
-      case Opcode::kTexm3x3spec:
-        ReadCoord(m, kXyz);
-        Sample(m, false);
-        ReadArithSource(inst.src[1], kXyz);
-        break;
-      case Opcode::kTexm3x3vspec:
-        // The eye vector is the q of the three coordinate sets of the sequence.
-        Sample(m, false);
-        for (int k = 0; k < 3; ++k)
-          if (m - k >= 0) ReadCoord(m - k, k == 0 ? 0xF : 0x8);
-        break;
-      default:
-        PS1X_UNREACHABLE("not a ps.1.0-1.3 texture instruction");
-    }
-  }
-
-  void Ps14(const ir::Instruction& inst) {
-    const int m = inst.dst.reg.index;
-    switch (inst.op) {
-      case Opcode::kTexld:
-      case Opcode::kTexcrd: {
-        const ir::SrcOperand& src = inst.src[0];
-        if (inst.op == Opcode::kTexld) sampled[m] = true;
-        if (src.reg.file == RegFile::kTexture) {
-          bool xyw = src.swizzle == ir::kSwizzleXyw || src.mod == ir::SrcMod::kDw;
-          ReadCoord(src.reg.index, xyw ? kXyw : kXyz);
-        }
-        break;
-      }
-      case Opcode::kTexkill:
-        r.discards = true;
-        if (inst.dst.reg.file == RegFile::kTexture) ReadCoord(m, kXyz);
-        break;
-      case Opcode::kTexdepth:
-        r.writes_depth = true;
-        break;
-      default:
-        PS1X_UNREACHABLE("not a ps.1.4 texture instruction");
-    }
-  }
-
   void Run() {
     r.version_code = program.version.code();
     r.variant = variant;
     for (const ir::Constant& c : program.defs) defined[c.index] = true;
+    const ir::Access access = ir::Analyze(program);
+    r.discards = access.discards;
+    r.writes_depth = access.writes_depth;
+    for (int i = 0; i < 2; ++i) color_read[i] = access.color_read[i];
+    for (int i = 0; i < kMaxConstants; ++i) const_read[i] = access.const_read[i];
     const bool ps14 = program.version.code() >= 14;
-    for (const ir::Instruction& inst : program.instructions) {
-      if (ir::IsTexture(inst.op)) {
-        ps14 ? Ps14(inst) : Legacy(inst);
-        // A colour or constant source of a texture instruction is read whole.
-        for (int i = 0; i < inst.num_src; ++i) ReadArithSource(inst.src[i], 0xF);
-        continue;
+    for (int s = 0; s < kMaxStages; ++s) {
+      const ir::StageAccess& a = access.stages[s];
+      sampled[s] = a.sampled;
+      bump[s] = a.bump_matrix;
+      lum[s] = a.bump_luminance;
+      coord_read[s] = a.coord_mask;
+      if (a.coords_by_texture_type) coord_read[s] |= TypeMask(variant.type[s]);
+      // ps.1.0-1.3: D3DTTFF_PROJECTED applies to tex and texbem's base coordinate, not to
+      // cube maps (reference §4.4, §8.2); ps.1.4 ignores it. The divisor is read too.
+      if (a.projectable_fetch && !ps14 && variant.type[s] != TextureType::kCube &&
+          variant.projected[s] != 0) {
+        projected_use[s] = true;
+        coord_read[s] |= uint8_t(1u << (variant.projected[s] - 1));
       }
-      if (inst.op == Opcode::kNop) continue;
-      const uint8_t channels = ComputedChannels(inst);
-      if (inst.op == Opcode::kBem) {
-        bump[inst.dst.reg.index] = true;
-        for (int i = 0; i < inst.num_src; ++i) ReadArithSource(inst.src[i], 0x3);
-        continue;
-      }
-      for (int i = 0; i < inst.num_src; ++i) ReadArithSource(inst.src[i], channels);
     }
     Finish();
   }

@@ -1,5 +1,6 @@
 #include "frontend/frontend.h"
 
+#include "frontend/ir/verify.h"
 #include "frontend/parser.h"
 #include "frontend/parser_codes.h"
 
@@ -29,7 +30,12 @@ FrontendResult CompileText(const SourceFile& file, const FrontendOptions& option
   ir::Program program = Parse(*text, result.diagnostics);
   if (result.diagnostics.HasErrors()) return result;
   if (!options.skip_validation) Validate(program, options.validate, result.diagnostics);
-  if (!result.diagnostics.HasErrors()) result.program = std::move(program);
+  if (result.diagnostics.HasErrors()) return result;
+  // What leaves the front end is well formed; validated, it is executable (ir::Verify).
+  ir::CheckValid(
+      program, options.skip_validation ? ir::VerifyLevel::kStructure : ir::VerifyLevel::kExecutable,
+      "the front end");
+  result.program = std::move(program);
   return result;
 }
 

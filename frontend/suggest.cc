@@ -48,7 +48,7 @@ std::optional<std::string> Nearest(std::string_view word, const std::vector<std:
 std::optional<std::string> NearestMnemonic(std::string_view lower) {
   static const std::vector<std::string> kNames = [] {
     std::vector<std::string> v = {"def", "phase"};
-#define PS1X_OPCODE(name, mnemonic, d3d, has_dst, nsrc, vmin, vmax, kind) v.push_back(mnemonic);
+#define PS1X_OPCODE(name, mnemonic, ...) v.push_back(mnemonic);
 #include "frontend/ir/opcodes.def"
 #undef PS1X_OPCODE
     std::sort(v.begin(), v.end());

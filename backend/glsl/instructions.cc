@@ -143,9 +143,29 @@ struct Printer {
             ".y + ((" + m + ".y * " + b + ".x) + (" + m + ".w * " + b + ".y)), 0.0, 0.0)";
         break;
       }
-      default:
+      case Opcode::kNop:
+      case Opcode::kTexcoord:
+      case Opcode::kTexkill:
+      case Opcode::kTex:
+      case Opcode::kTexbem:
+      case Opcode::kTexbeml:
+      case Opcode::kTexreg2ar:
+      case Opcode::kTexreg2gb:
+      case Opcode::kTexm3x2pad:
+      case Opcode::kTexm3x2tex:
+      case Opcode::kTexm3x3pad:
+      case Opcode::kTexm3x3tex:
+      case Opcode::kTexm3x3spec:
+      case Opcode::kTexm3x3vspec:
+      case Opcode::kTexreg2rgb:
+      case Opcode::kTexdp3tex:
+      case Opcode::kTexm3x2depth:
+      case Opcode::kTexdp3:
+      case Opcode::kTexm3x3:
+      case Opcode::kTexcrd:
+      case Opcode::kTexld:
+      case Opcode::kTexdepth:
         PS1X_UNREACHABLE("not an arithmetic instruction");
-        return;
     }
     Line("precise vec4 " + r + " = " + e + ";");
     Pipeline(inst, r);
@@ -252,7 +272,21 @@ struct Printer {
       case Opcode::kTexdp3tex:
         Dependent(inst, m, tc);
         return;
-      default:
+      case Opcode::kNop:
+      case Opcode::kMov:
+      case Opcode::kAdd:
+      case Opcode::kSub:
+      case Opcode::kMad:
+      case Opcode::kMul:
+      case Opcode::kDp3:
+      case Opcode::kDp4:
+      case Opcode::kLrp:
+      case Opcode::kCnd:
+      case Opcode::kCmp:
+      case Opcode::kBem:
+      case Opcode::kTexcrd:
+      case Opcode::kTexld:
+      case Opcode::kTexdepth:
         PS1X_UNREACHABLE("not a ps.1.0-1.3 texture instruction");
     }
   }
@@ -306,7 +340,31 @@ struct Printer {
         Line("precise vec4 r = " + Sample(m, "c") + ";");
         WriteTexture(inst, "r");
         return;
-      default:
+      case Opcode::kNop:
+      case Opcode::kMov:
+      case Opcode::kAdd:
+      case Opcode::kSub:
+      case Opcode::kMad:
+      case Opcode::kMul:
+      case Opcode::kDp3:
+      case Opcode::kDp4:
+      case Opcode::kLrp:
+      case Opcode::kCnd:
+      case Opcode::kCmp:
+      case Opcode::kBem:
+      case Opcode::kTexcoord:
+      case Opcode::kTexkill:
+      case Opcode::kTex:
+      case Opcode::kTexbem:
+      case Opcode::kTexbeml:
+      case Opcode::kTexreg2ar:
+      case Opcode::kTexreg2gb:
+      case Opcode::kTexm3x2pad:
+      case Opcode::kTexm3x3pad:
+      case Opcode::kTexreg2rgb:
+      case Opcode::kTexcrd:
+      case Opcode::kTexld:
+      case Opcode::kTexdepth:
         PS1X_UNREACHABLE("not a dependent texture instruction");
     }
   }
@@ -342,7 +400,35 @@ struct Printer {
         Line("gl_FragDepth = z;");
         return;
       }
-      default:
+      case Opcode::kNop:
+      case Opcode::kMov:
+      case Opcode::kAdd:
+      case Opcode::kSub:
+      case Opcode::kMad:
+      case Opcode::kMul:
+      case Opcode::kDp3:
+      case Opcode::kDp4:
+      case Opcode::kLrp:
+      case Opcode::kCnd:
+      case Opcode::kCmp:
+      case Opcode::kBem:
+      case Opcode::kTexcoord:
+      case Opcode::kTex:
+      case Opcode::kTexbem:
+      case Opcode::kTexbeml:
+      case Opcode::kTexreg2ar:
+      case Opcode::kTexreg2gb:
+      case Opcode::kTexm3x2pad:
+      case Opcode::kTexm3x2tex:
+      case Opcode::kTexm3x3pad:
+      case Opcode::kTexm3x3tex:
+      case Opcode::kTexm3x3spec:
+      case Opcode::kTexm3x3vspec:
+      case Opcode::kTexreg2rgb:
+      case Opcode::kTexdp3tex:
+      case Opcode::kTexm3x2depth:
+      case Opcode::kTexdp3:
+      case Opcode::kTexm3x3:
         PS1X_UNREACHABLE("not a ps.1.4 texture instruction");
     }
   }
@@ -352,7 +438,7 @@ struct Printer {
       Line("// " + ir::PrintInstruction(program.instructions[g.first + k]), 1);
     const ir::Instruction& first = program.instructions[g.first];
     if (first.op == Opcode::kNop) return;
-    if (version < 14 && (first.op == Opcode::kTexm3x2pad || first.op == Opcode::kTexm3x3pad))
+    if (version < 14 && ir::Info(first.op).is_texm_pad())
       Line("precise float " + PadName(first.dst.reg.index) + ";", 1);
     Line("{", 1);
     if (ir::IsTexture(first.op)) {

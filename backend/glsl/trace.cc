@@ -2,6 +2,7 @@
 
 #include "backend/glsl/instructions.h"
 #include "backend/glsl/operands.h"
+#include "frontend/ir/analysis.h"
 
 namespace ps1x::glsl {
 namespace {
@@ -37,11 +38,7 @@ std::string TraceWriter::Declarations() const {
 }
 
 bool TraceWriter::DepthWrittenBy(size_t end) const {
-  for (size_t i = 0; i < end && i < program_.instructions.size(); ++i) {
-    const ir::Opcode op = program_.instructions[i].op;
-    if (op == ir::Opcode::kTexdepth || op == ir::Opcode::kTexm3x2depth) return true;
-  }
-  return false;
+  return ir::WritesDepthBefore(program_, end);
 }
 
 std::string TraceWriter::State(bool depth_written, const char* last) const {

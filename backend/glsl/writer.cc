@@ -1,17 +1,50 @@
 #include "backend/glsl/writer.h"
 
-#include "backend/glsl/check.h"
+#include "backend/glsl/codes.h"
 #include "backend/glsl/declarations.h"
 #include "backend/glsl/instructions.h"
 #include "backend/glsl/lower.h"
 #include "backend/glsl/numeric_helpers.h"
 #include "backend/glsl/trace.h"
+#include "frontend/ir/verify.h"
 
 namespace ps1x::glsl {
+namespace {
+
+// What the writer cannot translate, found before any text is printed: a sampler variant no
+// texture can have, and a program breaking what an executable program guarantees
+// (ir::Verify; the writer takes validated programs, so such a program was not validated).
+// Each problem is an E30xx error; returns whether there was none.
+bool CanGenerate(const ir::Program& program, const backend::SamplerVariant& variant,
+                 Diagnostics& diags) {
+  bool ok = true;
+  for (int s = 0; s < backend::kMaxStages; ++s) {
+    const uint8_t p = variant.projected[s];
+    if (p != 0 && p != 2 && p != 3 && p != 4) {
+      diags.AddError({}, kInvalidVariant,
+                     "stage " + std::to_string(s) +
+                         " projection must be 0 (off), 2, 3 or 4 coordinates, got " +
+                         std::to_string(p));
+      ok = false;
+    }
+    if (static_cast<int>(variant.type[s]) > static_cast<int>(backend::TextureType::kCube)) {
+      diags.AddError({}, kInvalidVariant,
+                     "stage " + std::to_string(s) + " has an unknown texture type");
+      ok = false;
+    }
+  }
+  for (const ir::Problem& p : ir::VerifyProgram(program, ir::VerifyLevel::kExecutable)) {
+    diags.AddError(p.span, kUnsupportedProgram, p.message + " (the program was not validated)");
+    ok = false;
+  }
+  return ok;
+}
+
+}  // namespace
 
 std::optional<Output> Generate(const ir::Program& program, const Options& options,
                                Diagnostics& diags) {
-  if (!CheckProgram(program, options.variant, diags)) return std::nullopt;
+  if (!CanGenerate(program, options.variant, diags)) return std::nullopt;
   const LoweredProgram lowered = Lower(program, options.model);
 
   Output result;

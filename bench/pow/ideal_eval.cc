@@ -110,7 +110,33 @@ double IdealR0(const ir::Program& program, double x, std::string* unsupported) {
           case ir::Opcode::kMad:
             res[h] = a[h] * b[h] + c[h];
             break;
-          default:
+          case ir::Opcode::kNop:
+          case ir::Opcode::kDp3:
+          case ir::Opcode::kDp4:
+          case ir::Opcode::kLrp:
+          case ir::Opcode::kCnd:
+          case ir::Opcode::kCmp:
+          case ir::Opcode::kBem:
+          case ir::Opcode::kTexcoord:
+          case ir::Opcode::kTexkill:
+          case ir::Opcode::kTex:
+          case ir::Opcode::kTexld:
+          case ir::Opcode::kTexbem:
+          case ir::Opcode::kTexbeml:
+          case ir::Opcode::kTexreg2ar:
+          case ir::Opcode::kTexreg2gb:
+          case ir::Opcode::kTexm3x2pad:
+          case ir::Opcode::kTexm3x2tex:
+          case ir::Opcode::kTexm3x3pad:
+          case ir::Opcode::kTexm3x3tex:
+          case ir::Opcode::kTexm3x3spec:
+          case ir::Opcode::kTexm3x3vspec:
+          case ir::Opcode::kTexreg2rgb:
+          case ir::Opcode::kTexdp3tex:
+          case ir::Opcode::kTexm3x2depth:
+          case ir::Opcode::kTexdp3:
+          case ir::Opcode::kTexm3x3:
+          case ir::Opcode::kTexdepth:
             *unsupported = "instruction " + std::string(ir::Info(in.op).mnemonic) +
                            " has no ideal-math evaluation";
             return std::numeric_limits<double>::quiet_NaN();

@@ -7,6 +7,7 @@
 #include "frontend/bytecode/codes.h"
 #include "frontend/bytecode/format.h"
 #include "frontend/ir/printer.h"
+#include "frontend/ir/verify.h"
 #include "frontend/validate/validate.h"
 
 namespace ps1x::bytecode {
@@ -522,7 +523,12 @@ void Finish(Reader& reader, std::string name, const FrontendOptions& options, Re
   if (result.diagnostics.HasErrors()) return;
   ir::Program& program = reader.program();
   if (!options.skip_validation) Validate(program, options.validate, result.diagnostics);
-  if (!result.diagnostics.HasErrors()) result.program = std::move(program);
+  if (result.diagnostics.HasErrors()) return;
+  // What leaves the front end is well formed; validated, it is executable (ir::Verify).
+  ir::CheckValid(
+      program, options.skip_validation ? ir::VerifyLevel::kStructure : ir::VerifyLevel::kExecutable,
+      "the bytecode reader");
+  result.program = std::move(program);
 }
 
 }  // namespace

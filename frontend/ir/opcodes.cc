@@ -6,11 +6,27 @@ namespace ps1x::ir {
 namespace {
 
 constexpr OpcodeInfo kTable[] = {
-#define PS1X_OPCODE(name, mnemonic, d3d, has_dst, nsrc, vmin, vmax, kind) \
-  {Opcode::k##name, mnemonic, d3d, has_dst, nsrc, vmin, vmax, OpKind::kind},
+#define PS1X_OPCODE(name, mnemonic, d3d, has_dst, nsrc, vmin, vmax, kind, dst, coords, fetch, \
+                    texm, src_read, slots, flags)                                             \
+  {Opcode::k##name,                                                                           \
+   mnemonic,                                                                                  \
+   d3d,                                                                                       \
+   has_dst,                                                                                   \
+   nsrc,                                                                                      \
+   vmin,                                                                                      \
+   vmax,                                                                                      \
+   OpKind::kind,                                                                              \
+   DstUse::dst,                                                                               \
+   CoordUse::coords,                                                                          \
+   FetchUse::fetch,                                                                           \
+   TexmRole::texm,                                                                            \
+   SrcRead::src_read,                                                                         \
+   SlotRule::slots,                                                                           \
+   static_cast<uint16_t>(flags)},
 #include "frontend/ir/opcodes.def"
 #undef PS1X_OPCODE
 };
+static_assert(std::size(kTable) == kOpcodeCount);
 
 // The enum is generated from the same rows in the same order, so kTable[op] is op's row.
 constexpr bool TableMatchesEnum() {
@@ -42,20 +58,34 @@ std::optional<Opcode> FromD3D(uint16_t d3d_opcode, int version_code) {
 
 SlotCost SlotCostOf(Opcode op, int v) {
   SlotCost c;
-  if (op == Opcode::kNop) return c;
-  if (IsTexture(op)) {
-    c.texture = 1;
-    if (op == Opcode::kTex && v == 10) c.counts_toward_total = false;
-    if (op == Opcode::kTexbem && v == 10) c.texture = 2;
-    if (op == Opcode::kTexbeml) {
+  const bool v12_13 = v == 12 || v == 13;
+  switch (Info(op).slots) {
+    case SlotRule::kFree:
+      break;
+    case SlotRule::kArith1:
+      c.arith = 1;
+      break;
+    case SlotRule::kArith2:
+      c.arith = 2;
+      break;
+    case SlotRule::kArith2In12_13:
+      c.arith = v12_13 ? 2 : 1;
+      break;
+    case SlotRule::kTex1:
+      c.texture = 1;
+      break;
+    case SlotRule::kTexFreeIn10:
+      c.texture = 1;
+      c.counts_toward_total = v != 10;
+      break;
+    case SlotRule::kTex2In10:
+      c.texture = v == 10 ? 2 : 1;
+      break;
+    case SlotRule::kTex2In10Arith1:
       c.texture = v == 10 ? 2 : 1;
       c.arith = 1;
-    }
-    return c;
+      break;
   }
-  c.arith = 1;
-  if ((op == Opcode::kCmp || op == Opcode::kDp4) && (v == 12 || v == 13)) c.arith = 2;
-  if (op == Opcode::kBem) c.arith = 2;
   return c;
 }
 

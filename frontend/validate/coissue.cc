@@ -10,7 +10,7 @@ namespace {
 using ir::Opcode;
 
 bool NeverPaired(Opcode op) {
-  return op == Opcode::kNop || op == Opcode::kDp4 || op == Opcode::kBem || ir::IsTexture(op);
+  return ir::Info(op).never_paired();
 }
 
 bool HasColour(ir::WriteMask m) {

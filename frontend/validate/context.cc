@@ -1,5 +1,7 @@
 #include "frontend/validate/context.h"
 
+#include "frontend/ir/analysis.h"
+
 namespace ps1x::validate {
 
 using ir::Opcode;
@@ -59,72 +61,36 @@ int RegisterCount(ir::RegFile file, int version) {
 }
 
 ir::WriteMask WrittenMask(const ir::Instruction& ins) {
-  if (!ins.has_dst) return 0;
-  switch (ins.op) {
-    case Opcode::kTexkill:
-    case Opcode::kTexdepth:
-      return 0;
-    case Opcode::kTexcrd:
-      return ins.dst.mask;
-    default:
-      break;
-  }
   // Texture instructions write the whole register (§2.3: "texture-address ops always write
   // all four channels"); texld's only legal mask is the full one.
-  if (ir::IsTexture(ins.op)) return ir::kMaskAll;
-  return ins.dst.mask;
+  return ir::WrittenMask(ins);
 }
 
 ir::WriteMask ThroughSwizzle(ir::Swizzle s, ir::WriteMask channels) {
-  ir::WriteMask m = 0;
-  for (int ch = 0; ch < 4; ++ch)
-    if (channels & (1 << ch)) m |= 1 << ir::SwizzleComponent(s, ch);
-  return m;
+  return ir::ThroughSwizzle(s, channels);
 }
 
 ir::WriteMask ReadMask(const ir::Instruction& ins, int j) {
-  ir::WriteMask channels = 0;
-  switch (ins.op) {
-    case Opcode::kDp3:
-      channels = ir::kMaskRgb;
-      break;
-    case Opcode::kDp4:
-      channels = ir::kMaskAll;
-      break;
-    case Opcode::kBem:
-      channels = ir::kMaskRg;
-      break;
-    case Opcode::kTexld:
-      // The coordinates are xyz; _dz divides by z, _dw (t# only) reads x, y, w (§4.5).
-      channels = ir::kMaskRgb;
-      break;
-    case Opcode::kTexcrd:
-      channels = ir::kMaskRgb;
-      break;
-    default:
-      // ps.1.0-1.3 texture instructions read their whole source register (it was written as
-      // a whole by an earlier texture instruction).
-      channels = ir::IsTexture(ins.op) ? ir::kMaskAll : ins.dst.mask;
-      break;
-  }
-  return ThroughSwizzle(ins.src[j].swizzle, channels);
+  // texld reads the xyz of its coordinates; _dz divides by z, _dw (t# only) reads x, y, w
+  // (§4.5). ps.1.0-1.3 texture instructions read their whole source register (it was
+  // written as a whole by an earlier texture instruction).
+  return ir::SourceReadMask(ins, j);
 }
 
 bool IsTexmPad(Opcode op) {
-  return op == Opcode::kTexm3x2pad || op == Opcode::kTexm3x3pad;
+  return ir::Info(op).is_texm_pad();
 }
 
 bool IsTexm3x2End(Opcode op) {
-  return op == Opcode::kTexm3x2tex || op == Opcode::kTexm3x2depth;
+  return ir::Info(op).texm == ir::TexmRole::kEnd3x2;
 }
 
 bool IsTexm3x3End(Opcode op) {
-  return op == Opcode::kTexm3x3tex || op == Opcode::kTexm3x3 || op == Opcode::kTexm3x3spec ||
-         op == Opcode::kTexm3x3vspec;
+  return ir::Info(op).texm == ir::TexmRole::kEnd3x3;
 }
 
 bool IsTexbem(Opcode op) {
-  return op == Opcode::kTexbem || op == Opcode::kTexbeml;
+  return ir::IsTexture(op) && ir::Info(op).bump_matrix();
 }
 
 bool IsNegating(ir::SrcMod mod) {

@@ -126,7 +126,7 @@ void CheckSourceModifier(Context& ctx, const ir::Instruction& ins, int j, int& d
   }
   if (ir::IsTexture(ins.op)) {
     if (mod == SrcMod::kNone) return;
-    const bool coord_src = !(ins.op == Opcode::kTexm3x3spec && j == 1);
+    const bool coord_src = !(ir::Info(ins.op).const_second_src() && j == 1);
     if (!ctx.Is14() && mod == SrcMod::kBx2 && coord_src) {
       CheckTexSourceBx2(ctx, ins, src);
       return;

@@ -93,7 +93,7 @@ void CheckSourceFiles(Context& ctx, size_t i) {
     if (ir::IsTexture(ins.op)) {
       if (!ctx.Is14()) {
         // §4.4: every source is a t(n); texm3x3spec's second source is the eye vector c#.
-        const bool want_const = ins.op == Opcode::kTexm3x3spec && j == 1;
+        const bool want_const = ir::Info(ins.op).const_second_src() && j == 1;
         if (want_const && file != RegFile::kConst) {
           ctx.Error(src.span, codes::kTexSrcRegister,
                     "the second source of texm3x3spec must be a constant register c#");

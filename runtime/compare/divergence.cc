@@ -5,32 +5,16 @@
 #include <cstdio>
 #include <cstring>
 
+#include "frontend/ir/analysis.h"
 #include "frontend/ir/printer.h"
 
 namespace ps1x::compare {
 namespace {
 
-using ir::Opcode;
-
 bool SameVec(const interp::Float4& a, const interp::Float4& b, bool exact) {
   for (size_t c = 0; c < 4; ++c)
     if (!SameValue(a[c], b[c], exact)) return false;
   return true;
-}
-
-// Whether the instruction writes its destination register.
-bool WritesRegister(const ir::Instruction& inst) {
-  switch (inst.op) {
-    case Opcode::kNop:
-    case Opcode::kTexkill:
-    case Opcode::kTexdepth:
-    case Opcode::kTexm3x2pad:
-    case Opcode::kTexm3x3pad:
-    case Opcode::kTexm3x2depth:
-      return false;
-    default:
-      return inst.has_dst;
-  }
 }
 
 bool ReadsColor(const ir::Program& program, int index) {
@@ -84,7 +68,7 @@ std::optional<Divergence> FindDivergence(const ir::Program& program, const Sourc
     d.index = index;
     d.instruction = ir::PrintInstruction(inst);
     if (source && !inst.span.empty()) d.line = int(source->Locate(inst.span.begin).line);
-    if (WritesRegister(inst)) {
+    if (ir::WritesRegister(inst)) {
       const interp::Float4* a = ref.registers.Find(inst.dst.reg);
       const interp::Float4* b = got.registers.Find(inst.dst.reg);
       if (a && b && !SameVec(*a, *b, exact)) {
@@ -94,14 +78,13 @@ std::optional<Divergence> FindDivergence(const ir::Program& program, const Sourc
         return d;
       }
     }
-    if (inst.op == Opcode::kTexkill && ref.discarded != got.discarded) {
+    if (ir::Info(inst.op).discards() && ref.discarded != got.discarded) {
       d.what = "discard";
       d.reference = {ref.discarded ? 1.0f : 0.0f, 0, 0, 0};
       d.gpu = {got.discarded ? 1.0f : 0.0f, 0, 0, 0};
       return d;
     }
-    if ((inst.op == Opcode::kTexdepth || inst.op == Opcode::kTexm3x2depth) &&
-        !SameValue(ref.depth, got.depth, exact)) {
+    if (ir::Info(inst.op).writes_depth() && !SameValue(ref.depth, got.depth, exact)) {
       d.what = "depth";
       d.reference = {ref.depth, 0, 0, 0};
       d.gpu = {got.depth, 0, 0, 0};

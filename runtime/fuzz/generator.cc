@@ -821,25 +821,18 @@ nlohmann::ordered_json InputValue(Rng& rng, bool coordinate) {
 
 // What kind of texture stage `s` wants, from the instruction that samples it.
 std::string StageType(const ir::Program& p, int s, Rng& rng) {
-  using ir::Opcode;
   for (size_t i = 0; i < p.instructions.size(); ++i) {
     const ir::Instruction& in = p.instructions[i];
     if (!ir::IsTexture(in.op) || !in.has_dst || in.dst.reg.index != s) continue;
-    switch (in.op) {
-      case Opcode::kTexreg2rgb:
-      case Opcode::kTexm3x3tex:
-      case Opcode::kTexm3x3spec:
-      case Opcode::kTexm3x3vspec:
+    switch (ir::Info(in.op).fetch) {
+      case ir::FetchUse::k3d:
         return rng.Chance(2, 3) ? "cube" : "3d";
-      case Opcode::kTexdp3tex:
+      case ir::FetchUse::k1d:
         return rng.Chance(1, 2) ? "1d" : "2d";
-      case Opcode::kTexbem:
-      case Opcode::kTexbeml:
-      case Opcode::kTexreg2ar:
-      case Opcode::kTexreg2gb:
-      case Opcode::kTexm3x2tex:
+      case ir::FetchUse::k2d:
         return "2d";
-      default: {
+      case ir::FetchUse::kNone:
+      case ir::FetchUse::kAny: {
         static const char* kAny[] = {"2d", "2d", "2d", "1d", "3d", "cube"};
         return kAny[rng.Below(6)];
       }

@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "frontend/ir/printer.h"
+#include "frontend/ir/verify.h"
 
 namespace ps1x::fuzz {
 namespace {
@@ -150,6 +151,7 @@ std::vector<Variant> MetamorphicVariants(const ir::Program& program, Rng& rng, i
     if (kind == "join") q = Join(program, rng);
     if (kind == "identity") q = Identity(program);
     if (!q) continue;
+    ir::CheckValid(*q, ir::VerifyLevel::kStructure, "a metamorphic rewrite");
     const std::string text = ir::Print(*q);
     std::string error;
     auto compiled = CompileShader(text, &error);

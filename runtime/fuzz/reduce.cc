@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "frontend/ir/printer.h"
+#include "frontend/ir/verify.h"
 #include "runtime/fuzz/generator.h"
 #include "runtime/scene/scene_loader.h"
 
@@ -81,6 +82,7 @@ class Reducer {
   // Tries a program (and optionally a scene); keeps both when valid and still failing.
   bool TryProgram(const ir::Program& candidate, const Json* scene = nullptr) {
     if (Exhausted()) return false;
+    ir::CheckValid(candidate, ir::VerifyLevel::kStructure, "the reducer");
     const std::string text = ir::Print(candidate);
     std::string error;
     auto compiled = CompileShader(text, &error);

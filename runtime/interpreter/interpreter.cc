@@ -4,6 +4,8 @@
 #include <memory>
 #include <thread>
 
+#include "frontend/ir/analysis.h"
+#include "frontend/ir/verify.h"
 #include "frontend/support/check.h"
 #include "runtime/interpreter/sampler.h"
 #include "runtime/interpreter/semantics.h"
@@ -38,37 +40,6 @@ struct Prepared {
   bool reads_colors = false;     // some source is a v#
   bool reads_texcoords = false;  // a texture instruction or a t# source
 };
-
-std::string CheckProgram(const ir::Program& p) {
-  auto reg_ok = [](const ir::Register& r) {
-    switch (r.file) {
-      case RegFile::kTemp:
-        return r.index < 6;
-      case RegFile::kTexture:
-        return r.index < 6;
-      case RegFile::kInput:
-        return r.index < kNumColors;
-      case RegFile::kConst:
-        return r.index < kNumConstants;
-    }
-    return false;
-  };
-  for (const ir::Constant& d : p.defs)
-    if (d.index >= kNumConstants) return "def writes a constant register beyond c7";
-  for (const ir::Instruction& inst : p.instructions) {
-    if (inst.num_src > ir::kMaxSources) return "an instruction has more than three sources";
-    if (inst.shift < -3 || inst.shift > 3) return "an instruction has a result shift beyond 2^3";
-    if (inst.has_dst && !reg_ok(inst.dst.reg)) return "an instruction writes an unknown register";
-    if (inst.has_dst && inst.op != Opcode::kTexkill &&
-        (inst.dst.reg.file == RegFile::kConst || inst.dst.reg.file == RegFile::kInput))
-      return "an instruction writes a read-only register";
-    for (int s = 0; s < inst.num_src; ++s)
-      if (!reg_ok(inst.src[s].reg)) return "an instruction reads an unknown register";
-  }
-  if (!p.instructions.empty() && p.instructions.front().coissue)
-    return "the first instruction cannot be co-issued";
-  return {};
-}
 
 Float4 InputAt(const PixelInput& in, size_t pixel) {
   return in.pixels.empty() ? in.value : in.pixels[pixel];
@@ -289,9 +260,29 @@ void Executor::Arith(const ir::Instruction& inst, Vec& res) {
       for (int ch = 2; ch < 4; ++ch) std::fill_n(res.c[ch], n, 0.0f);
       break;
     }
-    default:
+    case Opcode::kNop:
+    case Opcode::kTexcoord:
+    case Opcode::kTexcrd:
+    case Opcode::kTexkill:
+    case Opcode::kTex:
+    case Opcode::kTexld:
+    case Opcode::kTexbem:
+    case Opcode::kTexbeml:
+    case Opcode::kTexreg2ar:
+    case Opcode::kTexreg2gb:
+    case Opcode::kTexm3x2pad:
+    case Opcode::kTexm3x2tex:
+    case Opcode::kTexm3x3pad:
+    case Opcode::kTexm3x3tex:
+    case Opcode::kTexm3x3spec:
+    case Opcode::kTexm3x3vspec:
+    case Opcode::kTexreg2rgb:
+    case Opcode::kTexdp3tex:
+    case Opcode::kTexm3x2depth:
+    case Opcode::kTexdp3:
+    case Opcode::kTexm3x3:
+    case Opcode::kTexdepth:
       PS1X_UNREACHABLE("not an arithmetic opcode");
-      break;
   }
   for (int ch = 0; ch < 4; ++ch)
     if (mask & (1 << ch)) FinishLanes(res.c[ch], n, inst, model_);
@@ -515,10 +506,19 @@ void Executor::Texture(const ir::Instruction& inst) {
         depth_[i] = sem::DepthRatio(r5.c[0][i], r5.c[1][i]);
       }
       break;
-    default:
+    case Opcode::kNop:
+    case Opcode::kMov:
+    case Opcode::kAdd:
+    case Opcode::kSub:
+    case Opcode::kMad:
+    case Opcode::kMul:
+    case Opcode::kDp3:
+    case Opcode::kDp4:
+    case Opcode::kLrp:
+    case Opcode::kCnd:
+    case Opcode::kCmp:
+    case Opcode::kBem:
       PS1X_UNREACHABLE("not a texture opcode");
-      writes = false;
-      break;
   }
   if (!writes) return;
   const bool quantize_fetch = fetched && inst.op != Opcode::kTexbeml;
@@ -606,7 +606,11 @@ void Executor::RunBatch(size_t first, int n, Output* out, Trace* trace) {
 
 std::string Prepare(const ir::Program& program, const NumericModel& model, const Inputs& in,
                     Prepared* prep) {
-  if (std::string err = CheckProgram(program); !err.empty()) return err;
+  // The executor assumes what ir::Verify checks (registers exist, pairs and texm sequences
+  // are complete); a validated program always passes.
+  const std::vector<ir::Problem> problems =
+      ir::VerifyProgram(program, ir::VerifyLevel::kExecutable);
+  if (!problems.empty()) return "the program cannot be executed: " + problems.front().message;
   if (in.width < 1 || in.height < 1) return "the image must be at least 1x1 pixels";
   const size_t count = size_t(in.width) * size_t(in.height);
   for (const PixelInput& p : in.colors)
@@ -626,23 +630,17 @@ std::string Prepare(const ir::Program& program, const NumericModel& model, const
   for (const ir::Constant& d : program.defs) raw[d.index] = d.value;  // last def wins
   for (int i = 0; i < kNumConstants; ++i)
     for (int ch = 0; ch < 4; ++ch) prep->constants[i][ch] = sem::LoadConstant(raw[i][ch], model);
-  prep->writes_depth = WritesDepth(program);
-  for (const ir::Instruction& inst : program.instructions) {
-    if (ir::IsTexture(inst.op)) prep->reads_texcoords = true;
-    for (int i = 0; i < inst.num_src; ++i) {
-      prep->reads_colors |= inst.src[i].reg.file == RegFile::kInput;
-      prep->reads_texcoords |= inst.src[i].reg.file == RegFile::kTexture;
-    }
-  }
+  const ir::Access access = ir::Analyze(program);
+  prep->writes_depth = access.writes_depth;
+  prep->reads_colors = access.reads_colors;
+  prep->reads_texcoords = access.reads_texcoords;
   return {};
 }
 
 }  // namespace
 
 bool WritesDepth(const ir::Program& program) {
-  for (const ir::Instruction& inst : program.instructions)
-    if (inst.op == Opcode::kTexdepth || inst.op == Opcode::kTexm3x2depth) return true;
-  return false;
+  return ir::WritesDepth(program);
 }
 
 std::string Run(const ir::Program& program, const NumericModel& model, const Inputs& inputs,

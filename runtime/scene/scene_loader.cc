@@ -24,50 +24,6 @@ bool ReadFile(const std::string& path, std::string* text, std::string* error) {
   return false;
 }
 
-// ps.1.0-1.3 texture instructions that read the coordinate set of their destination stage.
-bool ReadsOwnTexcoord(Opcode op) {
-  switch (op) {
-    case Opcode::kTex:
-    case Opcode::kTexcoord:
-    case Opcode::kTexkill:
-    case Opcode::kTexbem:
-    case Opcode::kTexbeml:
-    case Opcode::kTexm3x2pad:
-    case Opcode::kTexm3x2tex:
-    case Opcode::kTexm3x2depth:
-    case Opcode::kTexm3x3pad:
-    case Opcode::kTexm3x3tex:
-    case Opcode::kTexm3x3:
-    case Opcode::kTexm3x3spec:
-    case Opcode::kTexm3x3vspec:
-    case Opcode::kTexdp3:
-    case Opcode::kTexdp3tex:
-      return true;
-    default:
-      return false;
-  }
-}
-
-// ps.1.0-1.3 texture instructions that sample their destination stage.
-bool SamplesOwnStage(Opcode op) {
-  switch (op) {
-    case Opcode::kTex:
-    case Opcode::kTexbem:
-    case Opcode::kTexbeml:
-    case Opcode::kTexreg2ar:
-    case Opcode::kTexreg2gb:
-    case Opcode::kTexreg2rgb:
-    case Opcode::kTexm3x2tex:
-    case Opcode::kTexm3x3tex:
-    case Opcode::kTexm3x3spec:
-    case Opcode::kTexm3x3vspec:
-    case Opcode::kTexdp3tex:
-      return true;
-    default:
-      return false;
-  }
-}
-
 // Every profile the scene names must resolve for the shader's version; expect entries are
 // matched by the resolved (Describe) name, so "default" there means fixed8 or fixed12.
 void CheckPrecisions(Scene& scene, int version, const SourceFile& file, Diagnostics& diags) {
@@ -121,8 +77,8 @@ ShaderUse FindShaderUse(const ir::Program& program) {
       continue;
     }
     if (!ir::IsTexture(ins.op)) continue;
-    if (ReadsOwnTexcoord(ins.op)) u.texcoords[m] = true;
-    if (SamplesOwnStage(ins.op)) u.sampled[m] = true;
+    if (ir::Info(ins.op).reads_own_coords()) u.texcoords[m] = true;
+    if (ir::Info(ins.op).samples_stage()) u.sampled[m] = true;
     if (ins.op == Opcode::kTexbem || ins.op == Opcode::kTexbeml) {
       u.bumpenv[m] = true;
       u.projects[m] = true;

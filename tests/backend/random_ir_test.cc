@@ -16,7 +16,7 @@ ir::Program RandomProgram(std::mt19937& rng) {
   p.version = {1, uint8_t(pick(0, 4))};
   const int v = p.version.code();
   std::vector<ir::Opcode> ops;
-  for (int o = 0; o <= int(ir::Opcode::kTexdepth); ++o) ops.push_back(ir::Opcode(o));
+  for (size_t o = 0; o < ir::kOpcodeCount; ++o) ops.push_back(ir::Opcode(o));
   for (int d = pick(0, 2); d > 0; --d) {
     ir::Constant c;
     c.index = uint8_t(pick(0, 7));

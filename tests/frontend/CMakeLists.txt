@@ -1,6 +1,6 @@
 ps1x_add_test(ps1x_frontend_test
   SOURCES lexer_test.cc parser_test.cc parser_errors_test.cc printer_test.cc verify_test.cc
-          corpus_test.cc preprocess_test.cc
+          corpus_test.cc preprocess_test.cc analysis_test.cc
   LIBS ps1x_frontend)
 
 # The compile command, run as a process: exit codes, stdin, -o, diagnostics on stderr.

@@ -133,7 +133,7 @@ TEST(CorpusTest, CoversEveryInstructionInEveryVersion) {
     }
   }
   for (int v = 10; v <= 14; ++v) {
-    for (int op = 0; op <= static_cast<int>(ir::Opcode::kTexdepth); ++op) {
+    for (size_t op = 0; op < ir::kOpcodeCount; ++op) {
       const ir::OpcodeInfo& info = ir::Info(static_cast<ir::Opcode>(op));
       if (v < info.min_version || v > info.max_version) continue;
       EXPECT_TRUE(used[v].count(info.op))

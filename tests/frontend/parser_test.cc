@@ -82,7 +82,7 @@ TEST(ParserTest, OperandsFollowTheOpcodeTable) {
 
 TEST(ParserTest, EveryMnemonicOfTheTable) {
   // One line per table row, operands from the row's counts; the parser knows no versions.
-  for (int op = 0; op <= static_cast<int>(Opcode::kTexdepth); ++op) {
+  for (size_t op = 0; op < ir::kOpcodeCount; ++op) {
     const ir::OpcodeInfo& info = ir::Info(static_cast<Opcode>(op));
     std::string line(info.mnemonic);
     int operands = (info.has_dst ? 1 : 0) + info.num_src;

@@ -92,5 +92,66 @@ TEST(VerifyTest, Coissue) {
   EXPECT_TRUE(Mentions(Verify(p), "before the phase marker"));
 }
 
+// The executable level: what the interpreter and the GLSL writer assume (verify.h).
+std::vector<std::string> Executable(const std::string& text) {
+  testing::Parsed p = testing::ParseText(text);
+  EXPECT_FALSE(p.diags.HasErrors()) << p.formatted;
+  EXPECT_TRUE(Verify(p.program).empty()) << text;  // structurally sound
+  return Verify(p.program, VerifyLevel::kExecutable);
+}
+
+TEST(VerifyExecutableTest, AValidatedProgramIsExecutable) {
+  EXPECT_TRUE(Verify(Valid(), VerifyLevel::kExecutable).empty());
+  EXPECT_TRUE(
+      Executable("ps.1.1\ntex t0\ntexm3x2pad t1, t0\ntexm3x2tex t2, t0\nmov r0, t2\n").empty());
+}
+
+TEST(VerifyExecutableTest, InstructionsExistInTheirVersion) {
+  EXPECT_TRUE(Mentions(Executable("ps.1.1\ntexld r0, t0\n"), "'texld' does not exist in ps.1.1"));
+  EXPECT_TRUE(Mentions(Executable("ps.1.4\ntex t0\n"), "'tex' does not exist in ps.1.4"));
+}
+
+TEST(VerifyExecutableTest, RegistersExistAndReadOnlyOnesAreNotWritten) {
+  EXPECT_TRUE(Mentions(Executable("ps.1.1\nmov r0, r6\n"), "register r6 does not exist"));
+  EXPECT_TRUE(Mentions(Executable("ps.1.1\nmov r0, v2\n"), "register v2 does not exist"));
+  EXPECT_TRUE(Mentions(Executable("ps.1.1\nmov c0, v0\n"), "register c0 cannot be written"));
+  EXPECT_TRUE(Mentions(Executable("ps.1.4\nmov t0, v0\n"), "register t0 cannot be written"));
+  EXPECT_TRUE(Mentions(Executable("ps.1.1\ntexkill v0\n"), "register v0 cannot be written"));
+  EXPECT_TRUE(Executable("ps.1.4\ntexkill r0\nmov r0, v0\n").empty());
+  EXPECT_TRUE(
+      Mentions(Executable("ps.1.1\ndef c9, 0, 0, 0, 0\nmov r0, v0\n"), "def writes c9, beyond c7"));
+}
+
+TEST(VerifyExecutableTest, Ps14ArithmeticDoesNotReadTextureCoordinates) {
+  EXPECT_TRUE(Mentions(Executable("ps.1.4\nmov r0, t0\n"), "arithmetic cannot read t0"));
+}
+
+TEST(VerifyExecutableTest, CoissuedPairsAreTwoArithmeticInstructions) {
+  const std::string message = "a co-issued instruction must follow one arithmetic instruction";
+  EXPECT_TRUE(Mentions(Executable("ps.1.1\ntex t0\n+mov r0.a, t0\n"), message));
+  EXPECT_TRUE(Mentions(Executable("ps.1.1\nnop\n+mov r0.a, v0\n"), message));
+  EXPECT_TRUE(
+      Mentions(Executable("ps.1.1\nmov r0.rgb, v0\n+mov r0.a, v0\n+mov r1.a, v0\n"), message));
+  EXPECT_TRUE(Executable("ps.1.1\nmov r0.rgb, v0\n+mov r0.a, v1\n").empty());
+}
+
+TEST(VerifyExecutableTest, TexmTerminatorsFollowTheirPads) {
+  const std::string message = "must follow its pad instructions";
+  EXPECT_TRUE(Mentions(Executable("ps.1.1\ntex t0\ntexm3x2tex t2, t0\n"), message));
+  EXPECT_TRUE(
+      Mentions(Executable("ps.1.1\ntex t0\ntexm3x3pad t1, t0\ntexm3x3tex t2, t0\n"), message));
+  // The pads must be on the registers right below the terminator's.
+  EXPECT_TRUE(
+      Mentions(Executable("ps.1.1\ntex t0\ntexm3x2pad t1, t0\ntexm3x2tex t3, t0\n"), message));
+}
+
+TEST(VerifyExecutableTest, ProblemsCarryTheSpanOfWhatIsWrong) {
+  const std::string text = "ps.1.1\nmov r0, r7\n";
+  testing::Parsed p = testing::ParseText(text);
+  std::vector<Problem> problems = VerifyProgram(p.program, VerifyLevel::kExecutable);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(testing::SpanText(text, problems[0].span), "r7");
+}
+
 }  // namespace
 }  // namespace ps1x::ir

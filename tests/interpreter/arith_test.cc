@@ -12,8 +12,16 @@ namespace {
 
 using testing::RunPixel;
 
+// Each channel equals the expected value; a zero also has the expected sign (EXPECT_EQ alone
+// takes +0 for -0).
 void ExpectColor(const Trace& t, Float4 expected) {
-  for (int ch = 0; ch < 4; ++ch) EXPECT_EQ(t.color[ch], expected[ch]) << "channel " << ch;
+  for (int ch = 0; ch < 4; ++ch) {
+    EXPECT_EQ(t.color[ch], expected[ch]) << "channel " << ch;
+    if (expected[ch] == 0.0f) {
+      EXPECT_EQ(std::signbit(t.color[ch]), std::signbit(expected[ch]))
+          << "channel " << ch << ": expected " << (std::signbit(expected[ch]) ? "-0" : "+0");
+    }
+  }
 }
 
 // c0 = (0.75, 0.25, 1, 0): every modifier of §5.2 on exactly representable values.

@@ -22,23 +22,14 @@
 #include "backend/glsl/writer.h"
 #include "backend/spirv/compiler.h"
 #include "frontend/frontend.h"
+#include "tests/support/files.h"
+#include "tests/support/golden.h"
 
 namespace ps1x {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string ReadFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-bool UpdateGoldens() {
-  const char* v = std::getenv("PS1X_UPDATE_GOLDENS");
-  return v && std::string(v) == "1";
-}
+using test::ReadFile;
 
 struct Profile {
   std::string label;
@@ -119,12 +110,7 @@ std::optional<ir::Program> Parse(const fs::path& path, std::string* errors) {
 }
 
 void CompareOrUpdate(const fs::path& golden, const std::string& actual) {
-  if (UpdateGoldens()) {
-    std::ofstream(golden, std::ios::binary) << actual;
-    return;
-  }
-  ASSERT_TRUE(fs::exists(golden)) << golden << " is missing (run with PS1X_UPDATE_GOLDENS=1)";
-  EXPECT_EQ(ReadFile(golden), actual) << "golden " << golden << " differs";
+  EXPECT_TRUE(test::MatchesGolden(golden, actual));
 }
 
 class GlslGolden : public testing::TestWithParam<fs::path> {};

@@ -13,20 +13,16 @@
 #include "backend/glsl/writer.h"
 #include "backend/spirv/compiler.h"
 #include "frontend/frontend.h"
+#include "tests/support/files.h"
+#include "tests/support/golden.h"
 
 namespace ps1x {
 namespace {
 
 namespace fs = std::filesystem;
+using test::ReadFile;
 
 const fs::path kRoot = PS1X_SOURCE_DIR;
-
-std::string ReadFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 struct Generated {
   std::string glsl;
@@ -97,8 +93,6 @@ std::vector<fs::path> Shaders(const fs::path& dir, bool recursive) {
 TEST(GlslTraceTest, GoldensMatchAndCompile) {
   const auto shaders = Shaders(kRoot / "testdata" / "glsl-trace", false);
   ASSERT_GE(shaders.size(), 2u);
-  const bool update =
-      std::getenv("PS1X_UPDATE_GOLDENS") && std::string(std::getenv("PS1X_UPDATE_GOLDENS")) == "1";
   for (const fs::path& shader : shaders) {
     SCOPED_TRACE(shader.string());
     const std::string text = ReadFile(shader);
@@ -108,11 +102,7 @@ TEST(GlslTraceTest, GoldensMatchAndCompile) {
     auto g = Translate(text, "fixed8", at);
     ASSERT_TRUE(g.has_value());
     const fs::path golden = shader.string() + ".trace.glsl";
-    if (update) {
-      std::ofstream(golden, std::ios::binary) << g->glsl;
-    } else {
-      EXPECT_EQ(g->glsl, ReadFile(golden)) << "regenerate with PS1X_UPDATE_GOLDENS=1";
-    }
+    EXPECT_TRUE(test::MatchesGolden(golden, g->glsl));
     Diagnostics diags;
     auto words = spirv::CompileFragment(g->glsl, {}, diags);
     EXPECT_TRUE(words.has_value()) << g->glsl;

@@ -1,57 +1,28 @@
 // `ps1x compile` with token streams, run as a child process: the input forms, --emit
 // bytecode|bytecode-hex, --input-format, --skip-validation, and the exit codes.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
+
+#include "tests/support/files.h"
+#include "tests/support/process.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct RunResult {
-  int exit_code;
-  std::string out;
-  std::string err;
-};
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using ps1x::test::ReadFile;
+using ps1x::test::RunResult;
 
 class BytecodeCliTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("ps1x_bytecode_cli_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  void Write(const std::string& name, const std::string& text) {
-    std::ofstream(dir_ / name, std::ios::binary) << text;
-  }
+  void Write(const std::string& name, const std::string& text) { dir_.Write(name, text); }
   RunResult Ps1x(const std::string& args, const std::string& stdin_path = "/dev/null") {
-    std::string cmd = "cd '" + dir_.string() + "' && '" PS1X_EXE "' " + args + " <" + stdin_path +
-                      " >stdout.txt 2>stderr.txt";
-    int status = std::system(cmd.c_str());
-    RunResult r;
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = Slurp(dir_ / "stdout.txt");
-    r.err = Slurp(dir_ / "stderr.txt");
-    return r;
+    return ps1x::test::RunPs1x(PS1X_EXE, dir_.path(), args, stdin_path);
   }
 
-  fs::path dir_;
+  ps1x::test::TempDir dir_{"ps1x_bytecode_cli_test"};
 };
 
 constexpr char kShader[] = "ps.1.1\ntex t0\nadd r0.rgb, t0, v0\n+mov r0.a, t0\n";
@@ -71,7 +42,7 @@ TEST_F(BytecodeCliTest, EmitsBinaryAndHexTokens) {
   Write("s.psh", kShader);
   RunResult r = Ps1x("compile s.psh --emit bytecode -o s.pso");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(Slurp(dir_ / "s.pso"), kBinary);
+  EXPECT_EQ(ReadFile(dir_ / "s.pso"), kBinary);
   r = Ps1x("compile s.psh --emit bytecode-hex");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, kHex);
@@ -100,7 +71,7 @@ TEST_F(BytecodeCliTest, InputFormatOverridesDetection) {
   Write("s.txt", kHex);
   r = Ps1x("compile --input-format hex s.txt --emit bytecode -o out.pso");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(Slurp(dir_ / "out.pso"), kBinary);
+  EXPECT_EQ(ReadFile(dir_ / "out.pso"), kBinary);
   r = Ps1x("compile --input-format bytecode s.txt");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("[E6002]"), std::string::npos) << r.err;  // 131 bytes of text

@@ -12,6 +12,8 @@
 #include "frontend/bytecode/input.h"
 #include "frontend/bytecode/reader.h"
 #include "tests/bytecode/test_corpus.h"
+#include "tests/support/files.h"
+#include "tests/support/golden.h"
 
 namespace ps1x {
 namespace {
@@ -24,7 +26,6 @@ bool EndsWith(const std::string& s, const std::string& tail) {
 }
 
 TEST(BytecodeErrorsTest, EveryMalformedStreamHasItsDiagnostics) {
-  const bool update = std::getenv("PS1X_UPDATE_GOLDENS") != nullptr;
   std::set<int> codes;
   int count = 0;
   for (const auto& e : fs::directory_iterator(testing::TestdataRoot() / "errors-bytecode")) {
@@ -40,17 +41,11 @@ TEST(BytecodeErrorsTest, EveryMalformedStreamHasItsDiagnostics) {
     } else {
       continue;
     }
-    bytecode::CompiledInput in =
-        bytecode::CompileInput(name, testing::ReadWholeFile(e.path()), format);
+    bytecode::CompiledInput in = bytecode::CompileInput(name, test::ReadFile(e.path()), format);
     EXPECT_FALSE(in.program) << name;
     const std::string got = in.Format();
     const fs::path expected = e.path().parent_path() / (stem + ".expected");
-    if (update) {
-      std::ofstream(expected, std::ios::binary) << got;
-    } else {
-      ASSERT_TRUE(fs::exists(expected)) << expected;
-      EXPECT_EQ(got, testing::ReadWholeFile(expected)) << name;
-    }
+    EXPECT_TRUE(test::MatchesGolden(expected, got)) << name;
     for (const Diagnostic& d : in.diagnostics.list()) codes.insert(d.code);
     ++count;
   }

@@ -18,6 +18,8 @@
 #include "frontend/parser_codes.h"
 #include "runtime/numeric/numeric_model.h"
 #include "tests/bytecode/test_corpus.h"
+#include "tests/support/files.h"
+#include "tests/support/golden.h"
 
 namespace ps1x {
 namespace {
@@ -77,7 +79,7 @@ TEST(RoundTripTest, ProgramsThatOnlyParseRoundTripWithoutValidation) {
   int count = 0;
   for (const auto& e : fs::directory_iterator(testing::TestdataRoot() / "errors")) {
     if (e.path().extension() != ".psh") continue;
-    SourceFile file(e.path().filename().string(), testing::ReadWholeFile(e.path()));
+    SourceFile file(e.path().filename().string(), test::ReadFile(e.path()));
     FrontendResult text = CompileText(file, skip);
     if (!text.program) continue;
     if (!bytecode::EncodingProblem(*text.program).empty()) {
@@ -111,23 +113,17 @@ TEST(RoundTripTest, ProgramsThatOnlyParseRoundTripWithoutValidation) {
 }
 
 TEST(RoundTripTest, GoldenTokenListsOfTheParseCorpus) {
-  const bool update = std::getenv("PS1X_UPDATE_GOLDENS") != nullptr;
   int count = 0;
   for (const auto& e : fs::directory_iterator(testing::TestdataRoot() / "parse")) {
     if (e.path().extension() != ".psh") continue;
-    SourceFile file(e.path().filename().string(), testing::ReadWholeFile(e.path()));
+    SourceFile file(e.path().filename().string(), test::ReadFile(e.path()));
     FrontendOptions skip;
     skip.skip_validation = true;
     FrontendResult text = CompileText(file, skip);
     ASSERT_TRUE(text.program) << file.name();
     const std::string hex = bytecode::ToHex(bytecode::Write(*text.program));
     const fs::path golden = e.path().string().substr(0, e.path().string().size() - 4) + ".pso.hex";
-    if (update) {
-      std::ofstream(golden, std::ios::binary) << hex;
-    } else {
-      ASSERT_TRUE(fs::exists(golden)) << golden;
-      EXPECT_EQ(testing::ReadWholeFile(golden), hex) << golden;
-    }
+    EXPECT_TRUE(test::MatchesGolden(golden, hex));
     // The golden list reads back to the text's program.
     bytecode::CompiledInput in =
         bytecode::CompileInput(golden.filename().string(), hex, bytecode::InputFormat::kAuto, skip);

@@ -1,4 +1,5 @@
 #include "tests/bytecode/test_corpus.h"
+#include "tests/support/files.h"
 
 #include <algorithm>
 #include <fstream>
@@ -13,13 +14,6 @@ fs::path TestdataRoot() {
   return fs::path(PS1X_SOURCE_DIR) / "testdata";
 }
 
-std::string ReadWholeFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 std::vector<CorpusShader> CorpusShaders() {
   std::vector<fs::path> paths;
   for (const auto& e : fs::recursive_directory_iterator(TestdataRoot())) {
@@ -31,7 +25,7 @@ std::vector<CorpusShader> CorpusShaders() {
   std::sort(paths.begin(), paths.end());
   std::vector<CorpusShader> out;
   for (const fs::path& rel : paths) {
-    std::string text = ReadWholeFile(TestdataRoot() / rel);
+    std::string text = test::ReadFile(TestdataRoot() / rel);
     if (rel.extension() == ".psh") {
       out.push_back({rel.generic_string(), std::move(text)});
       continue;

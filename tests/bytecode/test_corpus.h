@@ -14,7 +14,6 @@ struct CorpusShader {
 };
 
 std::filesystem::path TestdataRoot();
-std::string ReadWholeFile(const std::filesystem::path& path);
 std::vector<CorpusShader> CorpusShaders();
 
 }  // namespace ps1x::testing

@@ -4,44 +4,29 @@
 // file and the reason, and no partial or temporary file left behind.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
-#include <sstream>
 #include <string>
 #include <vector>
+
+#include "tests/support/files.h"
+#include "tests/support/process.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int rc = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using ps1x::test::ReadFile;
+using ps1x::test::RunResult;
 
 class CliErrorsTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!std::getenv("VK_DRIVER_FILES") && !std::getenv("VK_ICD_FILENAMES"))
-      setenv("VK_DRIVER_FILES", "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json", 0);
-    dir_ = fs::temp_directory_path() /
-           ("ps1x_cli_errors_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
+    ps1x::test::DefaultToLavapipe();
     fs::create_directories(dir_ / "work");
     Write("a.psh", "ps.1.1\nmov r0, v0\n");
     Write("bad.psh", "ps.1.1\nmov r0, q0\n");
@@ -63,12 +48,7 @@ class CliErrorsTest : public ::testing::Test {
     fs::resize_file(dir_ / "huge.psh", (size_t(256) << 20) + 1);
     before_ = Listing();
   }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  void Write(const std::string& name, const std::string& text) {
-    fs::create_directories((dir_ / name).parent_path());
-    std::ofstream(dir_ / name, std::ios::binary) << text;
-  }
+  void Write(const std::string& name, const std::string& text) { temp_.Write(name, text); }
 
   // Every path under the folder, so a test can see what a failed command left.
   std::set<std::string> Listing() const {
@@ -86,26 +66,16 @@ class CliErrorsTest : public ::testing::Test {
   // Runs `ps1x ARGS` in the folder (stdout and stderr captured unless redirected in `args`),
   // under `ulimit -f BLOCKS` when BLOCKS >= 0 (standard error then goes through a pipe, which
   // the limit does not cover), and never longer than 60 seconds.
-  Result Ps1x(const std::string& args, int file_blocks = -1, bool capture_stdout = true) {
-    std::string cmd;
-    if (file_blocks >= 0)  // the exit code comes last through the pipe, as "@rc=N"
-      cmd = "cd '" + dir_.string() + "' && (ulimit -f " + std::to_string(file_blocks) +
-            "; timeout 60 '" PS1X_BINARY "' " + args +
-            " 2>&1 >/dev/null </dev/null; echo \"@rc=$?\") | cat >.stderr";
-    else
-      cmd = "cd '" + dir_.string() + "' && (exec timeout 60 '" PS1X_BINARY "' " + args +
-            (capture_stdout ? " >.stdout" : "") + " 2>.stderr </dev/null)";
-    int status = std::system(cmd.c_str());
-    Result r;
-    r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = Slurp(dir_ / ".stdout");
-    r.err = Slurp(dir_ / ".stderr");
-    if (size_t at = r.err.rfind("@rc="); file_blocks >= 0 && at != std::string::npos) {
-      r.rc = std::atoi(r.err.c_str() + at + 4);
+  RunResult Ps1x(const std::string& args, int file_blocks = -1) {
+    if (file_blocks < 0) return ps1x::test::RunPs1x(PS1X_BINARY, dir_, args);
+    // The exit code comes last through the pipe, as "@rc=N".
+    RunResult r = ps1x::test::RunShell(
+        dir_, "(ulimit -f " + std::to_string(file_blocks) + "; timeout 60 '" PS1X_BINARY "' " +
+                  args + " 2>&1 >/dev/null </dev/null; echo \"@rc=$?\") | cat >&2");
+    if (size_t at = r.err.rfind("@rc="); at != std::string::npos) {
+      r.exit_code = std::atoi(r.err.c_str() + at + 4);
       r.err.resize(at);
     }
-    fs::remove(dir_ / ".stdout");
-    fs::remove(dir_ / ".stderr");
     return r;
   }
 
@@ -113,7 +83,8 @@ class CliErrorsTest : public ::testing::Test {
   const fs::path& Dir() const { return dir_; }
 
  protected:
-  fs::path dir_;
+  ps1x::test::TempDir temp_{"ps1x_cli_errors"};
+  const fs::path dir_ = temp_.path();
   std::set<std::string> before_;
 };
 
@@ -127,24 +98,25 @@ struct Case {
 
 // Checks one case: exit code, the message, and that the folder holds exactly what it held
 // before (no output, no temporary file; `existing.txt` unchanged).
-void Expect(CliErrorsTest& t, const Case& c, const Result& r, const std::set<std::string>& before,
-            const std::set<std::string>& after, const std::string& existing) {
+void Expect(CliErrorsTest& t, const Case& c, const RunResult& r,
+            const std::set<std::string>& before, const std::set<std::string>& after,
+            const std::string& existing) {
   SCOPED_TRACE(std::string(c.what) + ": ps1x " + c.args);
-  EXPECT_EQ(r.rc, c.rc) << r.err;
+  EXPECT_EQ(r.exit_code, c.rc) << r.err;
   EXPECT_EQ(r.err.rfind("ps1x: error: ", 0), 0u) << r.err;
   std::string first = r.err.substr(0, r.err.find('\n'));
   for (const char* m : c.message) EXPECT_NE(first.find(m), std::string::npos) << r.err;
   EXPECT_EQ(before, after) << "a failed command left or removed files";
   EXPECT_EQ(existing, "earlier contents\n");
   for (const char* ext : {"png", "tga", "exr"})
-    EXPECT_EQ(Slurp(t.Dir() / (std::string("existing.") + ext)), "earlier contents\n") << ext;
+    EXPECT_EQ(ReadFile(t.Dir() / (std::string("existing.") + ext)), "earlier contents\n") << ext;
 }
 
-#define RUN_TABLE(cases)                                                   \
-  for (const Case& c : cases) {                                            \
-    Result r = Ps1x(c.args, c.file_blocks);                                \
-    if (r.rc == 4) continue; /* check without a Vulkan device */           \
-    Expect(*this, c, r, before_, Listing(), Slurp(dir_ / "existing.txt")); \
+#define RUN_TABLE(cases)                                                      \
+  for (const Case& c : cases) {                                               \
+    RunResult r = Ps1x(c.args, c.file_blocks);                                \
+    if (r.exit_code == 4) continue; /* check without a Vulkan device */       \
+    Expect(*this, c, r, before_, Listing(), ReadFile(dir_ / "existing.txt")); \
   }
 
 TEST_F(CliErrorsTest, UnreadableInputs) {
@@ -254,9 +226,9 @@ TEST_F(CliErrorsTest, FullDisk) {
   fs::create_symlink("/dev/full", dir_ / "full.png");
   before_ = Listing();
   for (const Case& c : cases) {
-    Result r = Ps1x(c.args, c.file_blocks, std::string(c.args).find('>') == std::string::npos);
-    if (r.rc == 4) continue;
-    Expect(*this, c, r, before_, Listing(), Slurp(dir_ / "existing.txt"));
+    RunResult r = Ps1x(c.args, c.file_blocks);
+    if (r.exit_code == 4) continue;
+    Expect(*this, c, r, before_, Listing(), ReadFile(dir_ / "existing.txt"));
   }
 }
 
@@ -306,10 +278,10 @@ TEST_F(CliErrorsTest, InvalidContentIsOne) {
       {"scene for check with a duplicate key", "check badscene.json", 1, {}},
   };
   for (const Case& c : cases) {
-    Result r = Ps1x(c.args);
-    if (r.rc == 4) continue;
+    RunResult r = Ps1x(c.args);
+    if (r.exit_code == 4) continue;
     SCOPED_TRACE(c.what);
-    EXPECT_EQ(r.rc, c.rc) << r.err;
+    EXPECT_EQ(r.exit_code, c.rc) << r.err;
     EXPECT_NE(r.err.find("error:"), std::string::npos) << r.err;
     EXPECT_EQ(Listing(), before_);
   }
@@ -376,28 +348,28 @@ std::set<std::string> ReportFiles(const fs::path& dir) {
 }
 
 TEST_F(CliErrorsTest, AReportFolderHoldsOneWholeReport) {
-  Result first = Ps1x("check scene.json --report report");
-  if (first.rc == 4) GTEST_SKIP() << "no Vulkan device";
-  ASSERT_EQ(first.rc, 0) << first.err;
-  const std::string html = Slurp(dir_ / "report" / "index.html");
+  RunResult first = Ps1x("check scene.json --report report");
+  if (first.exit_code == 4) GTEST_SKIP() << "no Vulkan device";
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  const std::string html = ReadFile(dir_ / "report" / "index.html");
   EXPECT_EQ(ReportFiles(dir_ / "report"), Referenced(html));
 
   // A second run does not mix its images into the first report...
-  Result again = Ps1x("check scene.json --report report");
-  EXPECT_EQ(again.rc, 2);
+  RunResult again = Ps1x("check scene.json --report report");
+  EXPECT_EQ(again.exit_code, 2);
   EXPECT_NE(again.err.find("holds an earlier report; pass --replace"), std::string::npos)
       << again.err;
-  EXPECT_EQ(Slurp(dir_ / "report" / "index.html"), html);
+  EXPECT_EQ(ReadFile(dir_ / "report" / "index.html"), html);
 
   // ...unless told to replace it, and a folder holding other files is never taken.
-  Write("scene2.json", Slurp(dir_ / "scene.json"));
-  Result replaced = Ps1x("check scene2.json --report report --replace");
-  EXPECT_EQ(replaced.rc, 0) << replaced.err;
-  const std::string html2 = Slurp(dir_ / "report" / "index.html");
+  Write("scene2.json", ReadFile(dir_ / "scene.json"));
+  RunResult replaced = Ps1x("check scene2.json --report report --replace");
+  EXPECT_EQ(replaced.exit_code, 0) << replaced.err;
+  const std::string html2 = ReadFile(dir_ / "report" / "index.html");
   EXPECT_NE(html2.find("scene2.json"), std::string::npos);
   EXPECT_EQ(ReportFiles(dir_ / "report"), Referenced(html2));
-  Result foreign = Ps1x("check scene.json --report shaders --replace");
-  EXPECT_EQ(foreign.rc, 2);
+  RunResult foreign = Ps1x("check scene.json --report shaders --replace");
+  EXPECT_EQ(foreign.exit_code, 2);
   EXPECT_NE(foreign.err.find("holds no ps1x report"), std::string::npos) << foreign.err;
 
   // Two runs at once into one new folder: one report wins whole, nothing is orphaned and no
@@ -407,7 +379,7 @@ TEST_F(CliErrorsTest, AReportFolderHoldsOneWholeReport) {
                     "' check scene.json --report both >/dev/null 2>&1 & '" PS1X_BINARY
                     "' check scene2.json --report both >/dev/null 2>&1; wait)";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
-  const std::string both = Slurp(dir_ / "both" / "index.html");
+  const std::string both = ReadFile(dir_ / "both" / "index.html");
   ASSERT_FALSE(both.empty());
   EXPECT_EQ(ReportFiles(dir_ / "both"), Referenced(both));
   for (const auto& e : fs::directory_iterator(dir_))

@@ -2,88 +2,58 @@
 // count of a runaway list, "did you mean", duplicate scene keys, `size` beside `solid`, NUL
 // bytes and symbolic link loops in paths, decoder messages, and the shape of the output.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "frontend/suggest.h"
+#include "tests/support/files.h"
+#include "tests/support/process.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int rc = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using ps1x::test::ReadFile;
+using ps1x::test::RunResult;
 
 class CliMessagesTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("ps1x_cli_messages_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  void Write(const std::string& name, const std::string& text) {
-    fs::create_directories((dir_ / name).parent_path());
-    std::ofstream(dir_ / name, std::ios::binary) << text;
-  }
-  Result Ps1x(const std::string& args) {
-    std::string cmd = "cd '" + dir_.string() + "' && timeout 60 '" PS1X_BINARY "' " + args +
-                      " >.stdout 2>.stderr </dev/null";
-    int status = std::system(cmd.c_str());
-    Result r;
-    r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = Slurp(dir_ / ".stdout");
-    r.err = Slurp(dir_ / ".stderr");
-    return r;
+  void Write(const std::string& name, const std::string& text) { dir_.Write(name, text); }
+  RunResult Ps1x(const std::string& args) {
+    return ps1x::test::RunPs1x(PS1X_BINARY, dir_.path(), args);
   }
 
-  fs::path dir_;
+  ps1x::test::TempDir dir_{"ps1x_cli_messages"};
 };
 
 TEST_F(CliMessagesTest, AcceptsAByteOrderMarkAtTheStart) {
   Write("a.psh", "\xEF\xBB\xBFps.1.1\nmov r0, v0\n");
-  Result r = Ps1x("compile a.psh");
-  EXPECT_EQ(r.rc, 0) << r.err;
+  RunResult r = Ps1x("compile a.psh");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, "ps.1.1\nmov r0, v0\n");
 }
 
 TEST_F(CliMessagesTest, CountsEveryOperandGiven) {
   Write("a.psh", "ps.1.1\nmov r0, v0, v0, v0, v0, v0, v0, v0\n");
-  Result r = Ps1x("compile a.psh");
-  EXPECT_EQ(r.rc, 1);
+  RunResult r = Ps1x("compile a.psh");
+  EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("'mov' takes 2 operands, but 8 were given"), std::string::npos) << r.err;
 }
 
 TEST_F(CliMessagesTest, SuggestsTheNearestMnemonicAndRegister) {
   Write("a.psh", "ps.1.1\nmvo r0, v0\n");
-  Result r = Ps1x("compile a.psh");
-  EXPECT_EQ(r.rc, 1);
+  RunResult r = Ps1x("compile a.psh");
+  EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("unknown instruction 'mvo'; did you mean 'mov'?"), std::string::npos)
       << r.err;
   Write("b.psh", "ps.1.1\nmov r0, vo\n");
   r = Ps1x("compile b.psh");
-  EXPECT_EQ(r.rc, 1);
+  EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("unknown register 'vo'; did you mean 'v0'?"), std::string::npos) << r.err;
 }
 
@@ -107,8 +77,8 @@ constexpr char kShader[] = "ps.1.1\ntex t0\nmov r0, t0\n";
 TEST_F(CliMessagesTest, RefusesADuplicateSceneKey) {
   Write("a.psh", kShader);
   Write("s.json", "{\"shader\": \"a.psh\",\n \"size\": [2, 2],\n \"size\": [4, 4]}\n");
-  Result r = Ps1x("run s.json");
-  EXPECT_EQ(r.rc, 1);
+  RunResult r = Ps1x("run s.json");
+  EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("s.json:3:2: error: duplicate key 'size'"), std::string::npos) << r.err;
 }
 
@@ -117,24 +87,24 @@ TEST_F(CliMessagesTest, WarnsAboutSizeBesideSolid) {
   Write("s.json", R"({"shader": "a.psh", "size": [2, 2],
     "inputs": {"t0": {"top_left": [0, 0], "top_right": [1, 0], "bottom_left": [0, 1]}},
     "textures": {"0": {"type": "2d", "solid": [1, 0, 0], "size": [8, 8]}}})");
-  Result r = Ps1x("run s.json");
-  EXPECT_EQ(r.rc, 0) << r.err;
+  RunResult r = Ps1x("run s.json");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("warning: textures.0.size: a solid texture is one texel"), std::string::npos)
       << r.err;
 }
 
 TEST_F(CliMessagesTest, ShowsANulInAPathWithoutCuttingTheMessage) {
   Write("s.json", R"({"shader": "a\u0000b.psh", "size": [2, 2]})");
-  Result r = Ps1x("run s.json");
-  EXPECT_EQ(r.rc, 1);
+  RunResult r = Ps1x("run s.json");
+  EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("cannot read 'a\\0b.psh': the path contains a NUL byte"), std::string::npos)
       << r.err;
 }
 
 TEST_F(CliMessagesTest, NamesASymbolicLinkLoop) {
   fs::create_symlink("loop.psh", dir_ / "loop.psh");
-  Result r = Ps1x("compile loop.psh");
-  EXPECT_EQ(r.rc, 2);
+  RunResult r = Ps1x("compile loop.psh");
+  EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err,
             "ps1x: error: cannot read 'loop.psh': a loop of symbolic links (too many levels of "
             "symbolic links)\n");
@@ -154,8 +124,8 @@ TEST_F(CliMessagesTest, KeepsTheDecoderQuietAndTheReasonOnOneLine) {
   Write("s.json", R"({"shader": "a.psh", "size": [2, 2],
     "inputs": {"t0": {"top_left": [0, 0], "top_right": [1, 0], "bottom_left": [0, 1]}},
     "textures": {"0": {"type": "2d", "image": "short.png"}}})");
-  Result r = Ps1x("run s.json");
-  EXPECT_EQ(r.rc, 1);
+  RunResult r = Ps1x("run s.json");
+  EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.err.find("libpng"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("cannot decode image 'short.png'"), std::string::npos) << r.err;
   // One line for the message, then the source line and the caret line.
@@ -165,8 +135,8 @@ TEST_F(CliMessagesTest, KeepsTheDecoderQuietAndTheReasonOnOneLine) {
 
 TEST_F(CliMessagesTest, EveryDiagnosticEndsItsCaretLine) {
   Write("a.psh", "ps.1.1\nmov r0, q0\nfoo r0, v0\nmov r0, v9");  // no final newline
-  Result r = Ps1x("compile a.psh");
-  EXPECT_EQ(r.rc, 1);
+  RunResult r = Ps1x("compile a.psh");
+  EXPECT_EQ(r.exit_code, 1);
   ASSERT_FALSE(r.err.empty());
   EXPECT_EQ(r.err.back(), '\n');
   // Each diagnostic starts a line of its own.
@@ -183,8 +153,8 @@ TEST_F(CliMessagesTest, RepeatOutputEndsWithANewline) {
   Write("s.json", R"({"shader": "a.psh", "size": [2, 2], "precisions": ["fixed8", "float"],
     "inputs": {"v0": [1, 0, 0, 1]}})");
   for (const char* args : {"run s.json --repeat 3", "run s.json --repeat 3 --json"}) {
-    Result r = Ps1x(args);
-    EXPECT_EQ(r.rc, 0) << r.err;
+    RunResult r = Ps1x(args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
     ASSERT_FALSE(r.out.empty());
     EXPECT_EQ(r.out.back(), '\n') << args;
   }
@@ -203,14 +173,14 @@ TEST_F(CliMessagesTest, CheckOutputDoesNotDependOnTheNumberOfJobs) {
     if (n++ == 8) break;
     scenes += " '" + name + "'";
   }
-  Result one = Ps1x("check --jobs 1 --json" + scenes);
-  if (one.rc == 4) GTEST_SKIP() << "no Vulkan device";
-  Result many = Ps1x("check --jobs 6 --json" + scenes);
-  EXPECT_EQ(one.rc, many.rc);
+  RunResult one = Ps1x("check --jobs 1 --json" + scenes);
+  if (one.exit_code == 4) GTEST_SKIP() << "no Vulkan device";
+  RunResult many = Ps1x("check --jobs 6 --json" + scenes);
+  EXPECT_EQ(one.exit_code, many.exit_code);
   EXPECT_EQ(one.out, many.out);
   EXPECT_EQ(one.err, many.err);
-  Result lines1 = Ps1x("check --jobs 1" + scenes);
-  Result lines6 = Ps1x("check --jobs 6" + scenes);
+  RunResult lines1 = Ps1x("check --jobs 1" + scenes);
+  RunResult lines6 = Ps1x("check --jobs 6" + scenes);
   EXPECT_EQ(lines1.out, lines6.out);
   EXPECT_FALSE(lines1.out.empty());
 }

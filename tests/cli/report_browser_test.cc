@@ -12,18 +12,12 @@
 #include <string>
 
 #include "runtime/compare/report.h"
+#include "tests/support/files.h"
 
 namespace ps1x::compare {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // A 2x1 check whose GPU frame is off by 3 in R at pixel (1, 0), alpha 128 at pixel 0.
 CheckResult FailedCheck() {
@@ -77,8 +71,8 @@ TEST(ReportBrowserTest, RendersWithoutScriptErrorsAndInspectsPixels) {
       (dir / "report" / "index.html").string() + "' >'" + (dir / "dom.html").string() + "' 2>'" +
       (dir / "log.txt").string() + "'";
   int status = std::system(cmd.c_str());
-  const std::string dom = Slurp(dir / "dom.html");
-  const std::string log = Slurp(dir / "log.txt");
+  const std::string dom = test::ReadFile(dir / "dom.html");
+  const std::string log = test::ReadFile(dir / "log.txt");
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << log;
 
   // The page ran: the inspector script finished and nothing failed to load or threw.

@@ -11,26 +11,17 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/process.h"
+
 namespace {
 
-struct Result {
-  int rc = -1;
-  std::string out;
-};
+using ps1x::test::RunResult;
 
-Result RunPs1x(const std::string& args) {
-  if (!std::getenv("VK_DRIVER_FILES") && !std::getenv("VK_ICD_FILENAMES"))
-    setenv("VK_DRIVER_FILES", "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json", 0);
-  std::string cmd = std::string("'") + PS1X_BINARY + "' " + args + " 2>/dev/null";
-  Result r;
-  std::FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  int status = pclose(p);
-  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+// Runs `ps1x ARGS` in the current folder.
+RunResult RunPs1x(const std::string& args) {
+  ps1x::test::DefaultToLavapipe();
+  return ps1x::test::RunShell(std::filesystem::current_path(),
+                              std::string("'") + PS1X_BINARY + "' " + args);
 }
 
 std::vector<std::string> Scenes() {
@@ -52,8 +43,8 @@ TEST(CheckCommandTest, EveryCorpusSceneAgreesInEveryProfile) {
   std::filesystem::remove_all(report);
   std::string args = "check --json --report '" + report.string() + "'";
   for (const std::string& s : scenes) args += " '" + s + "'";
-  Result r = RunPs1x(args);
-  if (r.rc == 4) GTEST_SKIP() << "no Vulkan device";
+  RunResult r = RunPs1x(args);
+  if (r.exit_code == 4) GTEST_SKIP() << "no Vulkan device";
   auto j = nlohmann::json::parse(r.out, nullptr, false);
   ASSERT_FALSE(j.is_discarded()) << r.out;
   for (const auto& s : j["scenes"]) {
@@ -62,7 +53,7 @@ TEST(CheckCommandTest, EveryCorpusSceneAgreesInEveryProfile) {
         << s["scene"] << " " << s["precision"] << ": " << s["first_mismatch"].dump(1);
     EXPECT_GT(s.value("pixels", 0), 0);
   }
-  EXPECT_EQ(r.rc, 0);
+  EXPECT_EQ(r.exit_code, 0);
   EXPECT_GE(j["checks"].get<size_t>(), scenes.size());
   EXPECT_TRUE(std::filesystem::exists(report / "index.html"));
   // Five images per check: reference and GPU colour and alpha, and the difference.
@@ -75,12 +66,12 @@ TEST(CheckCommandTest, EveryCorpusSceneAgreesInEveryProfile) {
 }
 
 TEST(CheckCommandTest, UsageErrors) {
-  EXPECT_EQ(RunPs1x("check").rc, 2);  // no scene
+  EXPECT_EQ(RunPs1x("check").exit_code, 2);  // no scene
   EXPECT_EQ(RunPs1x("check --precision bogus '" PS1X_SOURCE_DIR
                     "/tests/compare/scenes/gradient_fixed8.json'")
-                .rc,
+                .exit_code,
             2);
-  EXPECT_EQ(RunPs1x("check '" PS1X_SOURCE_DIR "/tests/compare/no-such-scene.json'").rc, 2);
+  EXPECT_EQ(RunPs1x("check '" PS1X_SOURCE_DIR "/tests/compare/no-such-scene.json'").exit_code, 2);
 }
 
 TEST(CheckCommandTest, AnInvalidSceneIsInvalidInput) {
@@ -91,10 +82,10 @@ TEST(CheckCommandTest, AnInvalidSceneIsInvalidInput) {
     std::fputs("{\"shader_source\": \"ps.1.1\\nmov r0, r5\\n\", \"size\": [2, 2]}", f);
     std::fclose(f);
   }
-  Result r = RunPs1x("check '" + bad.string() + "'");
+  RunResult r = RunPs1x("check '" + bad.string() + "'");
   std::filesystem::remove(bad);
-  if (r.rc == 4) GTEST_SKIP() << "no Vulkan device";
-  EXPECT_EQ(r.rc, 1);
+  if (r.exit_code == 4) GTEST_SKIP() << "no Vulkan device";
+  EXPECT_EQ(r.exit_code, 1);
 }
 
 // A scene path that is not UTF-8 (file names are bytes) still gives valid JSON: the bad
@@ -106,9 +97,9 @@ TEST(CheckCommandTest, NonUtf8ScenePathGivesValidJson) {
   const std::string name = (dir / "s\xff.json").string();
   std::filesystem::copy_file(
       std::filesystem::path(PS1X_SOURCE_DIR) / "testdata/scenes/1.0_add.json", name);
-  Result r = RunPs1x("check --json '" + name + "'");
-  if (r.rc == 4) GTEST_SKIP() << "no Vulkan device";
-  EXPECT_EQ(r.rc, 0) << r.out;
+  RunResult r = RunPs1x("check --json '" + name + "'");
+  if (r.exit_code == 4) GTEST_SKIP() << "no Vulkan device";
+  EXPECT_EQ(r.exit_code, 0) << r.out;
   auto j = nlohmann::json::parse(r.out, nullptr, false);
   ASSERT_FALSE(j.is_discarded()) << r.out;
   ASSERT_FALSE(j["scenes"].empty());

@@ -1,57 +1,29 @@
 // `ps1x compile`, run as a child process.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
+
+#include "tests/support/files.h"
+#include "tests/support/process.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct RunResult {
-  int exit_code;
-  std::string out;
-  std::string err;
-};
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using ps1x::test::ReadFile;
+using ps1x::test::RunResult;
 
 class CompileCmdTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("ps1x_compile_cmd_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  void Write(const std::string& name, const std::string& text) {
-    std::ofstream(dir_ / name, std::ios::binary) << text;
-  }
+  void Write(const std::string& name, const std::string& text) { dir_.Write(name, text); }
   // Runs `ps1x ARGS` in the temporary folder, with `input` on stdin.
   RunResult Ps1x(const std::string& args, const std::string& input = "") {
     Write("stdin.txt", input);
-    std::string cmd = "cd '" + dir_.string() + "' && '" PS1X_EXE "' " + args +
-                      " <stdin.txt >stdout.txt 2>stderr.txt";
-    int status = std::system(cmd.c_str());
-    RunResult r;
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = Slurp(dir_ / "stdout.txt");
-    r.err = Slurp(dir_ / "stderr.txt");
-    return r;
+    return ps1x::test::RunPs1x(PS1X_EXE, dir_.path(), args, "stdin.txt");
   }
 
-  fs::path dir_;
+  ps1x::test::TempDir dir_{"ps1x_compile_cmd_test"};
 };
 
 constexpr char kShader[] = "PS.1.1\ntex t0\nMUL_X2 r0, t0, v0_BX2 ; comment\n";
@@ -79,7 +51,7 @@ TEST_F(CompileCmdTest, WritesOutputFile) {
   RunResult r = Ps1x("compile a.psh -o out.txt");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, "");
-  EXPECT_EQ(Slurp(dir_ / "out.txt"), kCanonical);
+  EXPECT_EQ(ReadFile(dir_ / "out.txt"), kCanonical);
 }
 
 TEST_F(CompileCmdTest, ErrorsExitOneWithDiagnosticsOnStderr) {

@@ -17,21 +17,17 @@
 #include "frontend/frontend.h"
 #include "frontend/ir/printer.h"
 #include "frontend/ir/verify.h"
+#include "tests/support/files.h"
+#include "tests/support/golden.h"
 
 namespace ps1x {
 namespace {
 
 namespace fs = std::filesystem;
+using test::ReadFile;
 
 fs::path Root() {
   return fs::path(PS1X_SOURCE_DIR) / "testdata";
-}
-
-std::string ReadFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 std::vector<fs::path> ParseCorpus() {
@@ -69,20 +65,13 @@ TEST(CorpusTest, CorpusIsNotEmpty) {
 }
 
 TEST(CorpusTest, Goldens) {
-  bool update = std::getenv("PS1X_UPDATE_GOLDENS") != nullptr &&
-                std::string(std::getenv("PS1X_UPDATE_GOLDENS")) == "1";
   for (const fs::path& p : ParseCorpus()) {
     std::string diags;
     FrontendResult r = Compile(p, /*validate=*/false, &diags);
     ASSERT_TRUE(r.program) << diags;
     std::string text = ir::Print(*r.program);
     fs::path expected = p.string() + ".expected";
-    if (update) {
-      std::ofstream(expected, std::ios::binary) << text;
-      continue;
-    }
-    ASSERT_TRUE(fs::exists(expected)) << expected << " is missing; run with PS1X_UPDATE_GOLDENS=1";
-    EXPECT_EQ(text, ReadFile(expected)) << p;
+    EXPECT_TRUE(test::MatchesGolden(expected, text)) << p;
   }
 }
 

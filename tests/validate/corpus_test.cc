@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "frontend/frontend.h"
+#include "tests/support/files.h"
 #include "tests/validate/test_files.h"
 
 namespace ps1x {
@@ -11,7 +12,7 @@ namespace {
 
 // The parser's corpus may use forms the D9 documentation warns about; ours may not.
 void ExpectClean(const std::filesystem::path& path, bool allow_warnings) {
-  SourceFile file(path.filename().string(), testing::ReadFile(path));
+  SourceFile file(path.filename().string(), test::ReadFile(path));
   const FrontendResult result = CompileText(file);
   EXPECT_TRUE(result.program.has_value()) << result.diagnostics.Format(file);
   if (!allow_warnings) {

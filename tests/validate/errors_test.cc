@@ -26,6 +26,7 @@
 
 #include "frontend/frontend.h"
 #include "frontend/validate/codes.h"
+#include "tests/support/files.h"
 #include "tests/validate/test_files.h"
 
 namespace ps1x {
@@ -74,7 +75,7 @@ std::string TestName(const ::testing::TestParamInfo<std::filesystem::path>& info
 class ErrorFileTest : public ::testing::TestWithParam<std::filesystem::path> {};
 
 TEST_P(ErrorFileTest, ReportsExactlyTheExpectedDiagnostics) {
-  const std::string text = testing::ReadFile(GetParam());
+  const std::string text = test::ReadFile(GetParam());
   const Expectations want = ParseExpectations(text);
   ASSERT_FALSE(want.keys.empty()) << "no expect-error/expect-warning comment in the file";
   SourceFile file(GetParam().filename().string(), text);
@@ -99,8 +100,7 @@ INSTANTIATE_TEST_SUITE_P(Errors, ErrorFileTest,
 TEST(ErrorFileCoverage, EveryValidatorCodeHasAnErrorFile) {
   std::set<std::string> seen;
   for (const auto& path : testing::ShaderFiles("testdata/errors"))
-    for (const Key& k : ParseExpectations(testing::ReadFile(path)).keys)
-      seen.insert(std::get<3>(k));
+    for (const Key& k : ParseExpectations(test::ReadFile(path)).keys) seen.insert(std::get<3>(k));
   for (const validate_codes::CodeInfo& c : validate_codes::kAllCodes) {
     // The parser accepts only ps.1.0-1.4, so this one is reachable from hand-built IR only
     // (validate_test.cc covers it).

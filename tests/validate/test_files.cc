@@ -17,11 +17,4 @@ std::vector<std::filesystem::path> ShaderFiles(const std::string& dir) {
   return out;
 }
 
-std::string ReadFile(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 }  // namespace ps1x::testing

@@ -306,18 +306,10 @@ Action AddCheckCommand(CLI::App& root) {
                   "scenes checked at once (default: one per core); output and report keep the "
                   "order of the scenes on the command line")
       ->check(CLI::Range(1, 1024));
-  sub->add_option("--max-frame-pixels", o->max_frame_pixels,
-                  "largest framebuffer, in pixels (default 2048x2048; the schema allows 4096 "
-                  "per edge)")
-      ->check(CLI::Range(int64_t(1), int64_t(4096) * 4096));
-  sub->add_option("--max-image-pixels", o->max_image_pixels,
-                  "largest image texture decoded, in pixels (default 2048x2048); checked "
-                  "against the file's header before decoding")
-      ->check(CLI::Range(int64_t(1), int64_t(1) << 28));
+  AddBudgetOptions(sub, &o->max_frame_pixels, &o->max_image_pixels);
   AddDeviceOption(sub, &o->device);
   return [o] {
-    std::string error;
-    if (!ApplyDeviceOption(o->device, &error)) return Fail(kExitUsage, error);
+    if (int rc = ApplyDeviceOptionOrFail(o->device)) return rc;
     return CheckCommand(*o);
   };
 }

@@ -2,6 +2,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "runtime/cli/output.h"
+
 #ifdef PS1X_HAVE_VULKAN
 #include "runtime/compare/scene_draw.h"
 #include "runtime/vulkan/context.h"
@@ -30,6 +32,12 @@ bool ApplyDeviceOption(const std::string& selection, std::string* error) {
   (void)error;
 #endif
   return true;
+}
+
+int ApplyDeviceOptionOrFail(const std::string& selection) {
+  std::string error;
+  if (!ApplyDeviceOption(selection, &error)) return Fail(kExitUsage, error);
+  return kExitOk;
 }
 
 nlohmann::ordered_json DeviceJson() {

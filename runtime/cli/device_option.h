@@ -19,6 +19,10 @@ void AddDeviceOption(CLI::App* sub, std::string* selection);
 /// Returns false with a one-sentence `error` for a selection that cannot name a device.
 bool ApplyDeviceOption(const std::string& selection, std::string* error);
 
+/// ApplyDeviceOption for a command: returns kExitOk, or prints "ps1x: error: ..." for a
+/// selection that cannot name a device and returns kExitUsage.
+int ApplyDeviceOptionOrFail(const std::string& selection);
+
 /// {"name", "vendor", "driver", "driver_version", "driver_info", "api_version", "index"} of the
 /// device the process drew on, or null when none was created.
 nlohmann::ordered_json DeviceJson();

@@ -83,11 +83,7 @@ int FuzzCommand(const FuzzOptions& o) {
   c.generator.linear_percent = o.linear_percent;
   if (!o.quiet)
     c.progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
-  std::string error;
-  if (!ApplyDeviceOption(o.device, &error)) {
-    std::fprintf(stderr, "ps1x: error: %s\n", error.c_str());
-    return kExitUsage;
-  }
+  if (int rc = ApplyDeviceOptionOrFail(o.device)) return rc;
   int rc = kExitOk;
   nlohmann::ordered_json summary = fuzz::RunCampaign(c, compare::VulkanRunner(), &rc);
   summary["device_info"] = DeviceJson();

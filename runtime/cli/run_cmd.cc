@@ -78,6 +78,17 @@ scene::ImageReader BudgetedImageReader(int64_t max_pixels) {
   };
 }
 
+void AddBudgetOptions(CLI::App* sub, int64_t* max_frame_pixels, int64_t* max_image_pixels) {
+  sub->add_option("--max-frame-pixels", *max_frame_pixels,
+                  "largest framebuffer, in pixels (default 2048x2048; the schema allows 4096 "
+                  "per edge)")
+      ->check(CLI::Range(int64_t(1), int64_t(4096) * 4096));
+  sub->add_option("--max-image-pixels", *max_image_pixels,
+                  "largest image texture decoded, in pixels (default 2048x2048); checked "
+                  "against the file's header before decoding")
+      ->check(CLI::Range(int64_t(1), int64_t(1) << 28));
+}
+
 namespace {
 
 Json RunToJson(const RunOptions& o, const scene::Scene& s, const RunRecord& r) {
@@ -265,21 +276,10 @@ Action AddRunCommand(CLI::App& root) {
                   "with -o: 'separate' (default) writes colour as opaque RGB to IMAGE and alpha "
                   "as a grey IMAGE.alpha.EXT; 'keep' writes one RGBA image")
       ->check(CLI::IsMember({"separate", "keep"}));
-  sub->add_option("--max-frame-pixels", o->max_frame_pixels,
-                  "largest framebuffer, in pixels (default 2048x2048; the schema allows 4096 "
-                  "per edge)")
-      ->check(CLI::Range(int64_t(1), int64_t(4096) * 4096));
-  sub->add_option("--max-image-pixels", o->max_image_pixels,
-                  "largest image texture decoded, in pixels (default 2048x2048); checked "
-                  "against the file's header before decoding")
-      ->check(CLI::Range(int64_t(1), int64_t(1) << 28));
+  AddBudgetOptions(sub, &o->max_frame_pixels, &o->max_image_pixels);
   AddDeviceOption(sub, &o->device);
   return [o] {
-    std::string error;
-    if (!ApplyDeviceOption(o->device, &error)) {
-      std::fprintf(stderr, "ps1x: error: %s\n", error.c_str());
-      return int(kExitUsage);
-    }
+    if (int rc = ApplyDeviceOptionOrFail(o->device)) return rc;
     return RunSceneCommand(*o);
   };
 }

@@ -86,18 +86,7 @@ GoldenCase ParseDirectives(const fs::path& shader) {
 }
 
 std::vector<fs::path> Shaders(const fs::path& dir, bool recursive) {
-  std::vector<fs::path> out;
-  if (!fs::exists(dir)) return out;
-  auto add = [&](const fs::directory_entry& e) {
-    if (e.is_regular_file() && e.path().extension() == ".psh") out.push_back(e.path());
-  };
-  if (recursive) {
-    for (const auto& e : fs::recursive_directory_iterator(dir)) add(e);
-  } else {
-    for (const auto& e : fs::directory_iterator(dir)) add(e);
-  }
-  std::sort(out.begin(), out.end());
-  return out;
+  return test::ListFiles(dir, ".psh", recursive);
 }
 
 const fs::path kRoot = PS1X_SOURCE_DIR;

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/compare/corpus_scenes.h"
 #include "tests/support/process.h"
 
 namespace {
@@ -24,20 +25,8 @@ RunResult RunPs1x(const std::string& args) {
                               std::string("'") + PS1X_BINARY + "' " + args);
 }
 
-std::vector<std::string> Scenes() {
-  std::vector<std::string> files;
-  for (const char* sub : {"testdata/scenes", "tests/compare/scenes"}) {
-    std::error_code ec;
-    for (const auto& e :
-         std::filesystem::directory_iterator(std::filesystem::path(PS1X_SOURCE_DIR) / sub, ec))
-      if (e.path().extension() == ".json") files.push_back(e.path().string());
-  }
-  std::sort(files.begin(), files.end());
-  return files;
-}
-
 TEST(CheckCommandTest, EveryCorpusSceneAgreesInEveryProfile) {
-  std::vector<std::string> scenes = Scenes();
+  std::vector<std::string> scenes = ps1x::test::CorpusScenes();
   ASSERT_FALSE(scenes.empty());
   std::filesystem::path report = std::filesystem::temp_directory_path() / "ps1x_check_cmd_report";
   std::filesystem::remove_all(report);

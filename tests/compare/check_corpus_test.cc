@@ -14,21 +14,10 @@
 #include "runtime/compare/report.h"
 #include "runtime/compare/vulkan_runner.h"
 #include "runtime/scene/image_io.h"
+#include "tests/compare/corpus_scenes.h"
 
 namespace ps1x::compare {
 namespace {
-
-std::vector<std::string> Scenes() {
-  std::vector<std::string> files;
-  for (const char* sub : {"testdata/scenes", "tests/compare/scenes"}) {
-    std::error_code ec;
-    for (const auto& e :
-         std::filesystem::directory_iterator(std::filesystem::path(PS1X_SOURCE_DIR) / sub, ec))
-      if (e.path().extension() == ".json") files.push_back(e.path().string());
-  }
-  std::sort(files.begin(), files.end());
-  return files;
-}
 
 void UseLavapipeByDefault() {
   if (!std::getenv("VK_DRIVER_FILES") && !std::getenv("VK_ICD_FILENAMES"))
@@ -67,7 +56,8 @@ std::string NameOf(const testing::TestParamInfo<std::string>& info) {
   return n;
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, CheckCorpusTest, testing::ValuesIn(Scenes()), NameOf);
+INSTANTIATE_TEST_SUITE_P(Scenes, CheckCorpusTest, testing::ValuesIn(ps1x::test::CorpusScenes()),
+                         NameOf);
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(CheckCorpusTest);
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "runtime/compare/cross_check.h"
+#include "tests/compare/load_util.h"
 
 namespace ps1x::compare {
 namespace {
@@ -60,18 +61,8 @@ struct FakeGpu {
   }
 };
 
-scene::LoadedScene Load(const std::string& text) {
-  scene::LoadResult r = scene::LoadSceneText("scene.json", text);
-  EXPECT_TRUE(r.scene) << r.messages;
-  return r.scene ? std::move(*r.scene) : scene::LoadedScene{};
-}
-
-NumericModel Model(const std::string& name, int version = 11) {
-  std::string error;
-  auto m = ResolveNumericModel(name, version, &error);
-  EXPECT_TRUE(m) << error;
-  return m.value_or(NumericModel{});
-}
+using test_util::Load;
+using test_util::Model;
 
 // v0.r runs from 0 to 1 across 4 pixels: centres u = 0.125, 0.375, 0.625, 0.875. In fixed8
 // the colour input is quantized to 1/255: 31.875 -> 32, 95.625 -> 96, 159.375 -> 159,

@@ -13,22 +13,13 @@
 #include "runtime/compare/divergence.h"
 #include "runtime/compare/gpu_trace.h"
 #include "runtime/compare/report.h"
+#include "tests/compare/load_util.h"
 
 namespace ps1x::compare {
 namespace {
 
-scene::LoadedScene Load(const std::string& text) {
-  scene::LoadResult r = scene::LoadSceneText("scene.json", text);
-  EXPECT_TRUE(r.scene) << r.messages;
-  return r.scene ? std::move(*r.scene) : scene::LoadedScene{};
-}
-
-NumericModel Model(const std::string& name, int version = 11) {
-  std::string error;
-  auto m = ResolveNumericModel(name, version, &error);
-  EXPECT_TRUE(m) << error;
-  return m.value_or(NumericModel{});
-}
+using test_util::Load;
+using test_util::Model;
 
 GpuTrace FromInterpreter(const interp::Trace& t) {
   GpuTrace g;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -20,6 +21,22 @@ std::string ReadFile(const fs::path& path) {
 void WriteFile(const fs::path& path, std::string_view text) {
   if (path.has_parent_path()) fs::create_directories(path.parent_path());
   std::ofstream(path, std::ios::binary) << text;
+}
+
+std::vector<fs::path> ListFiles(const fs::path& dir, std::string_view extension, bool recursive) {
+  std::vector<fs::path> out;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return out;
+  auto add = [&](const fs::directory_entry& e) {
+    if (e.is_regular_file() && e.path().extension() == extension) out.push_back(e.path());
+  };
+  if (recursive) {
+    for (const auto& e : fs::recursive_directory_iterator(dir, ec)) add(e);
+  } else {
+    for (const auto& e : fs::directory_iterator(dir, ec)) add(e);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 TempDir::TempDir(std::string_view prefix) {

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace ps1x::test {
 
@@ -12,6 +13,11 @@ std::string ReadFile(const std::filesystem::path& path);
 
 /// Writes `text` to `path` as bytes, creating the folders above it.
 void WriteFile(const std::filesystem::path& path, std::string_view text);
+
+/// The regular files directly in `dir` (every level below it with `recursive`) whose name ends
+/// in `extension` (".psh"), sorted; none when `dir` does not exist.
+std::vector<std::filesystem::path> ListFiles(const std::filesystem::path& dir,
+                                             std::string_view extension, bool recursive = false);
 
 /// A fresh, empty folder under the system's temporary folder, removed with everything in it
 /// when the object goes. Its name holds `prefix`, the process id and the running test's name,

@@ -42,12 +42,12 @@ std::string LineDiff(const std::string& expected, const std::string& actual, siz
   while (i < n || j < m) {
     if (i < n && j < m && a[i] == b[j]) {
       ++i, ++j;
-    } else if (j < m && (i == n || lcs[i][j + 1] >= lcs[i + 1][j])) {
-      emit('+', j, b[j]);
-      ++j;
-    } else {
+    } else if (i < n && (j == m || lcs[i + 1][j] >= lcs[i][j + 1])) {
       emit('-', i, a[i]);
       ++i;
+    } else {
+      emit('+', j, b[j]);
+      ++j;
     }
   }
   if (out.empty() && expected != actual) out = "(the texts differ only in line endings)\n";

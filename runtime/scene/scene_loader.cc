@@ -1,14 +1,16 @@
+// Loading a scene: the scene file and the shader, the shader compiled, the scene checked against
+// what the shader reads, and the textures and per-pixel inputs built (scene_textures.cc);
+// the reference render and the expectation checks are in scene_probes.cc.
 #include "runtime/scene/scene_loader.h"
 
-#include <algorithm>
-#include <cmath>
-#include <sstream>
+#include <memory>
+#include <string>
+#include <vector>
 
 #include "frontend/bytecode/input.h"
 #include "frontend/frontend.h"
 #include "frontend/source.h"
 #include "runtime/geometry/raster.h"
-#include "runtime/interpreter/semantics.h"
 #include "runtime/io/file_io.h"
 #include "runtime/scene/json_locator.h"
 
@@ -159,142 +161,6 @@ void CheckResources(const Scene& scene, const ShaderUse& use, const SourceFile& 
       warn(path + ".projected",
            "projection of " + name + " has no effect: only ps.1.0-1.3 tex and texbem(l) project");
   }
-}
-
-interp::Texture GenerateNormalizeCube(int size, TexelFormat format) {
-  const bool signed_format = format == TexelFormat::kQ8w8v8u8;
-  const int n = size;
-  std::vector<double> codes;
-  codes.reserve(size_t(n) * n * 6 * 4);
-  for (int face = 0; face < 6; ++face) {
-    for (int y = 0; y < n; ++y) {
-      for (int x = 0; x < n; ++x) {
-        // Vulkan cube addressing (spec "Cube Map Face Selection"): for face +X the texel at
-        // (s, t) lies in direction (1, -tc, -sc) with sc = 2s - 1, tc = 2t - 1, and so on.
-        double sc = 2.0 * (x + 0.5) / n - 1.0, tc = 2.0 * (y + 0.5) / n - 1.0;
-        double d[3];
-        switch (face) {
-          case 0:
-            d[0] = 1, d[1] = -tc, d[2] = -sc;
-            break;  // +X
-          case 1:
-            d[0] = -1, d[1] = -tc, d[2] = sc;
-            break;  // -X
-          case 2:
-            d[0] = sc, d[1] = 1, d[2] = tc;
-            break;  // +Y
-          case 3:
-            d[0] = sc, d[1] = -1, d[2] = -tc;
-            break;  // -Y
-          case 4:
-            d[0] = sc, d[1] = -tc, d[2] = 1;
-            break;  // +Z
-          default:
-            d[0] = -sc, d[1] = -tc, d[2] = -1;
-            break;  // -Z
-        }
-        double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-        for (int c = 0; c < 3; ++c) {
-          double v = d[c] / len;
-          codes.push_back(signed_format ? std::round(v * 127.0)
-                                        : std::round((v * 0.5 + 0.5) * 255.0));
-        }
-        codes.push_back(signed_format ? 127 : 255);
-      }
-    }
-  }
-  return *interp::MakeTexture(interp::TextureType::kCube, n, n, 1,
-                              signed_format ? TexelFormat::kQ8w8v8u8 : TexelFormat::kRgba8,
-                              std::move(codes));
-}
-
-interp::Texture GenerateChecker(const Texture& t) {
-  std::vector<double> codes;
-  codes.reserve(t.TexelCount() * 4);
-  for (int y = 0; y < t.size[1]; ++y)
-    for (int x = 0; x < t.size[0]; ++x) {
-      int which = (x / t.cell[0] + y / t.cell[1]) % 2;
-      for (int c = 0; c < 4; ++c) codes.push_back(t.colors[which][c]);
-    }
-  return *interp::MakeTexture(interp::TextureType::k2D, t.size[0], t.size[1], 1,
-                              TexelFormat::kRgba8, std::move(codes));
-}
-
-interp::Texture GeneratePow(const Texture& t) {
-  const int n = t.size[0];
-  std::vector<double> codes;
-  for (int i = 0; i < n; ++i) {
-    double y = std::pow((i + 0.5) / n, t.exponent);
-    if (t.bits == 16) {
-      codes.push_back(std::round(y * 65535.0));
-    } else {
-      double k = std::round(y * 255.0);
-      codes.insert(codes.end(), {k, k, k, 255.0});
-    }
-  }
-  return *interp::MakeTexture(
-      t.type == TextureType::k2D ? interp::TextureType::k2D : interp::TextureType::k1D, n, 1, 1,
-      t.bits == 16 ? TexelFormat::kL16 : TexelFormat::kRgba8, std::move(codes));
-}
-
-std::optional<interp::Texture> BuildTexture(const Texture& t, const ImageReader& read_image,
-                                            std::string* error) {
-  std::optional<interp::Texture> out;
-  switch (t.source) {
-    case TextureSource::kNone:
-      *error = "stage " + std::to_string(t.stage) + " has no texels";
-      return std::nullopt;
-    case TextureSource::kTexels:
-      out = interp::MakeTexture(t.type, t.size[0], t.size[1], t.size[2], t.format, t.codes);
-      break;
-    case TextureSource::kSolid: {
-      size_t n = t.type == TextureType::kCube ? 6 : 1;
-      out = interp::MakeFloatTexture(t.type, 1, 1, 1, std::vector<interp::Float4>(n, t.solid));
-      break;
-    }
-    case TextureSource::kImage: {
-      Image image;
-      if (!read_image) {
-        *error = "image textures are not available in this program (no image reader)";
-        return std::nullopt;
-      }
-      if (!read_image(t.image, &image, error)) return std::nullopt;
-      if (t.type == TextureType::k1D && image.height != 1) {
-        *error = "image '" + t.image + "' of a 1d texture must be one row high, not " +
-                 std::to_string(image.height);
-        return std::nullopt;
-      }
-      if (image.is_8bit) {
-        std::vector<double> codes(image.rgba8.begin(), image.rgba8.end());
-        out = interp::MakeTexture(t.type, image.width, image.height, 1, TexelFormat::kRgba8,
-                                  std::move(codes));
-      } else {
-        std::vector<interp::Float4> texels(size_t(image.width) * image.height);
-        for (size_t i = 0; i < texels.size(); ++i)
-          for (int c = 0; c < 4; ++c) texels[i][c] = image.rgba[i * 4 + c];
-        out = interp::MakeFloatTexture(t.type, image.width, image.height, 1, std::move(texels));
-      }
-      break;
-    }
-    case TextureSource::kGenerate:
-      switch (t.generator) {
-        case Generator::kNormalize:
-          out = GenerateNormalizeCube(t.size[0], t.format);
-          break;
-        case Generator::kChecker:
-          out = GenerateChecker(t);
-          break;
-        case Generator::kPow:
-          out = GeneratePow(t);
-          break;
-      }
-      break;
-  }
-  if (!out) {
-    *error = "the texture of stage " + std::to_string(t.stage) + " has an invalid shape";
-    return std::nullopt;
-  }
-  return out;
 }
 
 interp::Inputs LoadedScene::MakeInputs() const {
@@ -458,95 +324,6 @@ LoadResult LoadScene(const std::string& path, const LoadOptions& options) {
 std::vector<std::string> ScenePrecisions(const Scene& scene) {
   if (scene.precisions.empty()) return {"default"};
   return scene.precisions;
-}
-
-std::string RenderReference(const LoadedScene& scene, const NumericModel& model,
-                            interp::Output* out) {
-  interp::Inputs inputs = scene.MakeInputs();
-  std::string error = interp::Run(scene.program, model, inputs, out);
-  if (error.empty() && scene.mesh) ApplyCoverage(scene.covered, scene.scene.clear, out);
-  return error;
-}
-
-void ApplyCoverage(const std::vector<uint8_t>& covered, const interp::Float4& clear,
-                   interp::Output* out) {
-  for (size_t i = 0; i < covered.size() && i < out->rgba8.size(); ++i) {
-    if (covered[i]) continue;
-    out->color[i] = clear;
-    for (int c = 0; c < 4; ++c)
-      out->rgba8[i][size_t(c)] = interp::sem::OutputUnorm8(clear[size_t(c)]);
-    if (i < out->discarded.size()) out->discarded[i] = 0;
-  }
-}
-
-std::vector<ProbeResult> CheckExpectations(const Scene& scene, const interp::Output& out,
-                                           const std::string& profile,
-                                           const std::vector<uint8_t>* covered) {
-  std::vector<ProbeResult> results;
-  for (const Expect& e : scene.expect) {
-    ProbeResult p;
-    p.expect = &e;
-    p.applies = e.AppliesTo(profile);
-    size_t i = size_t(e.pixel[1]) * out.width + e.pixel[0];
-    if (i >= out.rgba8.size()) {
-      p.passed = false;
-      p.failures.push_back("pixel outside the image");
-      results.push_back(std::move(p));
-      continue;
-    }
-    p.rgba8 = out.rgba8[i];
-    p.rgba = out.color[i];
-    p.discarded = out.discarded[i] != 0;
-    p.covered = covered == nullptr || (i < covered->size() && (*covered)[i] != 0);
-    if (out.depth_written && i < out.depth.size()) p.depth = out.depth[i];
-    if (!p.applies) {
-      results.push_back(std::move(p));
-      continue;
-    }
-    std::string where =
-        "pixel [" + std::to_string(e.pixel[0]) + ", " + std::to_string(e.pixel[1]) + "]";
-    if (e.covered && *e.covered != p.covered)
-      p.failures.push_back(where + (*e.covered
-                                        ? ": expected the mesh to cover the pixel, it does not"
-                                        : ": expected the pixel outside the mesh, it is covered"));
-    else if (!e.covered && !p.covered)
-      p.failures.push_back(where +
-                           ": not covered by the mesh (move the probe inside the mesh, or add "
-                           "\"covered\": false to expect the clear colour there)");
-    if (e.has_rgba8) {
-      bool bad = false;
-      for (int c = 0; c < 4; ++c)
-        if (e.rgba8[c] && std::abs(int(p.rgba8[c]) - *e.rgba8[c]) > e.tolerance) bad = true;
-      if (bad) {
-        std::string want = "[", got = "[";
-        for (int c = 0; c < 4; ++c) {
-          want += (c ? ", " : "") + (e.rgba8[c] ? std::to_string(*e.rgba8[c]) : "null");
-          got += (c ? ", " : "") + std::to_string(p.rgba8[c]);
-        }
-        p.failures.push_back(where + ": expected rgba8 " + want + "], got " + got +
-                             "] (tolerance " + std::to_string(e.tolerance) + ")");
-      }
-    }
-    if (e.depth) {
-      if (!p.depth) {
-        p.failures.push_back(where + ": expected depth " + std::to_string(*e.depth) +
-                             ", but the shader writes no depth");
-      } else if (!(std::fabs(*p.depth - *e.depth) <= e.depth_tolerance)) {
-        std::ostringstream ss;
-        ss.precision(9);
-        ss << where << ": expected depth " << *e.depth << ", got " << *p.depth << " (tolerance "
-           << e.depth_tolerance << ")";
-        p.failures.push_back(ss.str());
-      }
-    }
-    if (e.discarded && *e.discarded != p.discarded)
-      p.failures.push_back(where + (*e.discarded
-                                        ? ": expected the pixel to be discarded, it was kept"
-                                        : ": expected the pixel to be kept, it was discarded"));
-    p.passed = p.failures.empty();
-    results.push_back(std::move(p));
-  }
-  return results;
 }
 
 }  // namespace ps1x::scene

@@ -1,0 +1,147 @@
+// The interpreter's textures of a scene: texels, solid colours, image files and the
+// procedural generators (normalization cube, checker, pow table).
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "runtime/scene/scene_loader.h"
+
+namespace ps1x::scene {
+
+interp::Texture GenerateNormalizeCube(int size, TexelFormat format) {
+  const bool signed_format = format == TexelFormat::kQ8w8v8u8;
+  const int n = size;
+  std::vector<double> codes;
+  codes.reserve(size_t(n) * n * 6 * 4);
+  for (int face = 0; face < 6; ++face) {
+    for (int y = 0; y < n; ++y) {
+      for (int x = 0; x < n; ++x) {
+        // Vulkan cube addressing (spec "Cube Map Face Selection"): for face +X the texel at
+        // (s, t) lies in direction (1, -tc, -sc) with sc = 2s - 1, tc = 2t - 1, and so on.
+        double sc = 2.0 * (x + 0.5) / n - 1.0, tc = 2.0 * (y + 0.5) / n - 1.0;
+        double d[3];
+        switch (face) {
+          case 0:
+            d[0] = 1, d[1] = -tc, d[2] = -sc;
+            break;  // +X
+          case 1:
+            d[0] = -1, d[1] = -tc, d[2] = sc;
+            break;  // -X
+          case 2:
+            d[0] = sc, d[1] = 1, d[2] = tc;
+            break;  // +Y
+          case 3:
+            d[0] = sc, d[1] = -1, d[2] = -tc;
+            break;  // -Y
+          case 4:
+            d[0] = sc, d[1] = -tc, d[2] = 1;
+            break;  // +Z
+          default:
+            d[0] = -sc, d[1] = -tc, d[2] = -1;
+            break;  // -Z
+        }
+        double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+        for (int c = 0; c < 3; ++c) {
+          double v = d[c] / len;
+          codes.push_back(signed_format ? std::round(v * 127.0)
+                                        : std::round((v * 0.5 + 0.5) * 255.0));
+        }
+        codes.push_back(signed_format ? 127 : 255);
+      }
+    }
+  }
+  return *interp::MakeTexture(interp::TextureType::kCube, n, n, 1,
+                              signed_format ? TexelFormat::kQ8w8v8u8 : TexelFormat::kRgba8,
+                              std::move(codes));
+}
+
+interp::Texture GenerateChecker(const Texture& t) {
+  std::vector<double> codes;
+  codes.reserve(t.TexelCount() * 4);
+  for (int y = 0; y < t.size[1]; ++y)
+    for (int x = 0; x < t.size[0]; ++x) {
+      int which = (x / t.cell[0] + y / t.cell[1]) % 2;
+      for (int c = 0; c < 4; ++c) codes.push_back(t.colors[which][c]);
+    }
+  return *interp::MakeTexture(interp::TextureType::k2D, t.size[0], t.size[1], 1,
+                              TexelFormat::kRgba8, std::move(codes));
+}
+
+interp::Texture GeneratePow(const Texture& t) {
+  const int n = t.size[0];
+  std::vector<double> codes;
+  for (int i = 0; i < n; ++i) {
+    double y = std::pow((i + 0.5) / n, t.exponent);
+    if (t.bits == 16) {
+      codes.push_back(std::round(y * 65535.0));
+    } else {
+      double k = std::round(y * 255.0);
+      codes.insert(codes.end(), {k, k, k, 255.0});
+    }
+  }
+  return *interp::MakeTexture(
+      t.type == TextureType::k2D ? interp::TextureType::k2D : interp::TextureType::k1D, n, 1, 1,
+      t.bits == 16 ? TexelFormat::kL16 : TexelFormat::kRgba8, std::move(codes));
+}
+
+std::optional<interp::Texture> BuildTexture(const Texture& t, const ImageReader& read_image,
+                                            std::string* error) {
+  std::optional<interp::Texture> out;
+  switch (t.source) {
+    case TextureSource::kNone:
+      *error = "stage " + std::to_string(t.stage) + " has no texels";
+      return std::nullopt;
+    case TextureSource::kTexels:
+      out = interp::MakeTexture(t.type, t.size[0], t.size[1], t.size[2], t.format, t.codes);
+      break;
+    case TextureSource::kSolid: {
+      size_t n = t.type == TextureType::kCube ? 6 : 1;
+      out = interp::MakeFloatTexture(t.type, 1, 1, 1, std::vector<interp::Float4>(n, t.solid));
+      break;
+    }
+    case TextureSource::kImage: {
+      Image image;
+      if (!read_image) {
+        *error = "image textures are not available in this program (no image reader)";
+        return std::nullopt;
+      }
+      if (!read_image(t.image, &image, error)) return std::nullopt;
+      if (t.type == TextureType::k1D && image.height != 1) {
+        *error = "image '" + t.image + "' of a 1d texture must be one row high, not " +
+                 std::to_string(image.height);
+        return std::nullopt;
+      }
+      if (image.is_8bit) {
+        std::vector<double> codes(image.rgba8.begin(), image.rgba8.end());
+        out = interp::MakeTexture(t.type, image.width, image.height, 1, TexelFormat::kRgba8,
+                                  std::move(codes));
+      } else {
+        std::vector<interp::Float4> texels(size_t(image.width) * image.height);
+        for (size_t i = 0; i < texels.size(); ++i)
+          for (int c = 0; c < 4; ++c) texels[i][c] = image.rgba[i * 4 + c];
+        out = interp::MakeFloatTexture(t.type, image.width, image.height, 1, std::move(texels));
+      }
+      break;
+    }
+    case TextureSource::kGenerate:
+      switch (t.generator) {
+        case Generator::kNormalize:
+          out = GenerateNormalizeCube(t.size[0], t.format);
+          break;
+        case Generator::kChecker:
+          out = GenerateChecker(t);
+          break;
+        case Generator::kPow:
+          out = GeneratePow(t);
+          break;
+      }
+      break;
+  }
+  if (!out) {
+    *error = "the texture of stage " + std::to_string(t.stage) + " has an invalid shape";
+    return std::nullopt;
+  }
+  return out;
+}
+
+}  // namespace ps1x::scene

@@ -21,8 +21,7 @@ double Sat(double v) {
 }
 
 double FitError(double n) {
-  std::string error;
-  auto fit = pow::FitPower(n, 4, &error);
+  auto fit = pow::FitPower(n, 4);
   return fit ? fit->max_error : 1.0;
 }
 
@@ -210,8 +209,7 @@ double ChainBound(const std::vector<double>& mods, double a, double b, double dy
 }  // namespace
 
 std::array<double, 2> ChapterConstants(double n) {
-  std::string error;
-  auto fit = pow::FitPower(n, 4, &error);
+  auto fit = pow::FitPower(n, 4);
   if (!fit) return {0, 0};
   return {fit->a / kRoot4, fit->b / kRoot4};
 }

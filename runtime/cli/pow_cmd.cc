@@ -74,9 +74,8 @@ std::string Num(double v, const char* format = "%.9g") {
 }
 
 int RunFit(const PowOptions& o) {
-  std::string error;
-  std::optional<pow::PowerFit> fit = pow::FitPower(o.n, o.m, &error);
-  if (!fit) return UsageError(error);
+  Result<pow::PowerFit> fit = pow::FitPower(o.n, o.m);
+  if (!fit) return UsageError(fit.error().message);
   if (o.json) {
     PrintJson({{"n", fit->n},
                {"m", fit->m},
@@ -202,7 +201,8 @@ int RunOptimize(const PowOptions& o) {
   }
   if (!ResolveNumericModel(o.precision, *version, &error))
     return UsageError("invalid --precision '" + o.precision + "': " + error);
-  if (!pow::FitPower(o.n, o.m, &error)) return UsageError(error);
+  if (Result<pow::PowerFit> fit = pow::FitPower(o.n, o.m); !fit)
+    return UsageError(fit.error().message);
   std::optional<pow::OptimizeResult> r = pow::OptimizeConstants(req, &error);
   if (!r) {
     std::fprintf(stderr, "ps1x: error: %s\n", error.c_str());

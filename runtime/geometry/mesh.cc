@@ -154,14 +154,13 @@ Vec4 VertexOutput(const GeometrySpec& spec, const Mesh& mesh, size_t v, const Ou
   return {x.x, x.y, x.z, 1.0f};
 }
 
-std::optional<DrawableMesh> Prepare(const GeometrySpec& spec, const Mesh& mesh, int width,
-                                    int height, std::string* error) {
+Result<DrawableMesh> Prepare(const GeometrySpec& spec, const Mesh& mesh, int width, int height) {
   const Camera& cam = spec.camera;
   const glm::vec3 eye = G(cam.eye), target = G(cam.target), up = G(cam.up);
   const glm::vec3 forward = target - eye;
   if (glm::length(forward) == 0.0f || glm::length(glm::cross(forward, up)) == 0.0f) {
-    *error = "the camera's eye and target coincide or its up vector is parallel to the view";
-    return std::nullopt;
+    return Error{ErrorKind::kInvalidInput,
+                 "the camera's eye and target coincide or its up vector is parallel to the view"};
   }
   const glm::mat4 view = glm::lookAt(eye, target, up);
   const glm::mat4 proj = glm::perspectiveRH_ZO(
@@ -173,10 +172,10 @@ std::optional<DrawableMesh> Prepare(const GeometrySpec& spec, const Mesh& mesh, 
     glm::vec4 c = vp * glm::vec4(G(mesh.positions[v]), 1.0f);
     c.y = -c.y;
     if (!(c.w > 0.0f) || !(c.z >= 0.0f) || !(c.z <= c.w)) {
-      *error = "the mesh reaches outside the camera's depth range (near " +
-               std::to_string(cam.near_plane) + ", far " + std::to_string(cam.far_plane) +
-               "); move the eye away from the mesh or widen the range";
-      return std::nullopt;
+      return Error{ErrorKind::kInvalidInput,
+                   "the mesh reaches outside the camera's depth range (near " +
+                       std::to_string(cam.near_plane) + ", far " + std::to_string(cam.far_plane) +
+                       "); move the eye away from the mesh or widen the range"};
     }
     d.clip.push_back({c.x, c.y, c.z, c.w});
   }

@@ -37,6 +37,8 @@
 #include <string_view>
 #include <vector>
 
+#include "frontend/support/result.h"
+
 namespace ps1x::geometry {
 
 using Vec4 = std::array<float, 4>;
@@ -111,11 +113,10 @@ struct DrawableMesh {
   std::array<std::vector<Vec4>, 8> attributes;
 };
 
-/// Projects the mesh for a width x height target and computes the outputs. Returns nullopt
-/// with `error` set when a vertex lies outside the camera's near..far depth range (the
-/// reference rasterizer does not clip) or the camera is degenerate.
-std::optional<DrawableMesh> Prepare(const GeometrySpec& spec, const Mesh& mesh, int width,
-                                    int height, std::string* error);
+/// Projects the mesh for a width x height target and computes the outputs. Fails (kInvalidInput)
+/// when a vertex lies outside the camera's near..far depth range (the reference rasterizer
+/// does not clip) or the camera is degenerate.
+Result<DrawableMesh> Prepare(const GeometrySpec& spec, const Mesh& mesh, int width, int height);
 
 /// The per-vertex value of `output` at vertex `v` of `mesh`, for the spec's light and eye.
 Vec4 VertexOutput(const GeometrySpec& spec, const Mesh& mesh, size_t v, const Output& output);

@@ -2,6 +2,7 @@
 # shader emission).
 add_library(ps1x_pow STATIC fit.cc range.cc emit.cc)
 target_include_directories(ps1x_pow PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_link_libraries(ps1x_pow PUBLIC ps1x_support)
 ps1x_target_warnings(ps1x_pow)
 
 # ps1x_pow_optimize: constants tuned by measuring emitted programs on the reference

@@ -63,7 +63,7 @@ int ColorPorts(int version_code) {
 }
 
 bool Fits(double n, const MultiplierTable& t) {
-  std::optional<PowerFit> f = FitPower(n, t.m(), nullptr);
+  Result<PowerFit> f = FitPower(n, t.m());
   return f && FitsRange(*f, AbRange(t));
 }
 
@@ -219,10 +219,10 @@ std::optional<EmittedShader> EmitPowerShader(const EmitRequest& req, EmitError* 
   if (!req.n && !req.per_pixel)
     return fail(EmitErrorKind::kBadRequest,
                 "a constant exponent needs n; give n or a per-pixel exponent source");
-  std::string fit_error;
   if (req.n) {
-    out.fit = FitPower(*req.n, req.m, &fit_error);
-    if (!out.fit) return fail(EmitErrorKind::kBadRequest, fit_error);
+    Result<PowerFit> fit = FitPower(*req.n, req.m);
+    if (!fit) return fail(EmitErrorKind::kBadRequest, fit.error().message);
+    out.fit = *fit;
   }
 
   // The chain must stay inside the register range: the `mad` carries _sat (it clamps to

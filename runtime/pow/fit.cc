@@ -104,23 +104,17 @@ double Approximation(double a, double b, int m, double x) {
   return t;
 }
 
-std::optional<PowerFit> FitPower(double n, int m, std::string* error) {
+Result<PowerFit> FitPower(double n, int m) {
   if (!std::isfinite(n) || !(n > 1.0) || n > kMaxExponent) {
-    if (error) {
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "the exponent must be a number greater than 1 and at most %g",
-                    kMaxExponent);
-      *error = buf;
-    }
-    return std::nullopt;
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "the exponent must be a number greater than 1 and at most %g",
+                  kMaxExponent);
+    return Error{ErrorKind::kInvalidInput, buf};
   }
   if (!IsValidM(m)) {
-    if (error) {
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "m must be a power of two from 1 to %d (got %d)", kMaxM, m);
-      *error = buf;
-    }
-    return std::nullopt;
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "m must be a power of two from 1 to %d (got %d)", kMaxM, m);
+    return Error{ErrorKind::kInvalidInput, buf};
   }
 
   // g(k) = left peak - right peak grows with k: a larger k widens the left side and narrows

@@ -15,6 +15,8 @@
 #include <optional>
 #include <string>
 
+#include "frontend/support/result.h"
+
 namespace ps1x::pow {
 
 /// Largest m accepted: one `mad` and at most 7 squarings fill the 8 arithmetic slots of ps.1.x.
@@ -44,9 +46,9 @@ struct PowerFit {
   std::array<double, 2> side_error{};  ///< peak |error| left of k, right of k
 };
 
-/// Fits (n, m). Returns nullopt and sets `error` when n is not a finite number in
-/// (1, kMaxExponent] or m is not a power of two in [1, kMaxM].
-std::optional<PowerFit> FitPower(double n, int m, std::string* error);
+/// Fits (n, m). Fails (kInvalidInput) when n is not a finite number in (1, kMaxExponent] or
+/// m is not a power of two in [1, kMaxM].
+Result<PowerFit> FitPower(double n, int m);
 
 /// Largest |f(x) - x^n| over [0, 1] for arbitrary (a, b), found by dense sampling refined by
 /// golden-section search; returns the position in `x_at` when non-null. Used to check a fit

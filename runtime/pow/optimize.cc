@@ -70,8 +70,8 @@ std::optional<OptimizeResult> OptimizeConstants(const OptimizeRequest& req, std:
       ResolveNumericModel(req.precision, req.version_code, &message);
   if (!model) return fail(message);
   res.model = *model;
-  std::optional<PowerFit> fit = FitPower(req.n, req.m, &message);
-  if (!fit) return fail(message);
+  Result<PowerFit> fit = FitPower(req.n, req.m);
+  if (!fit) return fail(fit.error().message);
   res.fit = *fit;
 
   const MultiplierTable start = req.table ? *req.table : DefaultTable(req.m);

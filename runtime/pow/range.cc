@@ -160,7 +160,7 @@ std::optional<double> SearchLargestExponent(const MultiplierTable& t) {
   const int m = t.m();
   const double range = AbRange(t);
   auto fits = [&](double n) {
-    std::optional<PowerFit> f = FitPower(n, m, nullptr);
+    Result<PowerFit> f = FitPower(n, m);
     return f && FitsRange(*f, range);
   };
   double lo = 1.0 + 1e-9;

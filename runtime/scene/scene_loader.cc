@@ -283,12 +283,11 @@ LoadResult LoadSceneText(const std::string& name, std::string text, const LoadOp
   // Geometry: project the mesh and rasterize it with the per-vertex outputs.
   if (scene->geometry) {
     const geometry::GeometrySpec& g = *scene->geometry;
-    std::string geometry_error;
-    auto mesh =
-        geometry::Prepare(g, geometry::BuildMesh(g), scene->width, scene->height, &geometry_error);
+    Result<geometry::DrawableMesh> mesh =
+        geometry::Prepare(g, geometry::BuildMesh(g), scene->width, scene->height);
     if (!mesh) {
       uint32_t at = loc.Find("geometry");
-      scene_diags.AddError({at, at + 1}, kBadValue, "geometry: " + geometry_error);
+      scene_diags.AddError({at, at + 1}, kBadValue, "geometry: " + mesh.error().message);
       return finish(&compiled.diagnostics, spans);
     }
     geometry::RasterResult raster = geometry::Rasterize(*mesh, scene->width, scene->height);

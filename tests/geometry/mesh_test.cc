@@ -140,12 +140,14 @@ TEST(MeshTest, PrepareRejectsMeshBehindTheCamera) {
   GeometrySpec s;  // unit sphere, eye at z = 3 by default
   s.camera.eye = {0, 0, 0.5f};
   Mesh m = BuildMesh(s);
-  std::string error;
-  EXPECT_FALSE(Prepare(s, m, 16, 16, &error));
-  EXPECT_NE(error.find("depth range"), std::string::npos) << error;
+  Result<DrawableMesh> behind = Prepare(s, m, 16, 16);
+  ASSERT_FALSE(behind);
+  EXPECT_EQ(behind.error().kind, ErrorKind::kInvalidInput);
+  EXPECT_NE(behind.error().message.find("depth range"), std::string::npos)
+      << behind.error().message;
   s.camera.eye = {0, 0, 3};
-  auto d = Prepare(s, m, 16, 16, &error);
-  ASSERT_TRUE(d) << error;
+  auto d = Prepare(s, m, 16, 16);
+  ASSERT_TRUE(d) << d.error().message;
   EXPECT_EQ(d->clip.size(), m.positions.size());
   // The front point (i = rings / 2, j = segments / 2: theta = pi / 2, phi = 0) at (0, 0, 1)
   // projects to the image centre.

@@ -92,9 +92,8 @@ TEST(RasterTest, SphereCoverageIsRoundAndCentred) {
   // pixels 22 from the centre on the axes are in, 31 are out.
   GeometrySpec s;
   Mesh m = BuildMesh(s);
-  std::string error;
-  auto d = Prepare(s, m, 64, 64, &error);
-  ASSERT_TRUE(d) << error;
+  auto d = Prepare(s, m, 64, 64);
+  ASSERT_TRUE(d) << d.error().message;
   RasterResult r = Rasterize(*d, 64, 64);
   auto at = [&](int x, int y) { return r.covered[size_t(y) * 64 + x] != 0; };
   EXPECT_TRUE(at(32, 32));

@@ -28,9 +28,8 @@ class MeshDrawTest : public VulkanTest {
                           bool discards) {
     Compared c;
     Mesh mesh = BuildMesh(spec);
-    std::string error;
-    auto d = Prepare(spec, mesh, w, h, &error);
-    EXPECT_TRUE(d) << error;
+    auto d = Prepare(spec, mesh, w, h);
+    EXPECT_TRUE(d) << (d ? "" : d.error().message);
     if (!d) return c;
     c.cpu = Rasterize(*d, w, h);
     vulkan::DrawRequest req;

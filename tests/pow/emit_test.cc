@@ -173,8 +173,8 @@ TEST(PowEmit, PerPixelExponentComputesThePower) {
     ASSERT_TRUE(p.has_value());
     ASSERT_EQ(p->defs.size(), 1u);
     EXPECT_NEAR(p->defs[0].value[0], 1.0 / AbRange(DefaultTable(m)), 5e-7);
-    std::optional<PowerFit> f = FitPower(n, m, nullptr);
-    ASSERT_TRUE(f.has_value());
+    Result<PowerFit> f = FitPower(n, m);
+    ASSERT_TRUE(f.ok());
     double a_prime = f->a / AbRange(DefaultTable(m));
     std::vector<float> r = RunOverCodes(*p, static_cast<float>(a_prime));
     for (int code = 0; code < 256; ++code) {

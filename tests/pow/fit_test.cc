@@ -11,10 +11,9 @@ namespace ps1x::pow {
 namespace {
 
 PowerFit Fit(double n, int m) {
-  std::string error;
-  std::optional<PowerFit> f = FitPower(n, m, &error);
-  EXPECT_TRUE(f.has_value()) << error;
-  return f.value_or(PowerFit{});
+  Result<PowerFit> f = FitPower(n, m);
+  EXPECT_TRUE(f.ok()) << (f ? "" : f.error().message);
+  return f ? *f : PowerFit{};
 }
 
 // Signed error e(x) = f(x) - x^n.
@@ -195,14 +194,15 @@ TEST(PowFit, RejectsInvalidArguments) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
   for (double n : {1.0, 0.5, -3.0, 0.0, nan, inf, 2 * kMaxExponent}) {
-    std::string error;
-    EXPECT_FALSE(FitPower(n, 2, &error).has_value()) << n;
-    EXPECT_NE(error.find("exponent"), std::string::npos);
+    Result<PowerFit> f = FitPower(n, 2);
+    ASSERT_FALSE(f.ok()) << n;
+    EXPECT_EQ(f.error().kind, ErrorKind::kInvalidInput);
+    EXPECT_NE(f.error().message.find("exponent"), std::string::npos);
   }
   for (int m : {0, 3, 6, -2, 256}) {
-    std::string error;
-    EXPECT_FALSE(FitPower(10, m, &error).has_value()) << m;
-    EXPECT_NE(error.find("power of two"), std::string::npos);
+    Result<PowerFit> f = FitPower(10, m);
+    ASSERT_FALSE(f.ok()) << m;
+    EXPECT_NE(f.error().message.find("power of two"), std::string::npos);
   }
 }
 

@@ -82,8 +82,8 @@ TEST(PowRange, LargestExponentAllX4M2) {
   std::optional<double> max_n = LargestExponent(t);
   ASSERT_TRUE(max_n.has_value());
   EXPECT_NEAR(*max_n, 21.8, 0.05);
-  std::optional<PowerFit> at = FitPower(*max_n, 2, nullptr);
-  std::optional<PowerFit> above = FitPower(*max_n * (1 + 1e-6), 2, nullptr);
+  Result<PowerFit> at = FitPower(*max_n, 2);
+  Result<PowerFit> above = FitPower(*max_n * (1 + 1e-6), 2);
   ASSERT_TRUE(at && above);
   EXPECT_LE(at->a, 8.0);
   EXPECT_NEAR(at->a, 8.0, 1e-6);

@@ -5,7 +5,8 @@
 
 #include "frontend/ir/analysis.h"
 #include "frontend/ir/program.h"
-#include "runtime/numeric/numeric_model.h"
+#include "frontend/semantics/numeric_model.h"
+#include "frontend/support/check.h"
 
 namespace ps1x::backend {
 namespace {
@@ -119,28 +120,6 @@ std::optional<uint8_t> ParseMask(const std::string& s) {
 }
 
 }  // namespace
-
-std::string_view TextureTypeName(TextureType t) {
-  switch (t) {
-    case TextureType::k1d:
-      return "1d";
-    case TextureType::k2d:
-      return "2d";
-    case TextureType::k3d:
-      return "3d";
-    case TextureType::kCube:
-      return "cube";
-  }
-  return "2d";
-}
-
-std::optional<TextureType> ParseTextureType(std::string_view name) {
-  if (name == "1d") return TextureType::k1d;
-  if (name == "2d") return TextureType::k2d;
-  if (name == "3d" || name == "volume") return TextureType::k3d;
-  if (name == "cube") return TextureType::kCube;
-  return std::nullopt;
-}
 
 std::string InputUse::Name() const {
   return (kind == Kind::kColor ? "v" : "t") + std::to_string(index);

@@ -32,6 +32,8 @@
 #include <string_view>
 #include <vector>
 
+#include "runtime/include/ps1x/texture_type.h"
+
 namespace ps1x {
 struct NumericModel;
 namespace ir {
@@ -85,14 +87,6 @@ constexpr uint32_t TraceVec4Count(uint32_t instructions) {
 
 inline constexpr uint32_t kColorInputLocation = 0;     ///< v0; v1 is 1
 inline constexpr uint32_t kTexcoordInputLocation = 2;  ///< t0; t# is 2 + #
-
-/// Dimension of the texture bound at a stage.
-enum class TextureType : uint8_t { k1d, k2d, k3d, kCube };
-
-/// "1d", "2d", "3d", "cube".
-std::string_view TextureTypeName(TextureType t);
-/// Parses "1d", "2d", "3d", "cube" (also "volume" for 3d).
-std::optional<TextureType> ParseTextureType(std::string_view name);
 
 /// The variant key: everything about the bound textures that changes the generated code.
 struct SamplerVariant {

@@ -11,3 +11,4 @@ target_include_directories(ps1x_frontend PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
 target_link_libraries(ps1x_frontend PUBLIC ps1x_support PRIVATE Boost::wave)
 ps1x_target_warnings(ps1x_frontend)
+add_subdirectory(semantics)

@@ -6,8 +6,6 @@
 namespace ps1x::glsl {
 namespace {
 
-using backend::TextureType;
-
 const char* SamplerType(TextureType t) {
   switch (t) {
     case TextureType::k1d:

@@ -3,19 +3,18 @@
 #include "backend/glsl/operands.h"
 #include "backend/glsl/trace.h"
 #include "frontend/ir/printer.h"
+#include "frontend/semantics/semantics.h"
 #include "frontend/support/check.h"
-#include "runtime/interpreter/semantics.h"
 
 namespace ps1x::glsl {
 namespace {
 
-using backend::TextureType;
 using ir::Opcode;
 
 // The zero and sign tests of semantics.h, where a denormal counts as zero (kMinNormal): the
 // same branch on a device that flushes denormals and on one that keeps them.
 std::string MinNormal() {
-  return FloatLiteral(interp::sem::kMinNormal);
+  return FloatLiteral(sem::kMinNormal);
 }
 std::string IsZero(const std::string& x) {
   return "(abs(" + x + ") < " + MinNormal() + ")";
@@ -68,7 +67,7 @@ struct Printer {
   // The result pipeline of every register write: shift, _sat, Store (semantics.h).
   void Pipeline(const ir::Instruction& inst, const std::string& r) {
     if (inst.shift != 0)
-      Line(r + " = " + r + " * " + FloatLiteral(interp::sem::ShiftFactor(inst.shift)) + ";");
+      Line(r + " = " + r + " * " + FloatLiteral(sem::ShiftFactor(inst.shift)) + ";");
     if (inst.saturate) Line(r + " = " + num.Saturate(r) + ";");
     std::string stored = num.Store(r);
     if (stored != r) Line(r + " = " + stored + ";");

@@ -1,5 +1,5 @@
 // Print: the body of main(), one commented block per ps.1.x instruction (or co-issued pair),
-// each evaluating the operations of runtime/interpreter/semantics.h in their order, every
+// each evaluating the operations of frontend/semantics/semantics.h in their order, every
 // result held in a `precise` variable so that nothing is fused or reordered.
 #pragma once
 

@@ -1,7 +1,7 @@
 #include "backend/glsl/lower.h"
 
 #include "frontend/ir/analysis.h"
-#include "runtime/interpreter/semantics.h"
+#include "frontend/semantics/semantics.h"
 
 namespace ps1x::glsl {
 
@@ -10,7 +10,7 @@ LoweredProgram Lower(const ir::Program& program, const NumericModel& model) {
   const int v = program.version.code();
   for (const ir::Constant& c : program.defs) {
     std::array<float, 4> loaded;
-    for (int i = 0; i < 4; ++i) loaded[i] = interp::sem::LoadConstant(c.value[i], model);
+    for (int i = 0; i < 4; ++i) loaded[i] = sem::LoadConstant(c.value[i], model);
     l.defs[c.index] = loaded;
   }
   l.temps |= 1;  // r0 is the output

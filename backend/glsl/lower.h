@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "frontend/ir/program.h"
-#include "runtime/numeric/numeric_model.h"
+#include "frontend/semantics/numeric_model.h"
 
 namespace ps1x::glsl {
 

@@ -6,7 +6,7 @@
 #include <cstdlib>
 
 #include "frontend/ir/printer.h"
-#include "runtime/interpreter/semantics.h"
+#include "frontend/semantics/semantics.h"
 
 namespace ps1x::glsl {
 namespace {
@@ -48,7 +48,7 @@ const char* RoundName(Rounding r) {
 }  // namespace
 
 std::string DequantizeExpr(float scale, std::string_view k) {
-  const interp::sem::QuantizeStep step = interp::sem::QuantizeStepOf(scale);
+  const sem::QuantizeStep step = sem::QuantizeStepOf(scale);
   const std::string v(k);
   if (step.lo == 0.0f) return v + " * " + FloatLiteral(step.hi);
   return "(" + v + " * " + FloatLiteral(step.hi) + ") + (" + v + " * " + FloatLiteral(step.lo) +
@@ -56,7 +56,7 @@ std::string DequantizeExpr(float scale, std::string_view k) {
 }
 
 std::string DequantizeComment(float scale) {
-  const interp::sem::QuantizeStep step = interp::sem::QuantizeStepOf(scale);
+  const sem::QuantizeStep step = sem::QuantizeStepOf(scale);
   if (step.lo == 0.0f) return "the division is an exact multiply by the step (a power of two)";
   return "the division is (r * hi) + (r * lo), hi + lo = 1/" + FloatLiteral(scale) +
          ": no OpFDiv, which a device may round 2.5 ULP off";

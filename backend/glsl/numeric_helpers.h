@@ -1,4 +1,4 @@
-// GLSL for the NumericModel: the value pipeline of runtime/interpreter/semantics.h (Store,
+// GLSL for the NumericModel: the value pipeline of frontend/semantics/semantics.h (Store,
 // LoadConstant, LoadColor, Fetched, TexcoordValue, Saturate) as GLSL expressions and the
 // helper functions they call. Only the helpers a shader calls are emitted, and a step the
 // model disables emits nothing (in `float` a register write is a plain assignment).
@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-#include "runtime/numeric/numeric_model.h"
+#include "frontend/semantics/numeric_model.h"
 
 namespace ps1x::glsl {
 

@@ -27,7 +27,7 @@ bool CanGenerate(const ir::Program& program, const backend::SamplerVariant& vari
                          std::to_string(p));
       ok = false;
     }
-    if (static_cast<int>(variant.type[s]) > static_cast<int>(backend::TextureType::kCube)) {
+    if (static_cast<int>(variant.type[s]) > static_cast<int>(TextureType::kCube)) {
       diags.AddError({}, kInvalidVariant,
                      "stage " + std::to_string(s) + " has an unknown texture type");
       ok = false;

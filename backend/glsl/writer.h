@@ -1,6 +1,6 @@
 // The GLSL 450 writer: a valid ir::Program, a NumericModel and a sampler variant to a Vulkan
 // GLSL fragment shader that evaluates exactly the float32 operations of the reference
-// interpreter (runtime/interpreter/semantics.h), plus the Reflection of what it uses.
+// interpreter (frontend/semantics/semantics.h), plus the Reflection of what it uses.
 //
 // Each ps.1.x instruction becomes one commented block (the comment is the instruction in the
 // IR printer's canonical text). Register variables keep stable names: R0..R5, T0..T3 (ps.1.0-1.3
@@ -17,7 +17,7 @@
 #include "backend/reflection.h"
 #include "frontend/diagnostics.h"
 #include "frontend/ir/program.h"
-#include "runtime/numeric/numeric_model.h"
+#include "frontend/semantics/numeric_model.h"
 
 namespace ps1x::glsl {
 

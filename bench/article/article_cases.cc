@@ -5,8 +5,8 @@
 #include <functional>
 #include <map>
 
-#include "runtime/interpreter/sampler.h"
 #include "runtime/pow/fit.h"
+#include "runtime/texture/sampler.h"
 
 namespace ps1x::article {
 namespace {
@@ -34,13 +34,13 @@ class PixelInputs {
   PixelInputs(const scene::LoadedScene& s, int x, int y) : s_(s), x_(x), y_(y) {}
 
   std::array<double, 4> Input(const std::map<int, scene::Input>& inputs,
-                              const std::vector<interp::Float4>& pixels, int index) const {
+                              const std::vector<tex::Float4>& pixels, int index) const {
     std::array<double, 4> out{0, 0, 0, 1};
     auto it = inputs.find(index);
     if (it == inputs.end()) return out;
     const scene::Input& in = it->second;
     if (in.from_geometry) {
-      const interp::Float4& p = pixels[size_t(y_) * size_t(s_.scene.width) + size_t(x_)];
+      const tex::Float4& p = pixels[size_t(y_) * size_t(s_.scene.width) + size_t(x_)];
       for (int i = 0; i < 4; ++i) out[i] = p[i];
       return out;
     }
@@ -64,7 +64,7 @@ class PixelInputs {
   std::array<double, 4> Texture(int stage) const {
     std::array<double, 4> tc = Texcoord(stage);
     float coord[4] = {float(tc[0]), float(tc[1]), float(tc[2]), float(tc[3])};
-    interp::Float4 t = interp::Sample(s_.stages[stage], coord);
+    tex::Float4 t = tex::Sample(s_.stages[stage], coord);
     return {t[0], t[1], t[2], t[3]};
   }
   std::array<double, 4> Constant(int i) const {

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "runtime/numeric/numeric_model.h"
+#include "frontend/semantics/numeric_model.h"
 #include "runtime/scene/scene_loader.h"
 
 namespace ps1x::article {

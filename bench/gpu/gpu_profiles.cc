@@ -29,7 +29,7 @@
 #include "backend/spirv/compiler.h"
 #include "bench/gpu/shader_bench.h"
 #include "frontend/frontend.h"
-#include "runtime/interpreter/texture.h"
+#include "runtime/texture/texture.h"
 #include "runtime/vulkan/reflection_request.h"
 
 namespace ps1x::bench {
@@ -91,7 +91,7 @@ mad_sat r0, r0, v0, c1
 
 // A 256 x 256 RGBA8 texture with a smooth pattern: each channel a different low-frequency
 // sum of sines, so linear filtering does real work.
-std::shared_ptr<const interp::Texture> PatternTexture(int seed) {
+std::shared_ptr<const tex::Texture> PatternTexture(int seed) {
   const int n = 256;
   std::vector<double> codes;
   codes.reserve(size_t(n) * n * 4);
@@ -102,9 +102,8 @@ std::shared_ptr<const interp::Texture> PatternTexture(int seed) {
                          0.25 * std::cos(0.05 * (y + 7 * seed) * (c + 2));
         codes.push_back(std::round(255.0 * std::clamp(f, 0.0, 1.0)));
       }
-  auto t = interp::MakeTexture(interp::TextureType::k2D, n, n, 1, interp::TexelFormat::kRgba8,
-                               std::move(codes));
-  return t ? std::make_shared<const interp::Texture>(std::move(*t)) : nullptr;
+  auto t = tex::MakeTexture(TextureType::k2d, n, n, 1, tex::TexelFormat::kRgba8, std::move(codes));
+  return t ? std::make_shared<const tex::Texture>(std::move(*t)) : nullptr;
 }
 
 vulkan::ShaderBindings Bindings() {
@@ -117,8 +116,8 @@ vulkan::ShaderBindings Bindings() {
   // Texture coordinates: two repeats of the texture across the quad.
   for (int i = 0; i < 6; ++i)
     b.texcoords[size_t(i)] = InputGradient{{0, 0, 0, 1}, {2, 0, 0, 1}, {0, 2, 0, 1}};
-  interp::SamplerState linear_wrap;
-  linear_wrap.filter = interp::Filter::kLinear;
+  tex::SamplerState linear_wrap;
+  linear_wrap.filter = tex::Filter::kLinear;
   for (int s = 0; s < 4; ++s) {
     b.stages[size_t(s)].texture = PatternTexture(s);
     b.stages[size_t(s)].sampler = linear_wrap;

@@ -11,7 +11,7 @@
 
 #include "backend/reflection.h"
 #include "frontend/ir/program.h"
-#include "runtime/numeric/numeric_model.h"
+#include "frontend/semantics/numeric_model.h"
 #include "runtime/vulkan/context.h"
 #include "runtime/vulkan/draw.h"
 

@@ -37,7 +37,7 @@ const char* const kShaders[] = {
 const char* const kNames[] = {"mov", "arith8", "tex"};
 
 struct Scene {
-  std::vector<interp::Float4> colors0, colors1, coords;
+  std::vector<tex::Float4> colors0, colors1, coords;
   interp::Inputs inputs;
   Scene() {
     for (int y = 0; y < kSize; ++y) {
@@ -55,9 +55,9 @@ struct Scene {
     std::vector<double> codes;
     for (int i = 0; i < 64 * 64; ++i)
       codes.insert(codes.end(), {double(i % 256), double((i * 7) % 256), double(i / 64 * 4), 255});
-    inputs.stages[0].texture = std::make_shared<const interp::Texture>(*interp::MakeTexture(
-        interp::TextureType::k2D, 64, 64, 1, interp::TexelFormat::kRgba8, codes));
-    inputs.stages[0].sampler.filter = interp::Filter::kLinear;
+    inputs.stages[0].texture = std::make_shared<const tex::Texture>(
+        *tex::MakeTexture(TextureType::k2d, 64, 64, 1, tex::TexelFormat::kRgba8, codes));
+    inputs.stages[0].sampler.filter = tex::Filter::kLinear;
   }
 };
 

@@ -68,7 +68,7 @@ struct Row {
   std::string text;     ///< the ps.1.x program
   InputKind input = InputKind::kColor;
   int m = 0;
-  std::shared_ptr<const interp::Texture> lut;
+  std::shared_ptr<const tex::Texture> lut;
   std::vector<double> lut_values;  ///< entries as stored, exactly decoded
   int arith = 0, tex = 0, stages = 0;
   double ideal = kNaN, fixed8 = kNaN, fixed12 = kNaN;
@@ -127,10 +127,10 @@ void BuildLut(double n, int bits, Row* row) {
       codes.push_back(k);
     }
   }
-  auto t = interp::MakeTexture(interp::TextureType::k1D, kCodes, 1, 1,
-                               bits == 8 ? interp::TexelFormat::kRgba8 : interp::TexelFormat::kL16,
-                               std::move(codes));
-  if (t) row->lut = std::make_shared<const interp::Texture>(std::move(*t));
+  auto t = tex::MakeTexture(TextureType::k1d, kCodes, 1, 1,
+                            bits == 8 ? tex::TexelFormat::kRgba8 : tex::TexelFormat::kL16,
+                            std::move(codes));
+  if (t) row->lut = std::make_shared<const tex::Texture>(std::move(*t));
 }
 
 // Ideal-math value of a LUT row: the linear filter between the entries, exact weights.
@@ -153,12 +153,12 @@ double DenseMaxError(const std::function<double(double)>& f, double n) {
   return worst;
 }
 
-interp::StageArray Stages(const Row& row) {
-  interp::StageArray stages{};
+tex::StageArray Stages(const Row& row) {
+  tex::StageArray stages{};
   if (row.lut) {
     stages[0].texture = row.lut;
-    stages[0].sampler.filter = interp::Filter::kLinear;
-    stages[0].sampler.SetAddress(interp::AddressMode::kClamp);
+    stages[0].sampler.filter = tex::Filter::kLinear;
+    stages[0].sampler.SetAddress(tex::AddressMode::kClamp);
   }
   return stages;
 }
@@ -181,13 +181,12 @@ double InterpreterError(const Row& row, const ir::Program& program, const char* 
                         std::string* error) {
   std::optional<NumericModel> model = ResolveNumericModel(profile, program.version.code(), error);
   if (!model) return kNaN;
-  std::vector<interp::Float4> values;
+  std::vector<tex::Float4> values;
   for (int c = 0; c < kCodes; ++c) {
     // Exact values: c/255 as the nearest float; (c + 0.5)/256 is exact.
     const float x = float(c) / 255.0f;
-    values.push_back(row.input == InputKind::kLut
-                         ? interp::Float4{float((c + 0.5) / 256.0), 0, 0, 1}
-                         : InputAt(row.input, x));
+    values.push_back(row.input == InputKind::kLut ? tex::Float4{float((c + 0.5) / 256.0), 0, 0, 1}
+                                                  : InputAt(row.input, x));
   }
   interp::Inputs in;
   in.width = kCodes;
@@ -238,7 +237,7 @@ std::optional<vulkan::DrawRequest> PowRequest(double n, uint32_t size, std::stri
 std::optional<vulkan::DrawRequest> Ps1xRequest(const Row& row, const char* profile, uint32_t size,
                                                std::string* error) {
   backend::SamplerVariant variant;
-  if (row.lut) variant.type[0] = backend::TextureType::k1d;
+  if (row.lut) variant.type[0] = TextureType::k1d;
   std::optional<TranslatedShader> t = Translate(row.method, row.text, profile, variant, error);
   if (!t) return std::nullopt;
   vulkan::ShaderBindings b;

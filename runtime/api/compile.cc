@@ -86,10 +86,6 @@ const char* VersionString() {
   return "0.1.0";
 }
 
-std::string_view TextureTypeName(TextureType type) {
-  return backend::TextureTypeName(api::ToBackend(type));
-}
-
 std::optional<NumericProfile> ResolvePrecision(std::string_view precision, int version_code,
                                                std::string* error) {
   std::string why;
@@ -177,7 +173,7 @@ CompileResult Finish(std::shared_ptr<const SourceFile> file, std::optional<ir::P
       FillDiagnostics(*file, diags, &result);
       return result;
     }
-    shader->variant.type[size_t(s)] = api::ToBackend(options.texture_types[size_t(s)]);
+    shader->variant.type[size_t(s)] = options.texture_types[size_t(s)];
     shader->variant.projected[size_t(s)] = p;
   }
   result.numeric = api::ToPublic(shader->model);
@@ -293,42 +289,13 @@ NumericModel FromPublic(const NumericProfile& p) {
 static_assert(int(RoundingMode::kFloor) == int(Rounding::kFloor));
 static_assert(int(RoundingMode::kTowardZero) == int(Rounding::kTowardZero));
 
-TextureType ToPublic(backend::TextureType t) {
-  switch (t) {
-    case backend::TextureType::k1d:
-      return TextureType::k1d;
-    case backend::TextureType::k2d:
-      return TextureType::k2d;
-    case backend::TextureType::k3d:
-      return TextureType::k3d;
-    case backend::TextureType::kCube:
-      return TextureType::kCube;
-  }
-  return TextureType::k2d;
-}
-
-backend::TextureType ToBackend(TextureType t) {
-  switch (t) {
-    case TextureType::k1d:
-      return backend::TextureType::k1d;
-    case TextureType::k2d:
-      return backend::TextureType::k2d;
-    case TextureType::k3d:
-      return backend::TextureType::k3d;
-    case TextureType::kCube:
-      return backend::TextureType::kCube;
-  }
-  return backend::TextureType::k2d;
-}
-
 Reflection ToPublic(const backend::Reflection& r) {
   Reflection p;
   p.version_code = r.version_code;
   p.precision = r.precision;
   for (const backend::StageUse& s : r.stages)
-    p.stages.push_back({s.stage, s.sampled, s.set, s.binding, ToPublic(s.type), s.projected,
-                        s.bump_matrix, s.bump_luminance, s.bump_matrix_offset,
-                        s.bump_luminance_offset});
+    p.stages.push_back({s.stage, s.sampled, s.set, s.binding, s.type, s.projected, s.bump_matrix,
+                        s.bump_luminance, s.bump_matrix_offset, s.bump_luminance_offset});
   for (const backend::ConstantUse& c : r.constants) p.constants.push_back({c.index, c.offset});
   for (const backend::InputUse& i : r.inputs) {
     InputInfo info;

@@ -8,10 +8,10 @@
 
 #include "backend/reflection.h"
 #include "frontend/ir/program.h"
+#include "frontend/semantics/numeric_model.h"
 #include "frontend/source.h"
 #include "ps1x/ps1x.h"
 #include "runtime/interpreter/interpreter.h"
-#include "runtime/numeric/numeric_model.h"
 
 namespace ps1x::vulkan {
 class Context;
@@ -40,12 +40,10 @@ namespace api {
 NumericProfile ToPublic(const NumericModel& m);
 NumericModel FromPublic(const NumericProfile& p);
 Reflection ToPublic(const backend::Reflection& r);
-TextureType ToPublic(backend::TextureType t);
-backend::TextureType ToBackend(TextureType t);
 
 /// Builds the interpreter's stage state of `inputs` for `shader`; on failure returns false
 /// and sets `error`.
-bool MakeStages(const Shader& shader, const DrawInputs& inputs, interp::StageArray* stages,
+bool MakeStages(const Shader& shader, const DrawInputs& inputs, tex::StageArray* stages,
                 std::string* error);
 
 /// The public frame of an interpreter output (rgba8 flattened to 4 bytes a pixel).

@@ -20,20 +20,6 @@ namespace {
 constexpr int kMaxSide = 16384;
 constexpr size_t kMaxPixels = size_t(1) << 26;
 
-interp::TextureType ToInterp(TextureType t) {
-  switch (t) {
-    case TextureType::k1d:
-      return interp::TextureType::k1D;
-    case TextureType::k2d:
-      return interp::TextureType::k2D;
-    case TextureType::k3d:
-      return interp::TextureType::k3D;
-    case TextureType::kCube:
-      return interp::TextureType::kCube;
-  }
-  return interp::TextureType::k2D;
-}
-
 scene::Input ToSceneInput(const Varying& v) {
   scene::Input in;
   in.top_left = v.top_left;
@@ -62,7 +48,7 @@ bool CheckSize(const DrawInputs& in, std::string* error) {
 }
 
 // Per-pixel values of a gradient (the scene file's formula, float32 in its order).
-void Fill(const Varying& v, int w, int h, std::vector<interp::Float4>* pixels,
+void Fill(const Varying& v, int w, int h, std::vector<tex::Float4>* pixels,
           interp::PixelInput* input) {
   scene::Input in = ToSceneInput(v);
   if (!in.gradient) {
@@ -135,16 +121,15 @@ bool Frame::DiscardedAt(int x, int y) const {
 
 namespace api {
 
-bool MakeStages(const Shader& shader, const DrawInputs& inputs, interp::StageArray* stages,
+bool MakeStages(const Shader& shader, const DrawInputs& inputs, tex::StageArray* stages,
                 std::string* error) {
   scene::ShaderUse use = scene::FindShaderUse(shader.program);
   for (int s = 0; s < kNumStages; ++s) {
     const StageBinding& b = inputs.stages[size_t(s)];
-    interp::StageState& st = (*stages)[size_t(s)];
+    tex::StageState& st = (*stages)[size_t(s)];
     st = {};
-    st.sampler.filter =
-        b.filter == Filter::kLinear ? interp::Filter::kLinear : interp::Filter::kPoint;
-    for (size_t a = 0; a < 3; ++a) st.sampler.address[a] = interp::AddressMode(b.address[a]);
+    st.sampler.filter = b.filter == Filter::kLinear ? tex::Filter::kLinear : tex::Filter::kPoint;
+    for (size_t a = 0; a < 3; ++a) st.sampler.address[a] = tex::AddressMode(b.address[a]);
     st.sampler.border = b.border;
     st.bumpenv = b.bumpenv;
     st.lscale = b.lscale;
@@ -153,17 +138,17 @@ bool MakeStages(const Shader& shader, const DrawInputs& inputs, interp::StageArr
     if (!b.texture) continue;
     const TextureImage& img = *b.texture;
     const std::string where = "texture stage " + std::to_string(s);
-    if (use.sampled[size_t(s)] && ToBackend(img.type) != shader.variant.type[size_t(s)]) {
+    if (use.sampled[size_t(s)] && img.type != shader.variant.type[size_t(s)]) {
       *error = where + " holds a " + std::string(TextureTypeName(img.type)) +
                " texture but the shader was compiled for " +
-               std::string(backend::TextureTypeName(shader.variant.type[size_t(s)])) +
+               std::string(ps1x::TextureTypeName(shader.variant.type[size_t(s)])) +
                " (set CompileOptions::texture_types)";
       return false;
     }
-    auto format = interp::TexelFormat(img.format);
-    int n = interp::ComponentCount(format);
+    auto format = tex::TexelFormat(img.format);
+    int n = tex::ComponentCount(format);
     for (size_t i = 0; i < img.codes.size(); ++i) {
-      interp::CodeRange range = interp::ComponentRange(format, int(i % size_t(n)));
+      tex::CodeRange range = tex::ComponentRange(format, int(i % size_t(n)));
       double c = img.codes[i];
       if (!std::isfinite(c) || c < range.min || c > range.max) {
         *error = where + ": texel code " + std::to_string(c) + " (component " +
@@ -172,15 +157,15 @@ bool MakeStages(const Shader& shader, const DrawInputs& inputs, interp::StageArr
         return false;
       }
     }
-    std::optional<interp::Texture> t = interp::MakeTexture(
-        ToInterp(img.type), img.width, img.height, img.depth, format, img.codes);
+    std::optional<tex::Texture> t =
+        tex::MakeTexture(img.type, img.width, img.height, img.depth, format, img.codes);
     if (!t) {
       *error = where + ": the size " + std::to_string(img.width) + "x" +
                std::to_string(img.height) + "x" + std::to_string(img.depth) +
                " does not fit the type or the number of texel codes";
       return false;
     }
-    st.texture = std::make_shared<const interp::Texture>(std::move(*t));
+    st.texture = std::make_shared<const tex::Texture>(std::move(*t));
   }
   return true;
 }
@@ -211,8 +196,8 @@ RunResult RunReference(const Shader& shader, const DrawInputs& in,
   interp::Inputs inputs;
   inputs.width = in.width;
   inputs.height = in.height;
-  std::array<std::vector<interp::Float4>, kNumColors> color_pixels;
-  std::array<std::vector<interp::Float4>, kNumTexcoords> texcoord_pixels;
+  std::array<std::vector<tex::Float4>, kNumColors> color_pixels;
+  std::array<std::vector<tex::Float4>, kNumTexcoords> texcoord_pixels;
   for (size_t i = 0; i < kNumColors; ++i)
     Fill(in.colors[i].value_or(kDefaultColors[i]), in.width, in.height, &color_pixels[i],
          &inputs.colors[i]);
@@ -333,6 +318,6 @@ RunResult RunVulkan(Device& device, const Shader& shader, const DrawInputs& in,
 }  // namespace ps1x
 
 // The public enumerations are declared in the interpreter's order.
-static_assert(int(ps1x::TexelFormat::kRgba32f) == int(ps1x::interp::TexelFormat::kRgba32f));
-static_assert(int(ps1x::TexelFormat::kL6v5u5) == int(ps1x::interp::TexelFormat::kL6v5u5));
-static_assert(int(ps1x::AddressMode::kBorder) == int(ps1x::interp::AddressMode::kBorder));
+static_assert(int(ps1x::TexelFormat::kRgba32f) == int(ps1x::tex::TexelFormat::kRgba32f));
+static_assert(int(ps1x::TexelFormat::kL6v5u5) == int(ps1x::tex::TexelFormat::kL6v5u5));
+static_assert(int(ps1x::AddressMode::kBorder) == int(ps1x::tex::AddressMode::kBorder));

@@ -26,7 +26,7 @@ struct Drawn {
 
 // Draws a loaded scene under `model` with `stages` on `context`.
 RunStatus DrawScene(vulkan::Context& context, const scene::LoadedScene& ls,
-                    const NumericModel& model, const interp::StageArray& stages, bool capture,
+                    const NumericModel& model, const tex::StageArray& stages, bool capture,
                     uint32_t repeat, Drawn* out, std::string* error) {
   std::optional<compare::SceneDrawRequest> request =
       compare::MakeSceneDrawRequest(ls, model, stages, std::nullopt, error);

@@ -6,7 +6,7 @@ ps1x_target_warnings(ps1x)
 ps1x_sanitizer_executable(ps1x)
 # Commands whose libraries exist are compiled in (each helper adds its line here).
 # `compile --precision` checks the numeric model before emitting.
-target_link_libraries(ps1x PRIVATE ps1x_numeric)
+target_link_libraries(ps1x PRIVATE ps1x_semantics)
 # `run`: scenes and the reference interpreter (image output through ps1x_image).
 if(TARGET ps1x_scene)
   target_link_libraries(ps1x PRIVATE ps1x_scene ps1x_image nlohmann_json::nlohmann_json)

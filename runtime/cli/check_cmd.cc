@@ -23,13 +23,13 @@
 #include <thread>
 #include <vector>
 
+#include "frontend/semantics/numeric_model.h"
 #include "frontend/source.h"
 #include "runtime/cli/commands.h"
 #include "runtime/cli/device_option.h"
 #include "runtime/cli/output.h"
 #include "runtime/compare/cross_check.h"
 #include "runtime/compare/report.h"
-#include "runtime/numeric/numeric_model.h"
 #include "runtime/scene/image_io.h"
 #include "runtime/scene/scene_loader.h"
 #ifdef PS1X_HAVE_CHECK_VULKAN

@@ -11,9 +11,9 @@
 
 #include "backend/glsl/writer.h"
 #include "backend/spirv/compiler.h"
+#include "frontend/semantics/numeric_model.h"
 #include "runtime/cli/commands.h"
 #include "runtime/cli/output.h"
-#include "runtime/numeric/numeric_model.h"
 
 namespace ps1x::cli {
 namespace {
@@ -45,7 +45,7 @@ bool ParseVariant(const CompileBackendRequest& request, backend::SamplerVariant*
     int stage;
     std::string value;
     if (!SplitStage(spec, "--sampler", &stage, &value)) return false;
-    auto type = backend::ParseTextureType(value);
+    auto type = ps1x::ParseTextureType(value);
     if (!type) {
       std::fprintf(stderr,
                    "ps1x: error: --sampler '%s': the texture type must be 1d, 2d, 3d or cube\n",

@@ -23,11 +23,11 @@
 #include "frontend/bytecode/writer.h"
 #include "frontend/frontend.h"
 #include "frontend/ir/printer.h"
+#include "frontend/semantics/numeric_model.h"
 #include "frontend/source.h"
 #include "runtime/cli/commands.h"
 #include "runtime/cli/compile_backend.h"
 #include "runtime/cli/output.h"
-#include "runtime/numeric/numeric_model.h"
 
 namespace ps1x::cli {
 namespace {

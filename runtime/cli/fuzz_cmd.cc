@@ -12,11 +12,11 @@
 #include <string>
 #include <vector>
 
+#include "frontend/semantics/numeric_model.h"
 #include "runtime/cli/commands.h"
 #include "runtime/cli/device_option.h"
 #include "runtime/compare/vulkan_runner.h"
 #include "runtime/fuzz/campaign.h"
-#include "runtime/numeric/numeric_model.h"
 
 namespace ps1x::cli {
 namespace {

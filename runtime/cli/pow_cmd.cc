@@ -22,9 +22,9 @@
 #include <string>
 #include <vector>
 
+#include "frontend/semantics/numeric_model.h"
 #include "runtime/cli/commands.h"
 #include "runtime/cli/output.h"
-#include "runtime/numeric/numeric_model.h"
 #include "runtime/pow/emit.h"
 #include "runtime/pow/fit.h"
 #include "runtime/pow/range.h"

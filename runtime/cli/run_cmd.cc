@@ -19,10 +19,10 @@
 #include <string>
 #include <vector>
 
+#include "frontend/semantics/numeric_model.h"
 #include "runtime/cli/commands.h"
 #include "runtime/cli/device_option.h"
 #include "runtime/cli/output.h"
-#include "runtime/numeric/numeric_model.h"
 #include "runtime/scene/image_io.h"
 #include "runtime/scene/scene_loader.h"
 #ifdef PS1X_HAVE_VULKAN

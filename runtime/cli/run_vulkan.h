@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "frontend/semantics/numeric_model.h"
 #include "runtime/interpreter/interpreter.h"
-#include "runtime/numeric/numeric_model.h"
 #include "runtime/scene/scene_loader.h"
 
 namespace ps1x::cli {

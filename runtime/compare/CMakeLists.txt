@@ -4,7 +4,7 @@ add_library(ps1x_compare STATIC diff.cc cross_check.cc report.cc gpu_trace.cc di
                               first_mismatch.cc)
 target_include_directories(ps1x_compare PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(ps1x_compare
-  PUBLIC ps1x_scene ps1x_interp ps1x_frontend ps1x_numeric nlohmann_json::nlohmann_json
+  PUBLIC ps1x_scene ps1x_interp ps1x_frontend ps1x_semantics nlohmann_json::nlohmann_json
   PRIVATE ps1x_image)
 ps1x_target_warnings(ps1x_compare)
 ps1x_no_fp_contract(ps1x_compare)

@@ -18,33 +18,33 @@ bool Exact(const NumericModel& m) {
 
 // Whether the program samples stage `s`: the scene loader's use analysis.
 bool AnyLinearStage(const scene::LoadedScene& ls) {
-  for (int s = 0; s < interp::kMaxStages; ++s)
+  for (int s = 0; s < tex::kMaxStages; ++s)
     if (ls.use.sampled[size_t(s)] && ls.stages[size_t(s)].texture &&
-        ls.stages[size_t(s)].sampler.filter == interp::Filter::kLinear)
+        ls.stages[size_t(s)].sampler.filter == tex::Filter::kLinear)
       return true;
   return false;
 }
 
-interp::StageArray WithLinearAsPoint(const interp::StageArray& stages) {
-  interp::StageArray out = stages;
-  for (interp::StageState& s : out)
-    if (s.sampler.filter == interp::Filter::kLinear) s.sampler.filter = interp::Filter::kPoint;
+tex::StageArray WithLinearAsPoint(const tex::StageArray& stages) {
+  tex::StageArray out = stages;
+  for (tex::StageState& s : out)
+    if (s.sampler.filter == tex::Filter::kLinear) s.sampler.filter = tex::Filter::kPoint;
   return out;
 }
 
 // Whether the program samples a cube texture.
 bool AnyCubeStage(const scene::LoadedScene& ls) {
-  for (int s = 0; s < interp::kMaxStages; ++s)
+  for (int s = 0; s < tex::kMaxStages; ++s)
     if (ls.use.sampled[size_t(s)] && ls.stages[size_t(s)].texture &&
-        ls.stages[size_t(s)].texture->type == interp::TextureType::kCube)
+        ls.stages[size_t(s)].texture->type == TextureType::kCube)
       return true;
   return false;
 }
 
 // A geometry input captured on the GPU against the reference rasterizer's interpolation, on
 // the pixels both cover.
-InputDeviation CompareMeshInput(const std::string& name, const std::vector<interp::Float4>& gpu,
-                                const std::vector<interp::Float4>& cpu,
+InputDeviation CompareMeshInput(const std::string& name, const std::vector<tex::Float4>& gpu,
+                                const std::vector<tex::Float4>& cpu,
                                 const std::vector<uint8_t>& gpu_covered,
                                 const std::vector<uint8_t>& cpu_covered) {
   InputDeviation d;
@@ -128,7 +128,7 @@ std::vector<TraceLine> ReferenceTrace(const scene::LoadedScene& scene, const Num
     l.instruction = ir::PrintInstruction(inst);
     if (inst.has_dst) {
       l.destination = ir::PrintRegister(inst.dst.reg);
-      if (const interp::Float4* v = step.registers.Find(inst.dst.reg)) l.value = *v;
+      if (const tex::Float4* v = step.registers.Find(inst.dst.reg)) l.value = *v;
     }
     lines.push_back(std::move(l));
   }
@@ -207,7 +207,7 @@ GpuStatus CrossCheck(const scene::LoadedScene& ls, const NumericModel& model, co
     } else {
       // The defaults the runtime binds for an input the scene leaves out.
       const interp::Inputs defaults;
-      const interp::Float4 v =
+      const tex::Float4 v =
           c.name[0] == 'v' ? defaults.colors[size_t(index) % 2].value : defaults.texcoords[0].value;
       analytic.top_left = analytic.top_right = analytic.bottom_left = v;
     }

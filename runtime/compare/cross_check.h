@@ -39,19 +39,19 @@
 #include <string>
 #include <vector>
 
+#include "frontend/semantics/numeric_model.h"
 #include "runtime/compare/diff.h"
 #include "runtime/compare/divergence.h"
 #include "runtime/compare/gpu_trace.h"
 #include "runtime/interpreter/interpreter.h"
-#include "runtime/numeric/numeric_model.h"
 #include "runtime/scene/scene_loader.h"
 
 namespace ps1x::compare {
 
 /// One interpolated input as the fragment shader received it.
 struct CapturedInput {
-  std::string name;                    ///< "v0", "v1", "t0" .. "t5"
-  std::vector<interp::Float4> values;  ///< W*H, row 0 first
+  std::string name;                 ///< "v0", "v1", "t0" .. "t5"
+  std::vector<tex::Float4> values;  ///< W*H, row 0 first
 };
 
 /// What the GPU side is asked to draw: the scene under `model`, with `stages` (the scene's
@@ -59,7 +59,7 @@ struct CapturedInput {
 struct GpuRequest {
   const scene::LoadedScene* scene = nullptr;
   const NumericModel* model = nullptr;
-  interp::StageArray stages{};
+  tex::StageArray stages{};
   bool capture_inputs = true;
   /// Also trace pixel (trace_x, trace_y): draw the traced variant and return its registers
   /// after each instruction in GpuRun::trace.
@@ -104,7 +104,7 @@ struct TraceLine {
   int line = 0;             ///< 1-based line in the shader source (0 when unknown)
   std::string instruction;  ///< canonical text (ir::PrintInstruction)
   std::string destination;  ///< "r0", "t1" or "" (no destination)
-  interp::Float4 value{};   ///< the whole destination register after the instruction
+  tex::Float4 value{};      ///< the whole destination register after the instruction
 };
 
 /// The first mismatching pixel, explained as far as the two executions allow.

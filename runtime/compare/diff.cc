@@ -133,7 +133,7 @@ uint32_t UlpDistance(float a, float b) {
                                                            : uint32_t(d);
 }
 
-InputDeviation CompareInput(const std::string& name, std::span<const interp::Float4> captured,
+InputDeviation CompareInput(const std::string& name, std::span<const tex::Float4> captured,
                             const scene::Input& analytic, int width, int height) {
   InputDeviation dev;
   dev.name = name;

@@ -30,7 +30,7 @@ struct PixelPair {
   int y = 0;
   std::array<uint8_t, 4> reference{};
   std::array<uint8_t, 4> gpu{};
-  interp::Float4 reference_color{};  ///< the reference's unclamped r0
+  tex::Float4 reference_color{};  ///< the reference's unclamped r0
   bool reference_discarded = false;
   bool gpu_discarded = false;
   std::optional<float> reference_depth;
@@ -90,7 +90,7 @@ struct InputDeviation {
 
 /// Compares `captured` (W*H values, row 0 first) with `analytic` evaluated by
 /// scene::Input::At at every pixel centre.
-InputDeviation CompareInput(const std::string& name, std::span<const interp::Float4> captured,
+InputDeviation CompareInput(const std::string& name, std::span<const tex::Float4> captured,
                             const scene::Input& analytic, int width, int height);
 
 /// Distance in float32 units in the last place (0 for equal values, +0 and -0 equal; a NaN on

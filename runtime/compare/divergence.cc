@@ -11,7 +11,7 @@
 namespace ps1x::compare {
 namespace {
 
-bool SameVec(const interp::Float4& a, const interp::Float4& b, bool exact) {
+bool SameVec(const tex::Float4& a, const tex::Float4& b, bool exact) {
   for (size_t c = 0; c < 4; ++c)
     if (!SameValue(a[c], b[c], exact)) return false;
   return true;
@@ -25,7 +25,7 @@ bool ReadsColor(const ir::Program& program, int index) {
   return false;
 }
 
-std::string Floats(const interp::Float4& v) {
+std::string Floats(const tex::Float4& v) {
   std::string s = "(";
   for (size_t c = 0; c < 4; ++c) {
     char buf[32];
@@ -51,8 +51,8 @@ std::optional<Divergence> FindDivergence(const ir::Program& program, const Sourc
                                          bool exact) {
   for (int i = 0; i < interp::kNumColors; ++i) {
     if (!ReadsColor(program, i)) continue;
-    const interp::Float4& a = reference.initial.v[size_t(i)];
-    const interp::Float4& b = gpu.initial.registers.v[size_t(i)];
+    const tex::Float4& a = reference.initial.v[size_t(i)];
+    const tex::Float4& b = gpu.initial.registers.v[size_t(i)];
     if (!SameVec(a, b, exact))
       return Divergence{Divergence::Where::kInputs, 0, 0, "", "v" + std::to_string(i), a, b};
   }
@@ -69,8 +69,8 @@ std::optional<Divergence> FindDivergence(const ir::Program& program, const Sourc
     d.instruction = ir::PrintInstruction(inst);
     if (source && !inst.span.empty()) d.line = int(source->Locate(inst.span.begin).line);
     if (ir::WritesRegister(inst)) {
-      const interp::Float4* a = ref.registers.Find(inst.dst.reg);
-      const interp::Float4* b = got.registers.Find(inst.dst.reg);
+      const tex::Float4* a = ref.registers.Find(inst.dst.reg);
+      const tex::Float4* b = got.registers.Find(inst.dst.reg);
       if (a && b && !SameVec(*a, *b, exact)) {
         d.what = ir::PrintRegister(inst.dst.reg);
         d.reference = *a;

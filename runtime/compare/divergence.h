@@ -28,8 +28,8 @@ struct Divergence {
   int line = 0;             ///< 1-based source line, 0 when unknown
   std::string instruction;  ///< canonical text (kInstruction)
   std::string what;         ///< "r0", "t1", "v0", "discard", "depth", "rgba8"
-  interp::Float4 reference{};
-  interp::Float4 gpu{};
+  tex::Float4 reference{};
+  tex::Float4 gpu{};
 };
 
 /// Relative tolerance of register values in profiles that neither clamp nor quantize.

@@ -25,7 +25,7 @@ std::vector<TraceLine> GpuTraceLines(const scene::LoadedScene& scene, const GpuT
     l.instruction = ir::PrintInstruction(inst);
     if (inst.has_dst) {
       l.destination = ir::PrintRegister(inst.dst.reg);
-      if (const interp::Float4* v = trace.steps[i].registers.Find(inst.dst.reg)) l.value = *v;
+      if (const tex::Float4* v = trace.steps[i].registers.Find(inst.dst.reg)) l.value = *v;
     }
     lines.push_back(std::move(l));
   }

@@ -8,8 +8,8 @@
 namespace ps1x::compare {
 namespace {
 
-interp::Float4 Vec4At(std::span<const uint8_t> bytes, size_t index) {
-  interp::Float4 v;
+tex::Float4 Vec4At(std::span<const uint8_t> bytes, size_t index) {
+  tex::Float4 v;
   std::memcpy(v.data(), bytes.data() + index * 16, 16);
   return v;
 }
@@ -23,7 +23,7 @@ GpuTraceRecord RecordAt(std::span<const uint8_t> bytes, uint32_t k) {
     rec.registers.t[i] = Vec4At(bytes, base + backend::kTraceSlotT + i);
   for (size_t i = 0; i < 2; ++i)
     rec.registers.v[i] = Vec4At(bytes, base + backend::kTraceSlotV + i);
-  const interp::Float4 state = Vec4At(bytes, base + backend::kTraceSlotState);
+  const tex::Float4 state = Vec4At(bytes, base + backend::kTraceSlotState);
   rec.discarded = state[0] != 0;
   rec.depth = state[1];
   rec.depth_written = state[2] != 0;
@@ -40,7 +40,7 @@ std::optional<GpuTrace> DecodeGpuTrace(std::span<const uint8_t> bytes, size_t in
              std::to_string(instructions) + " instructions needs " + std::to_string(vec4s * 16);
     return std::nullopt;
   }
-  const interp::Float4 header = Vec4At(bytes, 0);
+  const tex::Float4 header = Vec4At(bytes, 0);
   if (header[0] != 1.0f) {
     *error = "the traced fragment did not run (the pixel was not drawn)";
     return std::nullopt;
@@ -53,14 +53,14 @@ std::optional<GpuTrace> DecodeGpuTrace(std::span<const uint8_t> bytes, size_t in
   t.initial = RecordAt(bytes, 0);
   for (uint32_t k = 1; k <= instructions; ++k) t.steps.push_back(RecordAt(bytes, k));
   const size_t end = backend::TraceRecordBase(uint32_t(instructions) + 1);
-  const interp::Float4 state = Vec4At(bytes, end);
+  const tex::Float4 state = Vec4At(bytes, end);
   t.completed = state[3] == 1.0f;
   t.end.registers = t.steps.empty() ? t.initial.registers : t.steps.back().registers;
   t.end.discarded = state[0] != 0;
   t.end.depth = state[1];
   t.end.depth_written = state[2] != 0;
   if (t.completed && !t.end.discarded) {
-    const interp::Float4 codes = Vec4At(bytes, end + 1);
+    const tex::Float4 codes = Vec4At(bytes, end + 1);
     std::array<uint8_t, 4> rgba8{};
     bool valid = true;
     for (size_t c = 0; c < 4; ++c) {

@@ -23,7 +23,7 @@ using Json = nlohmann::ordered_json;
 Json Rgba8(const std::array<uint8_t, 4>& v) {
   return {v[0], v[1], v[2], v[3]};
 }
-Json Floats(const interp::Float4& v) {
+Json Floats(const tex::Float4& v) {
   return {v[0], v[1], v[2], v[3]};
 }
 
@@ -57,7 +57,7 @@ std::string FormatRgba8(const std::array<uint8_t, 4>& v) {
   return buf;
 }
 
-std::string FormatFloats(const interp::Float4& v) {
+std::string FormatFloats(const tex::Float4& v) {
   char buf[128];
   std::snprintf(buf, sizeof buf, "(%.9g, %.9g, %.9g, %.9g)", double(v[0]), double(v[1]),
                 double(v[2]), double(v[3]));

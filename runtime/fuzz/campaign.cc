@@ -11,10 +11,10 @@
 #include <thread>
 
 #include "frontend/ir/printer.h"
+#include "frontend/semantics/numeric_model.h"
 #include "runtime/compare/report.h"
 #include "runtime/fuzz/metamorphic.h"
 #include "runtime/fuzz/reduce.h"
-#include "runtime/numeric/numeric_model.h"
 #include "runtime/scene/scene_loader.h"
 
 namespace ps1x::fuzz {

@@ -6,9 +6,9 @@
 
 #include "frontend/ir/analysis.h"
 #include "frontend/ir/verify.h"
+#include "frontend/semantics/semantics.h"
 #include "frontend/support/check.h"
-#include "runtime/interpreter/sampler.h"
-#include "runtime/interpreter/semantics.h"
+#include "runtime/texture/sampler.h"
 
 namespace ps1x::interp {
 namespace {

@@ -14,10 +14,16 @@
 #include <vector>
 
 #include "frontend/ir/program.h"
-#include "runtime/interpreter/texture.h"
-#include "runtime/numeric/numeric_model.h"
+#include "frontend/semantics/numeric_model.h"
+#include "runtime/texture/texture.h"
 
 namespace ps1x::interp {
+
+// The texture model's types that appear in the interpreter's interface.
+using tex::Float4;
+using tex::kMaxStages;
+using tex::StageArray;
+using tex::StageState;
 
 /// One interpolated input: W*H values in row-major order (pixel (x, y) at y * W + x), or,
 /// when `pixels` is empty, `value` at every pixel.

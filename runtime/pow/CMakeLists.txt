@@ -9,6 +9,6 @@ ps1x_target_warnings(ps1x_pow)
 # interpreter under a precision model.
 if(TARGET ps1x_interp)
   add_library(ps1x_pow_optimize STATIC optimize.cc)
-  target_link_libraries(ps1x_pow_optimize PUBLIC ps1x_pow ps1x_interp ps1x_frontend ps1x_numeric)
+  target_link_libraries(ps1x_pow_optimize PUBLIC ps1x_pow ps1x_interp ps1x_frontend ps1x_semantics)
   ps1x_target_warnings(ps1x_pow_optimize)
 endif()

@@ -21,7 +21,7 @@ struct Harness {
   const NumericModel* model = nullptr;
   double n = 0;
   interp::Inputs inputs;
-  std::vector<interp::Float4> x;
+  std::vector<tex::Float4> x;
 
   Harness() : x(kCodes) {
     for (int c = 0; c < kCodes; ++c) {

@@ -9,7 +9,7 @@
 #include <optional>
 #include <string>
 
-#include "runtime/numeric/numeric_model.h"
+#include "frontend/semantics/numeric_model.h"
 #include "runtime/pow/fit.h"
 #include "runtime/pow/range.h"
 

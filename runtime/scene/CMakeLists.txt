@@ -11,7 +11,7 @@ add_library(ps1x_scene STATIC scene.cc scene_reader.cc scene_texture.cc scene_ge
   scene_expect.cc json_locator.cc scene_loader.cc scene_textures.cc scene_probes.cc)
 target_include_directories(ps1x_scene PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(ps1x_scene
-  PUBLIC ps1x_frontend ps1x_interp ps1x_numeric ps1x_geometry ps1x_io
+  PUBLIC ps1x_frontend ps1x_interp ps1x_texture ps1x_semantics ps1x_geometry ps1x_io
   PRIVATE nlohmann_json::nlohmann_json glm::glm)
 ps1x_target_warnings(ps1x_scene)
 # Gradient inputs are evaluated in float32 exactly as documented (no fused multiply-add).

@@ -16,7 +16,7 @@
 //   expect[i]."covered"    whether the pixel must be covered by the mesh.
 //   "constants"    a component may be the string "nan", "inf" or "-inf" (D3D's clamp to
 //                  [-1, 1] loads them as -1, 1 and -1; semantics.h).
-//   textures.N."format"    every format of interp::TexelFormat: besides the v1 names also
+//   textures.N."format"    every format of tex::TexelFormat: besides the v1 names also
 //                          "r16", "l16" (16-bit lookup tables) and "rgba32f" (float texels).
 #pragma once
 
@@ -30,7 +30,7 @@
 #include "frontend/diagnostics.h"
 #include "frontend/source.h"
 #include "runtime/geometry/mesh.h"
-#include "runtime/interpreter/texture.h"
+#include "runtime/texture/texture.h"
 
 namespace ps1x::scene {
 
@@ -66,10 +66,9 @@ struct Input {
   Vec4 At(int x, int y, int width, int height) const;
 };
 
-using interp::AddressMode;
-using interp::Filter;
-using interp::TexelFormat;
-using interp::TextureType;
+using tex::AddressMode;
+using tex::Filter;
+using tex::TexelFormat;
 
 /// Where a texture's texels come from.
 enum class TextureSource : uint8_t {
@@ -99,12 +98,12 @@ enum class Generator : uint8_t {
 
 struct Texture {
   int stage = 0;
-  TextureType type = TextureType::k2D;
+  TextureType type = TextureType::k2d;
   TextureSource source = TextureSource::kNone;
   std::string image;                 ///< kImage: path resolved against the scene file's folder
   std::array<int, 3> size{1, 1, 1};  ///< width, height, depth (cube: face edge in width/height)
   TexelFormat format = TexelFormat::kRgba8;
-  /// kTexels: raw codes, interp::ComponentCount(format) per texel, in file order.
+  /// kTexels: raw codes, tex::ComponentCount(format) per texel, in file order.
   std::vector<double> codes;
   Vec4 solid{};                                 ///< kSolid
   Generator generator = Generator::kNormalize;  ///< kGenerate

@@ -247,7 +247,7 @@ LoadResult LoadSceneText(const std::string& name, std::string text, const LoadOp
   // Textures and stage state.
   JsonLocator loc(scene_file->text());
   for (auto& [s, t] : scene->textures) {
-    interp::StageState& st = loaded.stages[s];
+    tex::StageState& st = loaded.stages[s];
     if (t.source != TextureSource::kNone && loaded.use.sampled[s]) {
       auto tex = BuildTexture(t, options.read_image, &error);
       if (!tex) {
@@ -257,7 +257,7 @@ LoadResult LoadSceneText(const std::string& name, std::string text, const LoadOp
                              "textures." + std::to_string(s) + ": " + error);
         continue;
       }
-      st.texture = std::make_shared<const interp::Texture>(std::move(*tex));
+      st.texture = std::make_shared<const tex::Texture>(std::move(*tex));
     }
     st.sampler.filter = t.filter;
     st.sampler.address = t.address;
@@ -270,7 +270,7 @@ LoadResult LoadSceneText(const std::string& name, std::string text, const LoadOp
   if (scene_diags.HasErrors()) return finish(&compiled.diagnostics, spans);
 
   // Gradients, evaluated once per pixel.
-  auto fill = [&](const Input& in, std::vector<interp::Float4>* px) {
+  auto fill = [&](const Input& in, std::vector<tex::Float4>* px) {
     if (!in.gradient || in.from_geometry) return;
     px->resize(size_t(scene->width) * scene->height);
     for (int y = 0; y < scene->height; ++y)

@@ -11,10 +11,10 @@
 
 #include "frontend/diagnostics.h"
 #include "frontend/ir/program.h"
+#include "frontend/semantics/numeric_model.h"
 #include "frontend/source.h"
 #include "runtime/geometry/mesh.h"
 #include "runtime/interpreter/interpreter.h"
-#include "runtime/numeric/numeric_model.h"
 #include "runtime/scene/image.h"
 #include "runtime/scene/scene.h"
 
@@ -44,13 +44,13 @@ void CheckResources(const Scene& scene, const ShaderUse& use, const SourceFile& 
 
 /// Builds the interpreter's texture for one scene texture (image files through `read_image`,
 /// which may be empty when the scene has none). On failure returns nullopt and sets `error`.
-std::optional<interp::Texture> BuildTexture(const Texture& t, const ImageReader& read_image,
-                                            std::string* error);
+std::optional<tex::Texture> BuildTexture(const Texture& t, const ImageReader& read_image,
+                                         std::string* error);
 
 /// The procedural textures, exposed for tests.
-interp::Texture GenerateNormalizeCube(int size, TexelFormat format);
-interp::Texture GenerateChecker(const Texture& t);
-interp::Texture GeneratePow(const Texture& t);
+tex::Texture GenerateNormalizeCube(int size, TexelFormat format);
+tex::Texture GenerateChecker(const Texture& t);
+tex::Texture GeneratePow(const Texture& t);
 
 struct LoadedScene {
   Scene scene;
@@ -60,10 +60,10 @@ struct LoadedScene {
   ShaderUse use;
   /// Stage state for the interpreter: texture (null where the scene has none), sampler and
   /// bump-environment values.
-  interp::StageArray stages{};
+  tex::StageArray stages{};
   /// Per-pixel values of the gradient inputs (W*H each); constant inputs stay empty.
-  std::array<std::vector<interp::Float4>, 2> color_pixels;
-  std::array<std::vector<interp::Float4>, 6> texcoord_pixels;
+  std::array<std::vector<tex::Float4>, 2> color_pixels;
+  std::array<std::vector<tex::Float4>, 6> texcoord_pixels;
   /// Scenes with "geometry": the projected mesh with its per-vertex outputs, and the
   /// reference rasterizer's coverage (W*H, 1 = covered). The geometry inputs' pixel arrays
   /// above hold the rasterizer's perspective-correct interpolation (0 where not covered).
@@ -110,7 +110,7 @@ struct ProbeResult {
   const Expect* expect = nullptr;
   bool applies = true;  ///< false when the entry is restricted to other profiles
   std::array<uint8_t, 4> rgba8{};
-  interp::Float4 rgba{};
+  tex::Float4 rgba{};
   bool discarded = false;
   bool covered = true;  ///< false where the scene's mesh does not cover the pixel
   std::optional<float> depth;
@@ -127,7 +127,7 @@ std::vector<ProbeResult> CheckExpectations(const Scene& scene, const interp::Out
 
 /// Gives every pixel that `covered` (W*H) marks as not covered the clear colour (r0 and its
 /// UNORM8 value, as for a discarded pixel) and clears its discard flag.
-void ApplyCoverage(const std::vector<uint8_t>& covered, const interp::Float4& clear,
+void ApplyCoverage(const std::vector<uint8_t>& covered, const tex::Float4& clear,
                    interp::Output* out);
 
 }  // namespace ps1x::scene

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "runtime/interpreter/semantics.h"
+#include "frontend/semantics/semantics.h"
 #include "runtime/scene/scene_loader.h"
 
 namespace ps1x::scene {
@@ -19,13 +19,12 @@ std::string RenderReference(const LoadedScene& scene, const NumericModel& model,
   return error;
 }
 
-void ApplyCoverage(const std::vector<uint8_t>& covered, const interp::Float4& clear,
+void ApplyCoverage(const std::vector<uint8_t>& covered, const tex::Float4& clear,
                    interp::Output* out) {
   for (size_t i = 0; i < covered.size() && i < out->rgba8.size(); ++i) {
     if (covered[i]) continue;
     out->color[i] = clear;
-    for (int c = 0; c < 4; ++c)
-      out->rgba8[i][size_t(c)] = interp::sem::OutputUnorm8(clear[size_t(c)]);
+    for (int c = 0; c < 4; ++c) out->rgba8[i][size_t(c)] = sem::OutputUnorm8(clear[size_t(c)]);
     if (i < out->discarded.size()) out->discarded[i] = 0;
   }
 }

@@ -12,16 +12,16 @@ namespace {
 #define PS1X_FORMAT_NAMES \
   { "rgba8", "v8u8", "q8w8v8u8", "x8l8v8u8", "l6v5u5", "v16u16", "r16", "l16", "rgba32f" }
 
-// One texel's raw codes, interp::ComponentCount(f) of them, each within its range.
+// One texel's raw codes, tex::ComponentCount(f) of them, each within its range.
 bool ParseCodes(Reader& r, const Json& j, const std::string& path, TexelFormat f,
                 std::vector<double>* out) {
-  int count = interp::ComponentCount(f);
+  int count = tex::ComponentCount(f);
   bool is_float = f == TexelFormat::kRgba32f;
   if (!j.is_array() || int(j.size()) != count) {
     r.Error(path, kWrongType,
             "expected an array of " + std::to_string(count) +
                 (is_float ? " numbers" : " integer codes") + " for " +
-                std::string(interp::FormatName(f)) + ", got " +
+                std::string(tex::FormatName(f)) + ", got " +
                 (j.is_array() ? "an array of " + std::to_string(j.size()) : TypeName(j)));
     return false;
   }
@@ -32,7 +32,7 @@ bool ParseCodes(Reader& r, const Json& j, const std::string& path, TexelFormat f
       if (!v) return false;
       out->push_back(*v);
     } else {
-      interp::CodeRange range = interp::ComponentRange(f, c);
+      tex::CodeRange range = tex::ComponentRange(f, c);
       auto v = r.Integer(j[c], cp, int64_t(range.min), int64_t(range.max));
       if (!v) return false;
       out->push_back(double(*v));
@@ -107,7 +107,7 @@ class TextureParser {
   void ParseType(bool has_source) {
     if (j_.contains("type")) {
       auto i = r_.Choice(j_["type"], Key("type"), {"1d", "2d", "3d", "cube"});
-      constexpr TextureType kTypes[] = {TextureType::k1D, TextureType::k2D, TextureType::k3D,
+      constexpr TextureType kTypes[] = {TextureType::k1d, TextureType::k2d, TextureType::k3d,
                                         TextureType::kCube};
       if (i)
         t_.type = kTypes[*i];
@@ -123,7 +123,7 @@ class TextureParser {
     if (!j_.contains("format")) return;
     constexpr std::string_view kNames[] = PS1X_FORMAT_NAMES;
     auto i = r_.Choice(j_["format"], Key("format"), PS1X_FORMAT_NAMES);
-    auto f = i ? interp::FormatFromName(kNames[*i]) : std::nullopt;
+    auto f = i ? tex::FormatFromName(kNames[*i]) : std::nullopt;
     if (f)
       t_.format = *f;
     else
@@ -159,12 +159,12 @@ class TextureParser {
 
   // Checks the dimensions against the type and the texel limit.
   bool SetSize(std::vector<int64_t>& dims, const std::string& sp) {
-    size_t want = t_.type == TextureType::k1D ? 1 : t_.type == TextureType::k3D ? 3 : 2;
+    size_t want = t_.type == TextureType::k1d ? 1 : t_.type == TextureType::k3d ? 3 : 2;
     if (t_.type == TextureType::kCube && dims.size() == 1) dims.push_back(dims[0]);
-    if (t_.type == TextureType::k1D && dims.size() == 2 && dims[1] == 1) dims.pop_back();
+    if (t_.type == TextureType::k1d && dims.size() == 2 && dims[1] == 1) dims.pop_back();
     if (dims.size() != want) {
       r_.Error(sp, kWrongType,
-               "a " + std::string(interp::TypeName(t_.type)) + " texture takes " +
+               "a " + std::string(TextureTypeName(t_.type)) + " texture takes " +
                    (want == 1   ? "one size"
                     : want == 2 ? "[width, height]"
                                 : "[width, height, depth]"));
@@ -193,7 +193,7 @@ class TextureParser {
     t_.source = TextureSource::kImage;
     std::filesystem::path p(*s);
     t_.image = (p.is_absolute() ? p : base_ / p).lexically_normal().string();
-    if (t_.type != TextureType::k2D && t_.type != TextureType::k1D) {
+    if (t_.type != TextureType::k2d && t_.type != TextureType::k1d) {
       r_.Error(Key("image"), kBadValue,
                "image files can only fill 1d and 2d textures; use texels for 3d and cube");
       Fail();
@@ -220,12 +220,12 @@ class TextureParser {
       r_.Error(tp, kTextureData,
                "expected " + std::to_string(want) + " texels for size " +
                    std::to_string(t_.size[0]) + "x" + std::to_string(t_.size[1]) +
-                   (t_.type == TextureType::k3D ? "x" + std::to_string(t_.size[2]) : "") +
+                   (t_.type == TextureType::k3d ? "x" + std::to_string(t_.size[2]) : "") +
                    (t_.type == TextureType::kCube ? " times 6 faces" : "") + ", got " +
                    std::to_string(tx.size()));
       Fail();
     } else {
-      t_.codes.reserve(want * size_t(interp::ComponentCount(t_.format)));
+      t_.codes.reserve(want * size_t(tex::ComponentCount(t_.format)));
       for (size_t i = 0; i < want && ok_; ++i)
         if (!ParseCodes(r_, tx[i], Join(tp, std::to_string(i)), t_.format, &t_.codes)) Fail();
     }
@@ -278,7 +278,7 @@ class TextureParser {
   }
 
   void ParseChecker() {
-    if (t_.type != TextureType::k2D) {
+    if (t_.type != TextureType::k2d) {
       r_.Error(Key("type"), kBadValue, "generate 'checker' makes a 2d texture");
       Fail();
     }
@@ -327,7 +327,7 @@ class TextureParser {
   }
 
   void ParsePow() {
-    if (t_.type != TextureType::k1D && t_.type != TextureType::k2D) {
+    if (t_.type != TextureType::k1d && t_.type != TextureType::k2d) {
       r_.Error(Key("type"), kBadValue, "generate 'pow' makes a 1d texture");
       Fail();
     }
@@ -356,7 +356,7 @@ class TextureParser {
     t_.format = t_.bits == 16 ? TexelFormat::kL16 : TexelFormat::kRgba8;
     if (j_.contains("size")) {
       TextureType keep = t_.type;
-      t_.type = TextureType::k1D;  // the table is one row
+      t_.type = TextureType::k1d;  // the table is one row
       if (!ParseSize()) Fail();
       t_.type = keep;
     } else {

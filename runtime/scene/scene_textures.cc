@@ -8,7 +8,7 @@
 
 namespace ps1x::scene {
 
-interp::Texture GenerateNormalizeCube(int size, TexelFormat format) {
+tex::Texture GenerateNormalizeCube(int size, TexelFormat format) {
   const bool signed_format = format == TexelFormat::kQ8w8v8u8;
   const int n = size;
   std::vector<double> codes;
@@ -50,12 +50,12 @@ interp::Texture GenerateNormalizeCube(int size, TexelFormat format) {
       }
     }
   }
-  return *interp::MakeTexture(interp::TextureType::kCube, n, n, 1,
-                              signed_format ? TexelFormat::kQ8w8v8u8 : TexelFormat::kRgba8,
-                              std::move(codes));
+  return *tex::MakeTexture(TextureType::kCube, n, n, 1,
+                           signed_format ? TexelFormat::kQ8w8v8u8 : TexelFormat::kRgba8,
+                           std::move(codes));
 }
 
-interp::Texture GenerateChecker(const Texture& t) {
+tex::Texture GenerateChecker(const Texture& t) {
   std::vector<double> codes;
   codes.reserve(t.TexelCount() * 4);
   for (int y = 0; y < t.size[1]; ++y)
@@ -63,11 +63,11 @@ interp::Texture GenerateChecker(const Texture& t) {
       int which = (x / t.cell[0] + y / t.cell[1]) % 2;
       for (int c = 0; c < 4; ++c) codes.push_back(t.colors[which][c]);
     }
-  return *interp::MakeTexture(interp::TextureType::k2D, t.size[0], t.size[1], 1,
-                              TexelFormat::kRgba8, std::move(codes));
+  return *tex::MakeTexture(TextureType::k2d, t.size[0], t.size[1], 1, TexelFormat::kRgba8,
+                           std::move(codes));
 }
 
-interp::Texture GeneratePow(const Texture& t) {
+tex::Texture GeneratePow(const Texture& t) {
   const int n = t.size[0];
   std::vector<double> codes;
   for (int i = 0; i < n; ++i) {
@@ -79,24 +79,24 @@ interp::Texture GeneratePow(const Texture& t) {
       codes.insert(codes.end(), {k, k, k, 255.0});
     }
   }
-  return *interp::MakeTexture(
-      t.type == TextureType::k2D ? interp::TextureType::k2D : interp::TextureType::k1D, n, 1, 1,
-      t.bits == 16 ? TexelFormat::kL16 : TexelFormat::kRgba8, std::move(codes));
+  return *tex::MakeTexture(t.type == TextureType::k2d ? TextureType::k2d : TextureType::k1d, n, 1,
+                           1, t.bits == 16 ? TexelFormat::kL16 : TexelFormat::kRgba8,
+                           std::move(codes));
 }
 
-std::optional<interp::Texture> BuildTexture(const Texture& t, const ImageReader& read_image,
-                                            std::string* error) {
-  std::optional<interp::Texture> out;
+std::optional<tex::Texture> BuildTexture(const Texture& t, const ImageReader& read_image,
+                                         std::string* error) {
+  std::optional<tex::Texture> out;
   switch (t.source) {
     case TextureSource::kNone:
       *error = "stage " + std::to_string(t.stage) + " has no texels";
       return std::nullopt;
     case TextureSource::kTexels:
-      out = interp::MakeTexture(t.type, t.size[0], t.size[1], t.size[2], t.format, t.codes);
+      out = tex::MakeTexture(t.type, t.size[0], t.size[1], t.size[2], t.format, t.codes);
       break;
     case TextureSource::kSolid: {
       size_t n = t.type == TextureType::kCube ? 6 : 1;
-      out = interp::MakeFloatTexture(t.type, 1, 1, 1, std::vector<interp::Float4>(n, t.solid));
+      out = tex::MakeFloatTexture(t.type, 1, 1, 1, std::vector<tex::Float4>(n, t.solid));
       break;
     }
     case TextureSource::kImage: {
@@ -106,20 +106,20 @@ std::optional<interp::Texture> BuildTexture(const Texture& t, const ImageReader&
         return std::nullopt;
       }
       if (!read_image(t.image, &image, error)) return std::nullopt;
-      if (t.type == TextureType::k1D && image.height != 1) {
+      if (t.type == TextureType::k1d && image.height != 1) {
         *error = "image '" + t.image + "' of a 1d texture must be one row high, not " +
                  std::to_string(image.height);
         return std::nullopt;
       }
       if (image.is_8bit) {
         std::vector<double> codes(image.rgba8.begin(), image.rgba8.end());
-        out = interp::MakeTexture(t.type, image.width, image.height, 1, TexelFormat::kRgba8,
-                                  std::move(codes));
+        out = tex::MakeTexture(t.type, image.width, image.height, 1, TexelFormat::kRgba8,
+                               std::move(codes));
       } else {
-        std::vector<interp::Float4> texels(size_t(image.width) * image.height);
+        std::vector<tex::Float4> texels(size_t(image.width) * image.height);
         for (size_t i = 0; i < texels.size(); ++i)
           for (int c = 0; c < 4; ++c) texels[i][c] = image.rgba[i * 4 + c];
-        out = interp::MakeFloatTexture(t.type, image.width, image.height, 1, std::move(texels));
+        out = tex::MakeFloatTexture(t.type, image.width, image.height, 1, std::move(texels));
       }
       break;
     }

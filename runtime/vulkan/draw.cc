@@ -79,23 +79,23 @@ Status CheckRequest(const Context& ctx, const DrawRequest& req) {
     if (Status s = add_binding(t.set, t.binding); !s) return s;
     const std::string where = "the texture at " + BindingName(t.set, t.binding);
     if (!t.texture) return Invalid(where + " has no texture");
-    const interp::Texture& tex = *t.texture;
+    const tex::Texture& tex = *t.texture;
     if (tex.width <= 0 || tex.height <= 0 || tex.depth <= 0 || tex.faces <= 0)
       return Invalid(where + " has an empty size");
-    const bool cube = tex.type == interp::TextureType::kCube;
+    const bool cube = tex.type == TextureType::kCube;
     if (cube != (tex.faces == 6) || (!cube && tex.faces != 1))
       return Invalid(where + " must have 6 faces exactly when it is a cube map");
     if (cube && tex.width != tex.height) return Invalid(where + " has non-square cube faces");
-    if (tex.type != interp::TextureType::k3D && tex.depth != 1)
+    if (tex.type != TextureType::k3d && tex.depth != 1)
       return Invalid(where + " has slices but is not a 3d texture");
-    if (tex.type == interp::TextureType::k1D && tex.height != 1)
+    if (tex.type == TextureType::k1d && tex.height != 1)
       return Invalid(where + " is 1d but has more than one row");
     if (tex.texels.size() != tex.TexelCount())
       return Invalid(where + " has " + std::to_string(tex.texels.size()) +
                      " texels, its size needs " + std::to_string(tex.TexelCount()));
     uint32_t max_dim = lim.maxImageDimension2D;
-    if (tex.type == interp::TextureType::k1D) max_dim = lim.maxImageDimension1D;
-    if (tex.type == interp::TextureType::k3D) max_dim = lim.maxImageDimension3D;
+    if (tex.type == TextureType::k1d) max_dim = lim.maxImageDimension1D;
+    if (tex.type == TextureType::k3d) max_dim = lim.maxImageDimension3D;
     if (cube) max_dim = lim.maxImageDimensionCube;
     if (uint32_t(std::max({tex.width, tex.height, tex.depth})) > max_dim)
       return Unsupported(where + " is larger than the device's " + std::to_string(max_dim) +
@@ -140,29 +140,29 @@ Status CheckRequest(const Context& ctx, const DrawRequest& req) {
   return {};
 }
 
-VkImageViewType ViewType(interp::TextureType t) {
+VkImageViewType ViewType(TextureType t) {
   switch (t) {
-    case interp::TextureType::k1D:
+    case TextureType::k1d:
       return VK_IMAGE_VIEW_TYPE_1D;
-    case interp::TextureType::k2D:
+    case TextureType::k2d:
       return VK_IMAGE_VIEW_TYPE_2D;
-    case interp::TextureType::k3D:
+    case TextureType::k3d:
       return VK_IMAGE_VIEW_TYPE_3D;
-    case interp::TextureType::kCube:
+    case TextureType::kCube:
       return VK_IMAGE_VIEW_TYPE_CUBE;
   }
   return VK_IMAGE_VIEW_TYPE_2D;
 }
 
-VkSamplerAddressMode AddressMode(interp::AddressMode m) {
+VkSamplerAddressMode AddressMode(tex::AddressMode m) {
   switch (m) {
-    case interp::AddressMode::kWrap:
+    case tex::AddressMode::kWrap:
       return VK_SAMPLER_ADDRESS_MODE_REPEAT;
-    case interp::AddressMode::kClamp:
+    case tex::AddressMode::kClamp:
       return VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-    case interp::AddressMode::kMirror:
+    case tex::AddressMode::kMirror:
       return VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT;
-    case interp::AddressMode::kBorder:
+    case tex::AddressMode::kBorder:
       return VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER;
   }
   return VK_SAMPLER_ADDRESS_MODE_REPEAT;
@@ -197,17 +197,16 @@ struct TextureResources {
 
 Result<TextureResources> CreateTexture(const Context& ctx, const TextureBinding& t,
                                        std::vector<std::string>& notes) {
-  const interp::Texture& tex = *t.texture;
+  const tex::Texture& tex = *t.texture;
   const std::string where = "the texture at " + BindingName(t.set, t.binding);
   VkFormatFeatureFlags features =
       VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT | VK_FORMAT_FEATURE_TRANSFER_DST_BIT;
-  if (t.sampler.filter == interp::Filter::kLinear)
+  if (t.sampler.filter == tex::Filter::kLinear)
     features |= VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
   if (!ctx.FormatSupports(kFloatFormat, features))
-    return Unsupported(
-        where + " needs R32G32B32A32_SFLOAT sampling" +
-        (t.sampler.filter == interp::Filter::kLinear ? " with linear filtering" : "") +
-        ", which the device lacks");
+    return Unsupported(where + " needs R32G32B32A32_SFLOAT sampling" +
+                       (t.sampler.filter == tex::Filter::kLinear ? " with linear filtering" : "") +
+                       ", which the device lacks");
   TextureResources out;
   const VkDeviceSize bytes = tex.texels.size() * sizeof(Float4);
   auto staging = CreateHostBuffer(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
@@ -216,14 +215,14 @@ Result<TextureResources> CreateTexture(const Context& ctx, const TextureBinding&
   std::memcpy(out.staging.mapped, tex.texels.data(), bytes);
 
   auto ici = Info<VkImageCreateInfo>(VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO);
-  ici.imageType = tex.type == interp::TextureType::k1D   ? VK_IMAGE_TYPE_1D
-                  : tex.type == interp::TextureType::k3D ? VK_IMAGE_TYPE_3D
-                                                         : VK_IMAGE_TYPE_2D;
+  ici.imageType = tex.type == TextureType::k1d   ? VK_IMAGE_TYPE_1D
+                  : tex.type == TextureType::k3d ? VK_IMAGE_TYPE_3D
+                                                 : VK_IMAGE_TYPE_2D;
   ici.format = kFloatFormat;
   ici.extent = {uint32_t(tex.width), uint32_t(tex.height), uint32_t(tex.depth)};
   ici.mipLevels = 1;
   ici.arrayLayers = uint32_t(tex.faces);
-  if (tex.type == interp::TextureType::kCube) ici.flags = VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT;
+  if (tex.type == TextureType::kCube) ici.flags = VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT;
   ici.samples = VK_SAMPLE_COUNT_1_BIT;
   ici.tiling = VK_IMAGE_TILING_OPTIMAL;
   ici.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
@@ -237,10 +236,9 @@ Result<TextureResources> CreateTexture(const Context& ctx, const TextureBinding&
   if (!view) return view.error();
   out.view = std::move(*view);
 
-  const interp::SamplerState& s = t.sampler;
+  const tex::SamplerState& s = t.sampler;
   auto sci = Info<VkSamplerCreateInfo>(VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO);
-  const VkFilter filter =
-      s.filter == interp::Filter::kLinear ? VK_FILTER_LINEAR : VK_FILTER_NEAREST;
+  const VkFilter filter = s.filter == tex::Filter::kLinear ? VK_FILTER_LINEAR : VK_FILTER_NEAREST;
   sci.magFilter = filter;
   sci.minFilter = filter;
   sci.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
@@ -250,7 +248,7 @@ Result<TextureResources> CreateTexture(const Context& ctx, const TextureBinding&
   sci.minLod = 0.0f;
   sci.maxLod = 0.0f;
   const bool uses_border = std::any_of(s.address.begin(), s.address.end(),
-                                       [](auto m) { return m == interp::AddressMode::kBorder; });
+                                       [](auto m) { return m == tex::AddressMode::kBorder; });
   auto custom = Info<VkSamplerCustomBorderColorCreateInfoEXT>(
       VK_STRUCTURE_TYPE_SAMPLER_CUSTOM_BORDER_COLOR_CREATE_INFO_EXT);
   sci.borderColor = NearestBorderColor(s.border);
@@ -274,8 +272,7 @@ Result<TextureResources> CreateTexture(const Context& ctx, const TextureBinding&
   return out;
 }
 
-void RecordTextureUpload(VkCommandBuffer cmd, const TextureResources& t,
-                         const interp::Texture& tex) {
+void RecordTextureUpload(VkCommandBuffer cmd, const TextureResources& t, const tex::Texture& tex) {
   VkImage image = t.image.image.get();
   const uint32_t layers = uint32_t(tex.faces);
   TransitionImage(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, layers, VK_IMAGE_LAYOUT_UNDEFINED,

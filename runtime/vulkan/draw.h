@@ -25,7 +25,7 @@
 // rasterizer's rounding (which the capture records).
 //
 // Textures are uploaded as VK_FORMAT_R32G32B32A32_SFLOAT holding the texels ALREADY DECODED
-// to float (interp::Texture::texels), so the GPU and the reference interpreter sample
+// to float (tex::Texture::texels), so the GPU and the reference interpreter sample
 // identical texel values whatever the scene's texel format. One mip level.
 //
 // Only the resources the request lists are created: no descriptor for an unused stage, no
@@ -40,7 +40,7 @@
 #include <string>
 #include <vector>
 
-#include "runtime/interpreter/texture.h"
+#include "runtime/texture/texture.h"
 #include "runtime/vulkan/context.h"
 #include "runtime/vulkan/result.h"
 
@@ -71,8 +71,8 @@ struct Varying {
 struct TextureBinding {
   uint32_t set = 0;
   uint32_t binding = 0;
-  std::shared_ptr<const interp::Texture> texture;
-  interp::SamplerState sampler;
+  std::shared_ptr<const tex::Texture> texture;
+  tex::SamplerState sampler;
 };
 
 struct UniformBuffer {

@@ -3,44 +3,16 @@
 #include <cstring>
 #include <string>
 
-#include "runtime/interpreter/semantics.h"
+#include "frontend/semantics/semantics.h"
 
 namespace ps1x::vulkan {
 namespace {
-
-interp::TextureType ToInterp(backend::TextureType t) {
-  switch (t) {
-    case backend::TextureType::k1d:
-      return interp::TextureType::k1D;
-    case backend::TextureType::k2d:
-      return interp::TextureType::k2D;
-    case backend::TextureType::k3d:
-      return interp::TextureType::k3D;
-    case backend::TextureType::kCube:
-      return interp::TextureType::kCube;
-  }
-  return interp::TextureType::k2D;
-}
 
 void Put(std::vector<uint8_t>& block, uint32_t offset, const Float4& v) {
   std::memcpy(block.data() + offset, v.data(), sizeof(Float4));
 }
 
 }  // namespace
-
-backend::TextureType SamplerDimension(interp::TextureType t) {
-  switch (t) {
-    case interp::TextureType::k1D:
-      return backend::TextureType::k1d;
-    case interp::TextureType::k2D:
-      return backend::TextureType::k2d;
-    case interp::TextureType::k3D:
-      return backend::TextureType::k3d;
-    case interp::TextureType::kCube:
-      return backend::TextureType::kCube;
-  }
-  return backend::TextureType::k2d;
-}
 
 Result<DrawRequest> MakeDrawRequest(const backend::Reflection& reflection,
                                     std::vector<uint32_t> spirv, const ShaderBindings& bindings,
@@ -75,13 +47,13 @@ Result<DrawRequest> MakeDrawRequest(const backend::Reflection& reflection,
   for (const backend::StageUse& s : reflection.stages) {
     if (!s.sampled) continue;
     const std::string name = "texture stage " + std::to_string(s.stage);
-    if (s.stage < 0 || s.stage >= interp::kMaxStages)
+    if (s.stage < 0 || s.stage >= tex::kMaxStages)
       return Error{ErrorKind::kInvalidRequest, name + " does not exist"};
-    const interp::StageState& st = bindings.stages[s.stage];
+    const tex::StageState& st = bindings.stages[s.stage];
     if (!st.texture)
       return Error{ErrorKind::kInvalidRequest,
                    "the shader samples " + name + ", which has no texture"};
-    if (st.texture->type != ToInterp(s.type))
+    if (st.texture->type != s.type)
       return Error{
           ErrorKind::kInvalidRequest,
           "the texture bound to " + name + " does not have the type the shader was translated for"};
@@ -100,12 +72,12 @@ Result<DrawRequest> MakeDrawRequest(const backend::Reflection& reflection,
     // are undefined. The shader clamps again (a no-op) and quantizes.
     for (int i = 0; i < backend::kMaxConstants; ++i) {
       Float4 c = bindings.constants[i];
-      for (float& x : c) x = interp::sem::Clamp(x, -1.0f, 1.0f);
+      for (float& x : c) x = sem::Clamp(x, -1.0f, 1.0f);
       Put(ub.data, backend::kConstantsOffset + 16 * i, c);
     }
     if (reflection.uniform_size >= backend::kUniformSizeWithBump) {
       for (int s = 0; s < backend::kMaxStages; ++s) {
-        const interp::StageState& st = bindings.stages[s];
+        const tex::StageState& st = bindings.stages[s];
         Put(ub.data, backend::kBumpEnvOffset + 16 * s, st.bumpenv);
         Put(ub.data, backend::kBumpLumOffset + 16 * s, {st.lscale, st.loffset, 0, 0});
       }

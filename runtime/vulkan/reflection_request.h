@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "backend/reflection.h"
-#include "runtime/interpreter/texture.h"
+#include "runtime/texture/texture.h"
 #include "runtime/vulkan/draw.h"
 #include "runtime/vulkan/result.h"
 
@@ -29,12 +29,8 @@ struct ShaderBindings {
   std::array<std::optional<InputGradient>, 2> colors;     ///< v0, v1
   std::array<std::optional<InputGradient>, 6> texcoords;  ///< t0..t5 (coordinate sets)
   std::array<Float4, 8> constants{};                      ///< c0..c7 as the API sets them
-  interp::StageArray stages{};  ///< textures, samplers and bump-environment values
+  tex::StageArray stages{};  ///< textures, samplers and bump-environment values
 };
-
-/// The sampler dimension a translated shader declares for a stage holding a texture of `type`
-/// (the variant key of backend::Variant).
-backend::TextureType SamplerDimension(interp::TextureType type);
 
 /// The request for `spirv` (the shader `reflection` describes) at width x height. Errors are
 /// kInvalidRequest naming the input or stage the bindings lack.

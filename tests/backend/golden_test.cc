@@ -68,7 +68,7 @@ GoldenCase ParseDirectives(const fs::path& shader) {
       }
     } else if (auto w2 = take("glsl-sampler")) {
       for (const std::string& p : *w2) {
-        auto t = backend::ParseTextureType(p.substr(2));
+        auto t = ps1x::ParseTextureType(p.substr(2));
         EXPECT_TRUE(p.size() > 2 && p[1] == '=' && t) << shader << ": bad sampler " << p;
         if (t) c.variant.type[p[0] - '0'] = *t;
       }
@@ -165,13 +165,13 @@ TEST(GlslCorpus, EveryValidShaderCompilesForEveryProfileAndVariant) {
     if (!program) continue;  // invalid on purpose; the frontend tests cover it
     SCOPED_TRACE(path.string());
     for (const char* profile : {"float", "clamp", "fixed8", "fixed12"}) {
-      for (backend::TextureType type : {backend::TextureType::k2d, backend::TextureType::kCube,
-                                        backend::TextureType::k3d, backend::TextureType::k1d}) {
-        SCOPED_TRACE(std::string(profile) + " " + std::string(backend::TextureTypeName(type)));
+      for (TextureType type :
+           {TextureType::k2d, TextureType::kCube, TextureType::k3d, TextureType::k1d}) {
+        SCOPED_TRACE(std::string(profile) + " " + std::string(ps1x::TextureTypeName(type)));
         glsl::Options options;
         options.model = *ResolveNumericModel(profile, program->version.code(), nullptr);
         options.variant.type.fill(type);
-        options.variant.projected.fill(type == backend::TextureType::k2d ? 4 : 0);
+        options.variant.projected.fill(type == TextureType::k2d ? 4 : 0);
         Diagnostics diags;
         auto out = glsl::Generate(*program, options, diags);
         ASSERT_TRUE(out) << diags.Format(SourceFile(path.string(), ReadFile(path)));

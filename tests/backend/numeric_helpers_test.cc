@@ -8,7 +8,7 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "runtime/interpreter/semantics.h"
+#include "frontend/semantics/semantics.h"
 
 namespace ps1x::glsl {
 namespace {
@@ -87,7 +87,7 @@ TEST(NumericEmitter, Fixed8QuantizesBy255WithoutADivision) {
   EXPECT_TRUE(Has(h, "precise vec4 r = roundEven(v);")) << h;
   // k / 255 as (k * hi) + (k * lo): OpFDiv may be 2.5 ULP off on a device, a multiply and
   // an add are correctly rounded (semantics.h Quantize).
-  const interp::sem::QuantizeStep step = interp::sem::QuantizeStepOf(255.0f);
+  const sem::QuantizeStep step = sem::QuantizeStepOf(255.0f);
   EXPECT_TRUE(Has(h, "precise vec4 q = (r * " + FloatLiteral(step.hi) + ") + (r * " +
                          FloatLiteral(step.lo) + ");"))
       << h;

@@ -16,7 +16,7 @@
 #include "frontend/frontend.h"
 #include "frontend/ir/printer.h"
 #include "frontend/parser_codes.h"
-#include "runtime/numeric/numeric_model.h"
+#include "frontend/semantics/numeric_model.h"
 #include "tests/bytecode/test_corpus.h"
 #include "tests/support/files.h"
 #include "tests/support/golden.h"

@@ -36,8 +36,7 @@ struct FakeGpu {
       auto it = map.find(i);
       for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)
-          c.values.push_back(it != map.end() ? it->second.At(x, y, w, h)
-                                             : interp::Float4{0, 0, 0, 1});
+          c.values.push_back(it != map.end() ? it->second.At(x, y, w, h) : tex::Float4{0, 0, 0, 1});
       inputs.push_back(std::move(c));
     };
     for (int i = 0; i < 2; ++i)
@@ -48,7 +47,7 @@ struct FakeGpu {
     interp::Inputs in = InputsFromCapture(ls, inputs);
     in.stages = req.stages;
     if (linear_as_point)
-      for (auto& s : in.stages) s.sampler.filter = interp::Filter::kPoint;
+      for (auto& s : in.stages) s.sampler.filter = tex::Filter::kPoint;
     NumericModel model = *req.model;
     if (cube_ties) model.filter.cube_ties = *cube_ties;
     if (filter_math) model.filter.math = *filter_math;
@@ -304,7 +303,7 @@ TEST(CrossCheckTest, GpuFailuresAreReturned) {
 TEST(InputsFromCaptureTest, CapturedArraysReplaceTheScenesInputs) {
   scene::LoadedScene ls = Load(kGradientScene);
   std::vector<CapturedInput> captured = {
-      {"v0", std::vector<interp::Float4>(4, {1, 0, 0, 1})}, {"t9", {}}, {"v1", {}}};
+      {"v0", std::vector<tex::Float4>(4, {1, 0, 0, 1})}, {"t9", {}}, {"v1", {}}};
   interp::Inputs in = InputsFromCapture(ls, captured);
   ASSERT_EQ(in.colors[0].pixels.size(), 4u);
   EXPECT_EQ(in.colors[0].pixels[3][0], 1.0f);

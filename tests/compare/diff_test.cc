@@ -128,7 +128,7 @@ TEST(CompareInputTest, ReportsPixelsOffTheAnalyticGradient) {
   in.top_left = {0, 0, 0, 1};
   in.top_right = {1, 0, 0, 1};
   in.bottom_left = {0, 0, 0, 1};
-  std::vector<interp::Float4> captured = {{0.25f, 0, 0, 1}, {0.75f, 0, 0, 1}};
+  std::vector<tex::Float4> captured = {{0.25f, 0, 0, 1}, {0.75f, 0, 0, 1}};
   InputDeviation same = CompareInput("t0", captured, in, 2, 1);
   EXPECT_EQ(same.pixels, 2u);
   EXPECT_EQ(same.differing, 0u);

@@ -200,7 +200,7 @@ TEST(DivergenceTest, ValueComparison) {
   EXPECT_FALSE(SameValue(8.0f, 8.0003f, false));
 }
 
-void PutVec4(std::vector<uint8_t>& b, size_t index, const interp::Float4& v) {
+void PutVec4(std::vector<uint8_t>& b, size_t index, const tex::Float4& v) {
   std::memcpy(b.data() + index * 16, v.data(), 16);
 }
 

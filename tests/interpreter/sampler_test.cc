@@ -4,16 +4,16 @@
 
 #include <cmath>
 
-#include "runtime/interpreter/sampler.h"
+#include "runtime/texture/sampler.h"
 
-namespace ps1x::interp {
+namespace ps1x::tex {
 namespace {
 
 // A w x 1 rgba32f texture whose texel i holds (i, 0, 0, 1).
 Texture Ramp(int w) {
   std::vector<Float4> texels;
   for (int i = 0; i < w; ++i) texels.push_back({float(i), 0, 0, 1});
-  return *MakeFloatTexture(TextureType::k2D, w, 1, 1, texels);
+  return *MakeFloatTexture(TextureType::k2d, w, 1, 1, texels);
 }
 
 float SampleR(const Texture& t, const SamplerState& s, float u, float v = 0.5f) {
@@ -56,7 +56,7 @@ TEST(SamplerTest, PointAddressModes) {
 TEST(SamplerTest, AddressModesPerAxis) {
   // 2x2 texture; u wraps, v clamps: (u, v) = (1.25, 1.25) -> x = floor(2.5) = 2 -> 0,
   // y = 2 -> 1. Texel (x, y) holds R = x + 2y, so R = 2.
-  auto t = *MakeFloatTexture(TextureType::k2D, 2, 2, 1,
+  auto t = *MakeFloatTexture(TextureType::k2d, 2, 2, 1,
                              {{0, 0, 0, 1}, {1, 0, 0, 1}, {2, 0, 0, 1}, {3, 0, 0, 1}});
   SamplerState s;
   s.address = {AddressMode::kWrap, AddressMode::kClamp, AddressMode::kWrap};
@@ -87,7 +87,7 @@ TEST(SamplerTest, BilinearWeights) {
   // 2x2, R = x + 2y; at (0.5, 0.375): a = 0.5, b = 0.25 (x' = 0.5, y' = 0.25).
   // w00 = 0.375, w10 = 0.375, w01 = 0.125, w11 = 0.125:
   // 0.375*0 + 0.375*1 + 0.125*2 + 0.125*3 = 1.0
-  auto t = *MakeFloatTexture(TextureType::k2D, 2, 2, 1,
+  auto t = *MakeFloatTexture(TextureType::k2d, 2, 2, 1,
                              {{0, 0, 0, 1}, {1, 0, 0, 1}, {2, 0, 0, 1}, {3, 0, 0, 1}});
   SamplerState s;
   s.filter = Filter::kLinear;
@@ -124,7 +124,7 @@ TEST(SamplerTest, FixedSubtexelWeights) {
 TEST(SamplerTest, LavapipeLerpIsFused) {
   // Texels 0.2f and 0.9f at u = 0.35: w = (0.35f * 2) - 0.5f, and the result is
   // fma(w, 0.9f - 0.2f, 0.2f): the exact w * d + 0.2f (exact in double) rounded once.
-  auto t = *MakeFloatTexture(TextureType::k1D, 2, 1, 1, {{0.2f, 0, 0, 1}, {0.9f, 0, 0, 1}});
+  auto t = *MakeFloatTexture(TextureType::k1d, 2, 1, 1, {{0.2f, 0, 0, 1}, {0.9f, 0, 0, 1}});
   SamplerState s;
   s.filter = Filter::kLinear;
   s.SetAddress(AddressMode::kClamp);
@@ -171,7 +171,7 @@ TEST(SamplerTest, TrilinearVolume) {
   // 2x2x2, R = x + 2y + 4z; the centre weighs each texel 1/8: (0 + ... + 7) / 8 = 3.5.
   std::vector<Float4> texels;
   for (int i = 0; i < 8; ++i) texels.push_back({float(i), 0, 0, 1});
-  auto t = *MakeFloatTexture(TextureType::k3D, 2, 2, 2, texels);
+  auto t = *MakeFloatTexture(TextureType::k3d, 2, 2, 2, texels);
   SamplerState s;
   s.filter = Filter::kLinear;
   const float centre[4] = {0.5f, 0.5f, 0.5f, 1};
@@ -183,7 +183,7 @@ TEST(SamplerTest, TrilinearVolume) {
 }
 
 TEST(SamplerTest, OneDimensionalIgnoresV) {
-  Texture t = *MakeFloatTexture(TextureType::k1D, 4, 1, 1,
+  Texture t = *MakeFloatTexture(TextureType::k1d, 4, 1, 1,
                                 {{0, 0, 0, 1}, {1, 0, 0, 1}, {2, 0, 0, 1}, {3, 0, 0, 1}});
   SamplerState s;
   EXPECT_EQ(SampleR(t, s, 0.6f, 123.0f), 2);  // floor(2.4)
@@ -295,4 +295,4 @@ TEST(SamplerTest, UnboundStageAndBadCoordinates) {
 }
 
 }  // namespace
-}  // namespace ps1x::interp
+}  // namespace ps1x::tex

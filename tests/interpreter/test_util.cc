@@ -58,7 +58,7 @@ Trace RunPixel(std::string_view text, std::string_view precision, Inputs inputs)
 }
 
 std::shared_ptr<const Texture> Solid(Float4 value) {
-  auto t = MakeFloatTexture(TextureType::k2D, 1, 1, 1, {value});
+  auto t = MakeFloatTexture(TextureType::k2d, 1, 1, 1, {value});
   EXPECT_TRUE(t.has_value());
   return std::make_shared<const Texture>(*t);
 }
@@ -67,7 +67,7 @@ std::shared_ptr<const Texture> Grid(int n) {
   std::vector<double> codes;
   for (int y = 0; y < n; ++y)
     for (int x = 0; x < n; ++x) codes.insert(codes.end(), {x * 64.0, y * 64.0, 0, 255});
-  auto t = MakeTexture(TextureType::k2D, n, n, 1, TexelFormat::kRgba8, codes);
+  auto t = MakeTexture(TextureType::k2d, n, n, 1, TexelFormat::kRgba8, codes);
   EXPECT_TRUE(t.has_value());
   return std::make_shared<const Texture>(*t);
 }

@@ -5,8 +5,19 @@
 #include <string_view>
 
 #include "frontend/ir/program.h"
+#include "frontend/semantics/numeric_model.h"
 #include "runtime/interpreter/interpreter.h"
-#include "runtime/numeric/numeric_model.h"
+
+namespace ps1x::interp {
+// The texture model's names, as the interpreter's tests use them.
+using tex::AddressMode;
+using tex::Filter;
+using tex::MakeFloatTexture;
+using tex::MakeTexture;
+using tex::SamplerState;
+using tex::TexelFormat;
+using tex::Texture;
+}  // namespace ps1x::interp
 
 namespace ps1x::interp::testing {
 

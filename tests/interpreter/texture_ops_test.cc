@@ -25,7 +25,7 @@ std::shared_ptr<const Texture> Volume() {
     for (int y = 0; y < 4; ++y)
       for (int x = 0; x < 4; ++x) codes.insert(codes.end(), {x * 64.0, y * 64.0, z * 64.0, 255});
   return std::make_shared<const Texture>(
-      *MakeTexture(TextureType::k3D, 4, 4, 4, TexelFormat::kRgba8, codes));
+      *MakeTexture(TextureType::k3d, 4, 4, 4, TexelFormat::kRgba8, codes));
 }
 
 // A 4x4 cube map whose texel (x, y) of face f holds (40f, 60x, 60y, 255).
@@ -264,7 +264,7 @@ TEST(TextureOpsTest, Texdp3AndTexdp3tex) {
               {0.75f, 0.75f, 0.75f, 0.75f});
   // A 1d texture with R codes 0, 64, 128, 192: 0.75 * 4 = 3 -> texel 3.
   in.stages[1].texture = std::make_shared<const Texture>(
-      *MakeTexture(TextureType::k1D, 4, 1, 1, TexelFormat::kRgba8,
+      *MakeTexture(TextureType::k1d, 4, 1, 1, TexelFormat::kRgba8,
                    {0, 0, 0, 255, 64, 0, 0, 255, 128, 0, 0, 255, 192, 0, 0, 255}));
   EXPECT_EQ(RunPixel("ps.1.2\ntex t0\ntexdp3tex t1, t0\nmov r0, t1\n", "float", in).rgba8,
             (Rgba8{192, 0, 0, 255}));

@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "runtime/interpreter/texture.h"
+#include "runtime/texture/texture.h"
 
-namespace ps1x::interp {
+namespace ps1x::tex {
 namespace {
 
 Float4 Decode(TexelFormat f, std::vector<double> codes) {
@@ -73,25 +73,25 @@ TEST(TextureTest, Names) {
                  TexelFormat::kR16, TexelFormat::kL16, TexelFormat::kRgba32f})
     EXPECT_EQ(FormatFromName(FormatName(f)), f);
   EXPECT_EQ(FormatFromName("bogus"), std::nullopt);
-  EXPECT_EQ(TypeFromName("cube"), TextureType::kCube);
-  EXPECT_EQ(TypeName(TextureType::k3D), "3d");
+  EXPECT_EQ(ParseTextureType("cube"), TextureType::kCube);
+  EXPECT_EQ(TextureTypeName(TextureType::k3d), "3d");
 }
 
 TEST(TextureTest, LayoutAndShapeChecks) {
   // 2x2x2 volume: x fastest, then y, then z.
   std::vector<double> codes;
   for (int i = 0; i < 8; ++i) codes.insert(codes.end(), {double(i), 0, 0, 0});
-  auto t = MakeTexture(TextureType::k3D, 2, 2, 2, TexelFormat::kRgba8, codes);
+  auto t = MakeTexture(TextureType::k3d, 2, 2, 2, TexelFormat::kRgba8, codes);
   ASSERT_TRUE(t.has_value());
   EXPECT_EQ(t->At(1, 0, 0)[0], 1.0f * (1.0f / 255.0f));
   EXPECT_EQ(t->At(0, 1, 0)[0], 2.0f * (1.0f / 255.0f));
   EXPECT_EQ(t->At(0, 0, 1)[0], 4.0f * (1.0f / 255.0f));
   // Wrong code count, zero size, non-square cube.
-  EXPECT_FALSE(MakeTexture(TextureType::k2D, 2, 2, 1, TexelFormat::kRgba8, {0, 0, 0}));
-  EXPECT_FALSE(MakeTexture(TextureType::k2D, 0, 2, 1, TexelFormat::kRgba8, {}));
+  EXPECT_FALSE(MakeTexture(TextureType::k2d, 2, 2, 1, TexelFormat::kRgba8, {0, 0, 0}));
+  EXPECT_FALSE(MakeTexture(TextureType::k2d, 0, 2, 1, TexelFormat::kRgba8, {}));
   EXPECT_FALSE(MakeFloatTexture(TextureType::kCube, 2, 1, 1, std::vector<Float4>(12)));
   EXPECT_TRUE(MakeFloatTexture(TextureType::kCube, 2, 2, 1, std::vector<Float4>(24)));
 }
 
 }  // namespace
-}  // namespace ps1x::interp
+}  // namespace ps1x::tex

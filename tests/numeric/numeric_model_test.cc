@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "runtime/numeric/numeric_model.h"
+#include "frontend/semantics/numeric_model.h"
 
 namespace ps1x {
 namespace {

@@ -8,10 +8,10 @@
 #include <limits>
 #include <string>
 
-#include "runtime/interpreter/semantics.h"
-#include "runtime/numeric/numeric_model.h"
+#include "frontend/semantics/numeric_model.h"
+#include "frontend/semantics/semantics.h"
 
-namespace ps1x::interp::sem {
+namespace ps1x::sem {
 namespace {
 
 NumericModel Profile(const char* name, int version) {
@@ -109,4 +109,4 @@ TEST(QuantizeExhaustiveTest, SpecialValues) {
 }
 
 }  // namespace
-}  // namespace ps1x::interp::sem
+}  // namespace ps1x::sem

@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "runtime/interpreter/semantics.h"
+#include "frontend/semantics/semantics.h"
 
-namespace ps1x::interp::sem {
+namespace ps1x::sem {
 namespace {
 
 NumericModel Step(float scale, Rounding r) {
@@ -143,4 +143,4 @@ TEST(SemanticsTest, OutputConversion) {
 }
 
 }  // namespace
-}  // namespace ps1x::interp::sem
+}  // namespace ps1x::sem

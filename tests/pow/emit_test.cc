@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "frontend/frontend.h"
+#include "frontend/semantics/numeric_model.h"
 #include "runtime/interpreter/interpreter.h"
-#include "runtime/numeric/numeric_model.h"
 
 namespace ps1x::pow {
 namespace {
@@ -102,7 +102,7 @@ std::vector<float> RunOverCodes(const ir::Program& p, float v1) {
   std::string error;
   std::optional<NumericModel> model = ResolveNumericModel("float", p.version.code(), &error);
   EXPECT_TRUE(model.has_value()) << error;
-  std::vector<interp::Float4> x(256);
+  std::vector<tex::Float4> x(256);
   for (int c = 0; c < 256; ++c) x[c] = {c / 255.0f, c / 255.0f, c / 255.0f, c / 255.0f};
   interp::Inputs in;
   in.width = 256;

@@ -18,7 +18,7 @@ double Remeasure(const std::string& text, const NumericModel& model, double n) {
   FrontendResult r = CompileText(file);
   EXPECT_FALSE(r.diagnostics.HasErrors()) << r.diagnostics.Format(file);
   if (!r.program) return INFINITY;
-  std::vector<interp::Float4> x(256);
+  std::vector<tex::Float4> x(256);
   for (int c = 0; c < 256; ++c) x[c] = {c / 255.0f, c / 255.0f, c / 255.0f, c / 255.0f};
   interp::Inputs in;
   in.width = 256;

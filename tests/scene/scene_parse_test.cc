@@ -196,7 +196,7 @@ TEST(SceneParseTest, ParsesTextureState) {
                        "projected": 3}}})");
   ASSERT_TRUE(p.scene) << p.text;
   const Texture& t = p.scene->textures.at(2);
-  EXPECT_EQ(t.type, TextureType::k3D);
+  EXPECT_EQ(t.type, TextureType::k3d);
   EXPECT_EQ(t.size, (std::array<int, 3>{1, 2, 3}));
   EXPECT_EQ(t.format, TexelFormat::kL6v5u5);
   ASSERT_EQ(t.codes.size(), 18u);  // 6 texels of 3 components

@@ -85,7 +85,7 @@ TEST(TexelConventionTest, SignedCodesDecodeAsD3D) {
 TEST(GeneratorTest, NormalizeCubeFaceCentres) {
   // Size 1: each face's only texel points along its axis. +X = (1, 0, 0) encodes as
   // round(255 * (n * 0.5 + 0.5)) = (255, 128, 128) (127.5 rounds half away from zero).
-  interp::Texture t = GenerateNormalizeCube(1, TexelFormat::kRgba8);
+  tex::Texture t = GenerateNormalizeCube(1, TexelFormat::kRgba8);
   ASSERT_EQ(t.faces, 6);
   ASSERT_EQ(t.codes.size(), 24u);
   const double want[6][3] = {{255, 128, 128}, {0, 128, 128},   {128, 255, 128},
@@ -99,12 +99,12 @@ TEST(GeneratorTest, NormalizeCubeCornerTexel) {
   // Size 2, face +X, texel (0, 0): sc = tc = -0.5, direction (1, -tc, -sc) = (1, 0.5, 0.5),
   // length sqrt(1.5) = 1.224745; n = (0.816497, 0.408248, 0.408248);
   // codes round(255 * (n / 2 + 0.5)) = round(231.603) = 232, round(179.552) = 180.
-  interp::Texture t = GenerateNormalizeCube(2, TexelFormat::kRgba8);
+  tex::Texture t = GenerateNormalizeCube(2, TexelFormat::kRgba8);
   EXPECT_EQ(t.codes[0], 232);
   EXPECT_EQ(t.codes[1], 180);
   EXPECT_EQ(t.codes[2], 180);
   // Signed: round(127 * n) = round(103.695) = 104, round(51.847) = 52.
-  interp::Texture s = GenerateNormalizeCube(2, TexelFormat::kQ8w8v8u8);
+  tex::Texture s = GenerateNormalizeCube(2, TexelFormat::kQ8w8v8u8);
   EXPECT_EQ(s.format, TexelFormat::kQ8w8v8u8);
   EXPECT_EQ(s.codes[0], 104);
   EXPECT_EQ(s.codes[1], 52);
@@ -118,11 +118,11 @@ TEST(GeneratorTest, PowTable) {
   // round(195.23) = 195; 16 bits: round(65535 y) = 1024 (1023.98), 9216 (9215.86),
   // 25600 (25599.6), 50175 (50175.23).
   Texture t;
-  t.type = TextureType::k1D;
+  t.type = TextureType::k1d;
   t.size = {4, 1, 1};
   t.exponent = 2;
   t.bits = 8;
-  interp::Texture p8 = GeneratePow(t);
+  tex::Texture p8 = GeneratePow(t);
   ASSERT_EQ(p8.codes.size(), 16u);
   EXPECT_EQ(p8.codes[0], 4);
   EXPECT_EQ(p8.codes[4], 36);
@@ -131,7 +131,7 @@ TEST(GeneratorTest, PowTable) {
   EXPECT_EQ(p8.codes[13], 195);
   EXPECT_EQ(p8.codes[15], 255);
   t.bits = 16;
-  interp::Texture p16 = GeneratePow(t);
+  tex::Texture p16 = GeneratePow(t);
   ASSERT_EQ(p16.codes.size(), 4u);
   EXPECT_EQ(p16.format, TexelFormat::kL16);
   EXPECT_EQ(p16.codes[0], 1024);
@@ -146,7 +146,7 @@ TEST(GeneratorTest, Checker) {
   t.size = {4, 2, 1};
   t.cell = {2, 1};
   t.colors = {{{1, 2, 3, 4}, {5, 6, 7, 8}}};
-  interp::Texture c = GenerateChecker(t);
+  tex::Texture c = GenerateChecker(t);
   ASSERT_EQ(c.codes.size(), 32u);
   auto first = [&](int x, int y) { return c.codes[(size_t(y) * 4 + x) * 4]; };
   EXPECT_EQ(first(0, 0), 1);

@@ -326,7 +326,7 @@ void main() { o = vec4(1.0); })");
   EXPECT_EQ(kind_of(twice), invalid);
 
   DrawRequest short_texels = good;
-  auto tex = std::make_shared<interp::Texture>();
+  auto tex = std::make_shared<tex::Texture>();
   tex->width = 2;
   tex->height = 2;
   tex->texels.resize(3);
@@ -338,15 +338,15 @@ void main() { o = vec4(1.0); })");
   EXPECT_EQ(kind_of(no_texture), invalid);
 
   DrawRequest same_binding = good;
-  auto ok_tex = std::make_shared<interp::Texture>();
+  auto ok_tex = std::make_shared<tex::Texture>();
   ok_tex->texels.resize(1);
   same_binding.textures = {TextureBinding{0, 0, ok_tex, {}}};
   same_binding.uniforms = UniformBuffer{0, 0, std::vector<uint8_t>(16)};
   EXPECT_EQ(kind_of(same_binding), invalid);
 
   DrawRequest bad_cube = good;
-  auto cube = std::make_shared<interp::Texture>();
-  cube->type = interp::TextureType::kCube;
+  auto cube = std::make_shared<tex::Texture>();
+  cube->type = TextureType::kCube;
   cube->width = 2;
   cube->height = 1;
   cube->faces = 6;

@@ -16,15 +16,15 @@ namespace {
 
 using TextureTest = VulkanTest;
 
-std::shared_ptr<interp::Texture> MakeTexture(interp::TextureType type, int w, int h, int d,
-                                             std::vector<Float4> texels) {
-  auto t = std::make_shared<interp::Texture>();
+std::shared_ptr<tex::Texture> MakeTexture(TextureType type, int w, int h, int d,
+                                          std::vector<Float4> texels) {
+  auto t = std::make_shared<tex::Texture>();
   t->type = type;
   t->width = w;
   t->height = h;
   t->depth = d;
-  t->faces = type == interp::TextureType::kCube ? 6 : 1;
-  t->format = interp::TexelFormat::kRgba32f;
+  t->faces = type == TextureType::kCube ? 6 : 1;
+  t->format = tex::TexelFormat::kRgba32f;
   t->texels = std::move(texels);
   return t;
 }
@@ -58,8 +58,8 @@ TEST_F(TextureTest, PointSamplingReturnsTheExactTexel) {
   DrawRequest req;
   req.width = 4;
   req.height = 3;
-  req.textures = {TextureBinding{0, 0, MakeTexture(interp::TextureType::k2D, 4, 3, 1, texels),
-                                 interp::SamplerState{}}};
+  req.textures = {
+      TextureBinding{0, 0, MakeTexture(TextureType::k2d, 4, 3, 1, texels), tex::SamplerState{}}};
   std::string table = "  vec4 expected[12] = vec4[12](";
   for (int i = 0; i < 12; ++i) {
     table += i ? ",\n  " : "\n  ";
@@ -89,8 +89,8 @@ TEST_F(TextureTest, TwoDimensionalLayoutIsRowMajorTopFirst) {
   DrawRequest req;
   req.width = 3;
   req.height = 2;
-  req.textures = {TextureBinding{0, 0, MakeTexture(interp::TextureType::k2D, 3, 2, 1, texels),
-                                 interp::SamplerState{}}};
+  req.textures = {
+      TextureBinding{0, 0, MakeTexture(TextureType::k2d, 3, 2, 1, texels), tex::SamplerState{}}};
   req.fragment_spirv = Fragment(R"(#version 450
 layout(set = 0, binding = 0) uniform sampler2D s0;
 layout(location = 0) out vec4 o;
@@ -105,9 +105,9 @@ TEST_F(TextureTest, OneDimensionalTexture) {
   req.height = 1;
   req.textures = {TextureBinding{
       0, 3,
-      MakeTexture(interp::TextureType::k1D, 4, 1, 1,
+      MakeTexture(TextureType::k1d, 4, 1, 1,
                   {Code(1, 2, 3, 4), Code(5, 6, 7, 8), Code(9, 10, 11, 12), Code(13, 14, 15, 16)}),
-      interp::SamplerState{}}};
+      tex::SamplerState{}}};
   req.fragment_spirv = Fragment(R"(#version 450
 layout(set = 0, binding = 3) uniform sampler1D s3;
 layout(location = 0) out vec4 o;
@@ -126,8 +126,8 @@ TEST_F(TextureTest, VolumeTextureLayout) {
   DrawRequest req;
   req.width = 4;
   req.height = 2;
-  req.textures = {TextureBinding{0, 1, MakeTexture(interp::TextureType::k3D, 2, 2, 2, texels),
-                                 interp::SamplerState{}}};
+  req.textures = {
+      TextureBinding{0, 1, MakeTexture(TextureType::k3d, 2, 2, 2, texels), tex::SamplerState{}}};
   req.fragment_spirv = Fragment(R"(#version 450
 layout(set = 0, binding = 1) uniform sampler3D s1;
 layout(location = 0) out vec4 o;
@@ -151,8 +151,8 @@ TEST_F(TextureTest, CubeFacesAreInVulkanOrder) {
   DrawRequest req;
   req.width = 6;
   req.height = 1;
-  req.textures = {TextureBinding{0, 2, MakeTexture(interp::TextureType::kCube, 1, 1, 1, texels),
-                                 interp::SamplerState{}}};
+  req.textures = {
+      TextureBinding{0, 2, MakeTexture(TextureType::kCube, 1, 1, 1, texels), tex::SamplerState{}}};
   req.fragment_spirv = Fragment(R"(#version 450
 layout(set = 0, binding = 2) uniform samplerCube s2;
 layout(location = 0) out vec4 o;
@@ -167,12 +167,12 @@ void main() { o = texture(s2, axes[int(gl_FragCoord.x)]); })");
 // u = -0.5 with border reads the border colour.
 TEST_F(TextureTest, AddressModesAndBorderColour) {
   auto tex =
-      MakeTexture(interp::TextureType::k2D, 4, 1, 1,
+      MakeTexture(TextureType::k2d, 4, 1, 1,
                   {Code(1, 0, 0, 255), Code(2, 0, 0, 255), Code(3, 0, 0, 255), Code(4, 0, 0, 255)});
-  interp::SamplerState wrap, clamp, border;
-  wrap.SetAddress(interp::AddressMode::kWrap);
-  clamp.SetAddress(interp::AddressMode::kClamp);
-  border.SetAddress(interp::AddressMode::kBorder);
+  tex::SamplerState wrap, clamp, border;
+  wrap.SetAddress(tex::AddressMode::kWrap);
+  clamp.SetAddress(tex::AddressMode::kClamp);
+  border.SetAddress(tex::AddressMode::kBorder);
   border.border = Code(51, 102, 153, 204);
   DrawRequest req;
   req.width = 3;
@@ -207,15 +207,14 @@ void main() {
 // Linear filtering halfway between two texels averages them (0 and 1 -> 0.5 -> 128 or 127
 // depending on the filter weight precision, so only the range is checked).
 TEST_F(TextureTest, LinearFilterBlendsNeighbours) {
-  interp::SamplerState linear;
-  linear.filter = interp::Filter::kLinear;
-  linear.SetAddress(interp::AddressMode::kClamp);
+  tex::SamplerState linear;
+  linear.filter = tex::Filter::kLinear;
+  linear.SetAddress(tex::AddressMode::kClamp);
   DrawRequest req;
   req.width = 1;
   req.height = 1;
   req.textures = {TextureBinding{
-      0, 0,
-      MakeTexture(interp::TextureType::k2D, 2, 1, 1, {Code(0, 0, 0, 0), Code(255, 255, 255, 255)}),
+      0, 0, MakeTexture(TextureType::k2d, 2, 1, 1, {Code(0, 0, 0, 0), Code(255, 255, 255, 255)}),
       linear}};
   req.fragment_spirv = Fragment(R"(#version 450
 layout(set = 0, binding = 0) uniform sampler2D s0;

@@ -68,7 +68,7 @@ ShaderBindings Bindings() {
                                            {0.2f, 0.85f, 0.7f - 0.1f * float(i), 1}};
   b.constants[0] = {0.3f, -0.6f, 0.55f, 0.25f};
   b.constants[1] = {0.7f, 0.45f, -0.2f, 0.9f};
-  auto tex = std::make_shared<interp::Texture>();
+  auto tex = std::make_shared<tex::Texture>();
   tex->width = 4;
   tex->height = 4;
   for (int i = 0; i < 16; ++i)
@@ -78,13 +78,13 @@ ShaderBindings Bindings() {
   return b;
 }
 
-interp::Float4 Vec4At(const std::vector<uint8_t>& bytes, size_t index) {
-  interp::Float4 v{};
+tex::Float4 Vec4At(const std::vector<uint8_t>& bytes, size_t index) {
+  tex::Float4 v{};
   if ((index + 1) * 16 <= bytes.size()) std::memcpy(v.data(), bytes.data() + index * 16, 16);
   return v;
 }
 
-bool SameBits(const interp::Float4& a, const interp::Float4& b) {
+bool SameBits(const tex::Float4& a, const tex::Float4& b) {
   return std::memcmp(a.data(), b.data(), 16) == 0;
 }
 
@@ -127,7 +127,7 @@ void CheckShader(TraceTest& test, const std::string& text) {
 
   const size_t n = traced.program->instructions.size();
   ASSERT_EQ(ref.steps.size(), n);
-  EXPECT_EQ(Vec4At(t.storage, 0), (interp::Float4{1, float(n), 0, 0}));
+  EXPECT_EQ(Vec4At(t.storage, 0), (tex::Float4{1, float(n), 0, 0}));
   int compared = 0;
   for (size_t k = 0; k < n; ++k) {
     const ir::Instruction& inst = traced.program->instructions[k];
@@ -135,7 +135,7 @@ void CheckShader(TraceTest& test, const std::string& text) {
       continue;
     const size_t base = backend::TraceRecordBase(uint32_t(k + 1));
     const int i = inst.dst.reg.index;
-    interp::Float4 gpu, cpu;
+    tex::Float4 gpu, cpu;
     if (inst.dst.reg.file == ir::RegFile::kTemp) {
       gpu = Vec4At(t.storage, base + backend::kTraceSlotR + size_t(i));
       cpu = ref.steps[k].registers.r[size_t(i)];
@@ -153,7 +153,7 @@ void CheckShader(TraceTest& test, const std::string& text) {
   const size_t end = backend::TraceRecordBase(uint32_t(n + 1));
   EXPECT_EQ(Vec4At(t.storage, end)[3], 1.0f);
   ASSERT_FALSE(ref.discarded);
-  const interp::Float4 codes = Vec4At(t.storage, end + 1);
+  const tex::Float4 codes = Vec4At(t.storage, end + 1);
   const size_t pixel = (size_t(kY) * kW + kX) * 4;
   for (size_t c = 0; c < 4; ++c) {
     EXPECT_EQ(codes[c], float(ref.rgba8[c]));
@@ -161,7 +161,7 @@ void CheckShader(TraceTest& test, const std::string& text) {
   }
   // Another pixel's fragment stored nothing: everything past the buffer's records that no
   // shader line writes is still zero (record 0's unused slot 15).
-  EXPECT_EQ(Vec4At(t.storage, backend::TraceRecordBase(0) + 15), (interp::Float4{0, 0, 0, 0}));
+  EXPECT_EQ(Vec4At(t.storage, backend::TraceRecordBase(0) + 15), (tex::Float4{0, 0, 0, 0}));
 }
 
 TEST_F(TraceTest, Ps11TextureArithmeticAndPairMatchTheInterpreter) {

@@ -39,8 +39,8 @@ Translated Translate(const std::string& text) {
   return {*words, out->reflection};
 }
 
-std::shared_ptr<interp::Texture> Solid(const Float4& c) {
-  auto t = std::make_shared<interp::Texture>();
+std::shared_ptr<tex::Texture> Solid(const Float4& c) {
+  auto t = std::make_shared<tex::Texture>();
   t->texels = {c};
   return t;
 }
@@ -103,7 +103,7 @@ TEST_F(TranslatedTest, BumpMatrixOfTheStageIsInTheUniformBlock) {
   b.texcoords[1] =
       InputGradient{{0.125f, 0.125f, 0, 1}, {0.125f, 0.125f, 0, 1}, {0.125f, 0.125f, 0, 1}};
   b.stages[0].texture = Solid({0.5f, 0.5f, 1, 1});
-  auto tex = std::make_shared<interp::Texture>();
+  auto tex = std::make_shared<tex::Texture>();
   tex->width = 4;
   tex->height = 4;
   for (int i = 0; i < 16; ++i) tex->texels.push_back({i / 255.0f, 0, 0, 1});

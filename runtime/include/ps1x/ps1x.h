@@ -28,6 +28,8 @@
 #include <string_view>
 #include <vector>
 
+#include "texture_type.h"
+
 namespace ps1x {
 
 inline constexpr int kVersionMajor = 0;
@@ -103,12 +105,8 @@ std::optional<NumericProfile> ResolvePrecision(std::string_view precision, int v
 // ---------------------------------------------------------------------------------------------
 // Compiling
 
-/// Dimension of the texture bound at a stage. ps.1.x declares none, so the application
-/// states it, and one compiled shader serves one choice per stage.
-enum class TextureType : uint8_t { k1d, k2d, k3d, kCube };
-
-/// "1d", "2d", "3d", "cube".
-std::string_view TextureTypeName(TextureType type);
+// TextureType (the dimension of the texture bound at a stage), TextureTypeName and
+// ParseTextureType are defined in <ps1x/texture_type.h>, included above.
 
 /// A macro for the preprocessor, as `-D NAME=VALUE` on the command line.
 struct MacroDefine {

@@ -1,4 +1,4 @@
-#include "runtime/numeric/numeric_model.h"
+#include "frontend/semantics/numeric_model.h"
 
 #include <charconv>
 #include <cmath>

@@ -9,8 +9,8 @@
 #include <string>
 
 #include "backend/glsl/writer.h"
+#include "frontend/semantics/numeric_model.h"
 #include "runtime/interpreter/interpreter.h"
-#include "runtime/numeric/numeric_model.h"
 #include "runtime/scene/scene_loader.h"
 #include "runtime/vulkan/context.h"
 #include "runtime/vulkan/draw.h"
@@ -27,7 +27,7 @@ struct SceneDrawRequest {
 /// translated or the request is invalid.
 std::optional<SceneDrawRequest> MakeSceneDrawRequest(const scene::LoadedScene& ls,
                                                      const NumericModel& model,
-                                                     const interp::StageArray& stages,
+                                                     const tex::StageArray& stages,
                                                      const std::optional<glsl::TraceOptions>& trace,
                                                      std::string* error);
 

@@ -1,10 +1,10 @@
-#include "runtime/interpreter/texture.h"
+#include "runtime/texture/texture.h"
 
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
 
-namespace ps1x::interp {
+namespace ps1x::tex {
 namespace {
 
 struct FormatRow {
@@ -34,13 +34,6 @@ const FormatRow& Row(TexelFormat f) {
   return kFormats[0];
 }
 
-constexpr std::pair<TextureType, std::string_view> kTypes[] = {
-    {TextureType::k1D, "1d"},
-    {TextureType::k2D, "2d"},
-    {TextureType::k3D, "3d"},
-    {TextureType::kCube, "cube"},
-};
-
 int64_t ClampCode(double c, const CodeRange& r) {
   if (!(c >= r.min)) c = r.min;  // NaN reads as the minimum
   if (c > r.max) c = r.max;
@@ -68,18 +61,6 @@ std::string_view FormatName(TexelFormat format) {
 std::optional<TexelFormat> FormatFromName(std::string_view name) {
   for (const FormatRow& r : kFormats)
     if (r.name == name) return r.format;
-  return std::nullopt;
-}
-
-std::string_view TypeName(TextureType type) {
-  for (const auto& [t, n] : kTypes)
-    if (t == type) return n;
-  return "2d";
-}
-
-std::optional<TextureType> TypeFromName(std::string_view name) {
-  for (const auto& [t, n] : kTypes)
-    if (n == name) return t;
   return std::nullopt;
 }
 
@@ -132,13 +113,13 @@ bool Texture::Valid() const {
   auto ok = [](int v) { return v >= 1 && v <= kMaxSize; };
   if (!ok(width) || !ok(height) || !ok(depth)) return false;
   switch (type) {
-    case TextureType::k1D:
+    case TextureType::k1d:
       if (height != 1 || depth != 1 || faces != 1) return false;
       break;
-    case TextureType::k2D:
+    case TextureType::k2d:
       if (depth != 1 || faces != 1) return false;
       break;
-    case TextureType::k3D:
+    case TextureType::k3d:
       if (faces != 1) return false;
       break;
     case TextureType::kCube:
@@ -156,8 +137,8 @@ Texture Shape(TextureType type, int width, int height, int depth) {
   Texture t;
   t.type = type;
   t.width = width;
-  t.height = type == TextureType::k1D ? 1 : height;
-  t.depth = type == TextureType::k3D ? depth : 1;
+  t.height = type == TextureType::k1d ? 1 : height;
+  t.depth = type == TextureType::k3d ? depth : 1;
   t.faces = type == TextureType::kCube ? 6 : 1;
   return t;
 }
@@ -189,4 +170,4 @@ std::optional<Texture> MakeFloatTexture(TextureType type, int width, int height,
   return t;
 }
 
-}  // namespace ps1x::interp
+}  // namespace ps1x::tex

@@ -1,11 +1,11 @@
-#include "runtime/interpreter/sampler.h"
+#include "runtime/texture/sampler.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 
-namespace ps1x::interp {
+namespace ps1x::tex {
 namespace {
 
 constexpr float kMaxUnnormalized = 16777216.0f;  // 2^24
@@ -385,11 +385,11 @@ bool OnCubeTie(float x, float y, float z) {
 Float4 SampleTexture(const Texture& texture, const SamplerState& sampler, const float* coord,
                      const FilterModel& filter) {
   switch (texture.type) {
-    case TextureType::k1D:
+    case TextureType::k1d:
       return SampleImage(texture, sampler, coord, 1, 0, sampler.address.data(), filter);
-    case TextureType::k2D:
+    case TextureType::k2d:
       return SampleImage(texture, sampler, coord, 2, 0, sampler.address.data(), filter);
-    case TextureType::k3D:
+    case TextureType::k3d:
       return SampleImage(texture, sampler, coord, 3, 0, sampler.address.data(), filter);
     case TextureType::kCube: {
       CubeFaceCoord fc = SelectCubeFace(coord[0], coord[1], coord[2], filter.cube_ties);
@@ -409,4 +409,4 @@ Float4 Sample(const StageState& stage, const float* coord, const FilterModel& fi
   return SampleTexture(*stage.texture, stage.sampler, coord, filter);
 }
 
-}  // namespace ps1x::interp
+}  // namespace ps1x::tex

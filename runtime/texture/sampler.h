@@ -54,10 +54,10 @@
 // filtering, as Direct3D 8 hardware).
 #pragma once
 
-#include "runtime/interpreter/texture.h"
-#include "runtime/numeric/numeric_model.h"
+#include "frontend/semantics/numeric_model.h"
+#include "runtime/texture/texture.h"
 
-namespace ps1x::interp {
+namespace ps1x::tex {
 
 /// Samples a stage at `coord` (x, y, z, w; meaning per texture type, see semantics.h).
 /// An unbound stage gives (0, 0, 0, 1).
@@ -79,4 +79,4 @@ CubeFaceCoord SelectCubeFace(float x, float y, float z, CubeTieRule rule = CubeT
 /// face depends on the tie rule.
 bool OnCubeTie(float x, float y, float z);
 
-}  // namespace ps1x::interp
+}  // namespace ps1x::tex

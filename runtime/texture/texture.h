@@ -34,11 +34,11 @@
 #include <string_view>
 #include <vector>
 
-namespace ps1x::interp {
+#include "runtime/include/ps1x/texture_type.h"
+
+namespace ps1x::tex {
 
 using Float4 = std::array<float, 4>;
-
-enum class TextureType : uint8_t { k1D, k2D, k3D, kCube };
 
 /// Texel formats. Component order of the raw codes is "lowest bits first", as in Vulkan and
 /// the scene file's `texels` lists.
@@ -65,8 +65,6 @@ CodeRange ComponentRange(TexelFormat format, int i);
 /// Scene-file name of a format (`rgba8`, `v8u8`, ...), and its inverse.
 std::string_view FormatName(TexelFormat format);
 std::optional<TexelFormat> FormatFromName(std::string_view name);
-std::string_view TypeName(TextureType type);
-std::optional<TextureType> TypeFromName(std::string_view name);
 
 /// Decodes one texel's raw components (ComponentCount(format) of them) to float RGBA by the
 /// rules at the top of this file.
@@ -79,7 +77,7 @@ float DecodeUnorm(int64_t code, int bits);
 float DecodeSnorm(int64_t code, int bits);
 
 struct Texture {
-  TextureType type = TextureType::k2D;
+  TextureType type = TextureType::k2d;
   int width = 1;
   int height = 1;  ///< 1 for 1d
   int depth = 1;   ///< slices for 3d, else 1
@@ -145,4 +143,4 @@ struct StageState {
 inline constexpr int kMaxStages = 6;
 using StageArray = std::array<StageState, kMaxStages>;
 
-}  // namespace ps1x::interp
+}  // namespace ps1x::tex

@@ -1,8 +1,9 @@
-// The exact float32 semantics of ps.1.x as executed by ps1x. The reference interpreter
-// (runtime/interpreter) calls the inline functions below, and the GLSL writer (backend/glsl)
-// emits the same operations in the same order, each as its own `precise` float operation, so
-// the two agree bit for bit. Every line below is one correctly rounded float32 operation; a
-// parenthesis is an evaluation order, not a suggestion. Nothing is fused (no FMA).
+// The exact float32 semantics of ps.1.x as executed by ps1x. This module belongs to neither
+// executor: the reference interpreter (runtime/interpreter) calls the inline functions below,
+// and the GLSL writer (backend/glsl) emits the same operations in the same order, each as its
+// own `precise` float operation, so the two agree bit for bit. Every line below is one
+// correctly rounded float32 operation; a parenthesis is an evaluation order, not a suggestion.
+// Nothing is fused (no FMA).
 //
 // NUMBERS
 //   Max(a, b)      = a > b ? a : b          (so Max(NaN, b) = b)
@@ -129,9 +130,9 @@
 #include <cstdint>
 
 #include "frontend/ir/program.h"
-#include "runtime/numeric/numeric_model.h"
+#include "frontend/semantics/numeric_model.h"
 
-namespace ps1x::interp::sem {
+namespace ps1x::sem {
 
 inline float Max(float a, float b) {
   return a > b ? a : b;
@@ -339,4 +340,4 @@ inline uint8_t OutputUnorm8(float x) {
   return static_cast<uint8_t>(RoundEven(Saturate(x) * 255.0f));
 }
 
-}  // namespace ps1x::interp::sem
+}  // namespace ps1x::sem

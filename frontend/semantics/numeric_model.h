@@ -27,7 +27,7 @@ enum class Rounding : uint8_t {
   kFloor,        ///< floor(v)
 };
 
-/// The arithmetic of the texture unit's linear filter (runtime/interpreter/sampler.h and
+/// The arithmetic of the texture unit's linear filter (runtime/texture/sampler.h and
 /// docs/texture-filtering.md give every formula).
 enum class FilterMath : uint8_t {
   /// llvmpipe's float32 datapath, which lavapipe takes for every ps1x texture (they are

@@ -59,15 +59,14 @@ void AttachMesh(const scene::LoadedScene& ls, vulkan::DrawRequest* request) {
 
 std::optional<SceneDrawRequest> MakeSceneDrawRequest(const scene::LoadedScene& ls,
                                                      const NumericModel& model,
-                                                     const interp::StageArray& stages,
+                                                     const tex::StageArray& stages,
                                                      const std::optional<glsl::TraceOptions>& trace,
                                                      std::string* error) {
   const scene::Scene& sc = ls.scene;
   glsl::Options options;
   options.model = model;
-  for (size_t s = 0; s < size_t(interp::kMaxStages); ++s) {
-    if (stages[s].texture)
-      options.variant.type[s] = vulkan::SamplerDimension(stages[s].texture->type);
+  for (size_t s = 0; s < size_t(tex::kMaxStages); ++s) {
+    if (stages[s].texture) options.variant.type[s] = stages[s].texture->type;
     options.variant.projected[s] = uint8_t(stages[s].projected);
   }
   options.trace = trace;

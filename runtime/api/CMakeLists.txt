@@ -10,7 +10,7 @@ target_compile_features(ps1x_api PUBLIC cxx_std_20)
 # The backend targets are defined after runtime/; names are resolved when generating.
 target_link_libraries(ps1x_api
   PUBLIC Vulkan::Headers
-  PRIVATE ps1x_frontend ps1x_semantics ps1x_interp ps1x_scene ps1x_vulkan ps1x_compare ps1x_compare_vulkan
-          ps1x_backend ps1x_spirv)
+  PRIVATE ps1x_frontend ps1x_semantics ps1x_interp ps1x_scene ps1x_image ps1x_vulkan
+          ps1x_vulkan_scene ps1x_compare ps1x_compare_vulkan ps1x_backend ps1x_spirv)
 ps1x_target_warnings(ps1x_api)
 ps1x_no_fp_contract(ps1x_api)

@@ -9,43 +9,39 @@
 #include "runtime/api/internal.h"
 #include "runtime/compare/cross_check.h"
 #include "runtime/compare/report.h"
-#include "runtime/compare/scene_draw.h"
+#include "runtime/compare/vulkan_runner.h"
+#include "runtime/scene/image_io.h"
 #include "runtime/scene/scene_loader.h"
 #include "runtime/vulkan/context.h"
 #include "runtime/vulkan/draw.h"
+#include "runtime/vulkan/scene_draw.h"
 
 namespace ps1x {
 namespace {
 
-struct Drawn {
-  interp::Output frame;
-  std::vector<compare::CapturedInput> inputs;
-  std::vector<std::string> notes;
-  std::optional<Timing> timing;
-};
+// Scenes load their image textures through OpenImageIO, as the command line does.
+scene::LoadOptions SceneLoadOptions() {
+  scene::LoadOptions o;
+  o.read_image = &scene::ReadImage;
+  return o;
+}
 
-// Draws a loaded scene under `model` with `stages` on `context`.
-RunStatus DrawScene(vulkan::Context& context, const scene::LoadedScene& ls,
-                    const NumericModel& model, const tex::StageArray& stages, bool capture,
-                    uint32_t repeat, Drawn* out, std::string* error) {
-  std::optional<compare::SceneDrawRequest> request =
-      compare::MakeSceneDrawRequest(ls, model, stages, std::nullopt, error);
-  if (!request) return RunStatus::kInvalidInput;
-  request->request.capture_inputs = capture;
-  request->request.repeat = repeat;
-  auto drawn = vulkan::Draw(context, request->request);
-  if (!drawn) {
-    *error = "vulkan: " + drawn.error().message;
-    return drawn.error().kind == vulkan::ErrorKind::kNoDevice ? RunStatus::kNoDevice
-                                                              : RunStatus::kDeviceError;
+RunStatus StatusOf(const vulkan::Error& e) {
+  switch (e.kind) {
+    case vulkan::ErrorKind::kNoDevice:
+      return RunStatus::kNoDevice;
+    case vulkan::ErrorKind::kInvalidRequest:
+    case vulkan::ErrorKind::kInvalidInput:
+    case vulkan::ErrorKind::kLimit:
+      return RunStatus::kInvalidInput;
+    case vulkan::ErrorKind::kUnsupported:
+    case vulkan::ErrorKind::kShaderCompile:
+    case vulkan::ErrorKind::kVulkan:
+    case vulkan::ErrorKind::kIo:
+    case vulkan::ErrorKind::kInternal:
+      return RunStatus::kDeviceError;
   }
-  vulkan::DrawResult& r = *drawn;
-  compare::CopyDrawnFrame(r, request->writes_depth, &out->frame);
-  for (vulkan::CapturedInput& c : r.inputs) out->inputs.push_back({c.name, std::move(c.values)});
-  out->notes = std::move(r.notes);
-  if (r.timing)
-    out->timing = Timing{r.timing->median_ms, r.timing->min_ms, r.timing->max_ms, r.timing->runs};
-  return RunStatus::kOk;
+  return RunStatus::kDeviceError;
 }
 
 // The caller's device, or one created for this call into `owned`.
@@ -75,6 +71,7 @@ SceneResult RunLoaded(scene::LoadResult loaded, const SceneOptions& options, Dev
   }
   r.precision = Describe(*model);
   interp::Output out;
+  std::vector<uint8_t> covered;
   if (options.backend == Backend::kReference) {
     r.device = "reference";
     error = scene::RenderReference(ls, *model, &out);
@@ -83,6 +80,7 @@ SceneResult RunLoaded(scene::LoadResult loaded, const SceneOptions& options, Dev
       r.error = error;
       return r;
     }
+    covered = ls.covered;
   } else {
     DeviceResult owned;
     vulkan::Context* context = ObtainContext(device, &owned);
@@ -92,16 +90,23 @@ SceneResult RunLoaded(scene::LoadResult loaded, const SceneOptions& options, Dev
       return r;
     }
     r.device = api::DeviceName(*context);
-    Drawn drawn;
-    r.status = DrawScene(*context, ls, *model, ls.stages, false, options.repeat, &drawn, &error);
-    if (r.status != RunStatus::kOk) {
-      r.error = error;
+    vulkan::SceneDrawOptions draw;
+    draw.repeat = options.repeat;
+    auto drawn = vulkan::DrawScene(*context, ls, *model, draw);
+    if (!drawn) {
+      r.status = StatusOf(drawn.error());
+      r.error = drawn.error().message;
       return r;
     }
-    out = std::move(drawn.frame);
-    r.timing = drawn.timing;
+    out = std::move(drawn->frame);
+    covered = std::move(drawn->covered);
+    if (drawn->timing)
+      r.timing = Timing{drawn->timing->median_ms, drawn->timing->min_ms, drawn->timing->max_ms,
+                        drawn->timing->runs};
   }
-  for (scene::ProbeResult& p : scene::CheckExpectations(ls.scene, out, r.precision)) {
+  // Scenes with a mesh: a probe on a pixel the mesh does not cover fails unless it says so.
+  for (scene::ProbeResult& p :
+       scene::CheckExpectations(ls.scene, out, r.precision, ls.mesh ? &covered : nullptr)) {
     Probe probe;
     if (p.expect) probe.pixel = p.expect->pixel;
     probe.rgba8 = p.rgba8;
@@ -125,18 +130,19 @@ SceneResult RunLoaded(scene::LoadResult loaded, const SceneOptions& options, Dev
 }  // namespace
 
 SceneResult RunScene(const std::string& path, const SceneOptions& options, Device* device) {
-  return RunLoaded(scene::LoadScene(path), options, device);
+  return RunLoaded(scene::LoadScene(path, SceneLoadOptions()), options, device);
 }
 
 SceneResult RunSceneText(const std::string& name, std::string text, const SceneOptions& options,
                          Device* device) {
-  return RunLoaded(scene::LoadSceneText(name, std::move(text)), options, device);
+  return RunLoaded(scene::LoadSceneText(name, std::move(text), SceneLoadOptions()), options,
+                   device);
 }
 
 std::vector<CheckResult> CheckScene(const std::string& path, const CheckOptions& options,
                                     Device* device) {
   std::vector<CheckResult> results;
-  scene::LoadResult loaded = scene::LoadScene(path);
+  scene::LoadResult loaded = scene::LoadScene(path, SceneLoadOptions());
   auto fail = [&](RunStatus status, std::string precision, std::string error) {
     CheckResult c;
     c.status = status;
@@ -158,20 +164,7 @@ std::vector<CheckResult> CheckScene(const std::string& path, const CheckOptions&
          device ? "the device has been destroyed" : owned.error);
     return results;
   }
-  compare::GpuRunner runner = [context](const compare::GpuRequest& req, compare::GpuRun* run,
-                                        std::string* error) {
-    Drawn drawn;
-    RunStatus s = DrawScene(*context, *req.scene, *req.model, req.stages, req.capture_inputs, 0,
-                            &drawn, error);
-    if (s != RunStatus::kOk)
-      return s == RunStatus::kNoDevice ? compare::GpuStatus::kNoDevice
-                                       : compare::GpuStatus::kInvalidInput;
-    run->frame = std::move(drawn.frame);
-    run->inputs = std::move(drawn.inputs);
-    run->device = api::DeviceName(*context);
-    run->notes = std::move(drawn.notes);
-    return compare::GpuStatus::kOk;
-  };
+  const compare::GpuRunner runner = compare::VulkanRunner(context);
   std::vector<std::string> names =
       options.precisions.empty() ? scene::ScenePrecisions(ls.scene) : options.precisions;
   for (const std::string& name : names) {

@@ -29,7 +29,8 @@ if(TARGET ps1x_backend AND TARGET ps1x_spirv)
 endif()
 # `run --backend vulkan`: the headless Vulkan runtime (needs the GLSL writer and glslang).
 if(TARGET ps1x_vulkan AND TARGET ps1x_backend AND TARGET ps1x_spirv AND TARGET ps1x_scene)
-  target_link_libraries(ps1x PRIVATE ps1x_vulkan ps1x_backend ps1x_spirv ps1x_compare_vulkan)
+  target_link_libraries(ps1x PRIVATE ps1x_vulkan ps1x_vulkan_scene ps1x_backend ps1x_spirv
+                                    ps1x_compare_vulkan)
   target_compile_definitions(ps1x PRIVATE PS1X_HAVE_VULKAN)
 else()
   # Without the Vulkan runtime the hook is not compiled (run reports the backend missing).

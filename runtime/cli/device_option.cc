@@ -5,8 +5,8 @@
 #include "runtime/cli/output.h"
 
 #ifdef PS1X_HAVE_VULKAN
-#include "runtime/compare/scene_draw.h"
 #include "runtime/vulkan/context.h"
+#include "runtime/vulkan/scene_draw.h"
 #endif
 
 namespace ps1x::cli {
@@ -21,12 +21,12 @@ bool ApplyDeviceOption(const std::string& selection, std::string* error) {
 #ifdef PS1X_HAVE_VULKAN
   if (!selection.empty()) {
     vulkan::ContextOptions options;
-    if (!compare::ParseDeviceSelection(selection, &options, error)) {
+    if (!vulkan::ParseDeviceSelection(selection, &options, error)) {
       *error = "--device: " + *error;
       return false;
     }
   }
-  compare::SelectProcessDevice(selection);
+  vulkan::SelectProcessDevice(selection);
 #else
   (void)selection;
   (void)error;
@@ -42,7 +42,7 @@ int ApplyDeviceOptionOrFail(const std::string& selection) {
 
 nlohmann::ordered_json DeviceJson() {
 #ifdef PS1X_HAVE_VULKAN
-  const vulkan::Context* context = compare::ProcessContextIfCreated();
+  const vulkan::Context* context = vulkan::ProcessContextIfCreated();
   if (context == nullptr) return nullptr;
   const vulkan::DeviceListing d = vulkan::ListingOf(context->info());
   nlohmann::ordered_json j;
@@ -61,7 +61,7 @@ nlohmann::ordered_json DeviceJson() {
 
 std::string DeviceText() {
 #ifdef PS1X_HAVE_VULKAN
-  const vulkan::Context* context = compare::ProcessContextIfCreated();
+  const vulkan::Context* context = vulkan::ProcessContextIfCreated();
   if (context == nullptr) return "";
   return vulkan::DescribeDevice(vulkan::ListingOf(context->info()));
 #else

@@ -9,12 +9,8 @@ target_link_libraries(ps1x_compare
 ps1x_target_warnings(ps1x_compare)
 ps1x_no_fp_contract(ps1x_compare)
 
-# ps1x_compare_vulkan: the GPU side of the cross-check on the headless Vulkan runtime (the
-# backend targets are defined after runtime/, so their folder is tested instead).
-if(TARGET ps1x_vulkan AND EXISTS ${PROJECT_SOURCE_DIR}/backend/CMakeLists.txt)
-  add_library(ps1x_compare_vulkan STATIC vulkan_runner.cc scene_draw.cc)
-  target_include_directories(ps1x_compare_vulkan PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-  target_link_libraries(ps1x_compare_vulkan PUBLIC ps1x_compare
-                        PRIVATE ps1x_vulkan ps1x_backend ps1x_spirv)
-  ps1x_target_warnings(ps1x_compare_vulkan)
-endif()
+# ps1x_compare_vulkan: the GPU side of the cross-check, a GpuRunner over the GPU scene runner.
+add_library(ps1x_compare_vulkan STATIC vulkan_runner.cc)
+target_include_directories(ps1x_compare_vulkan PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_link_libraries(ps1x_compare_vulkan PUBLIC ps1x_compare PRIVATE ps1x_vulkan_scene ps1x_vulkan)
+ps1x_target_warnings(ps1x_compare_vulkan)

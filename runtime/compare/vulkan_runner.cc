@@ -3,38 +3,37 @@
 #include <optional>
 #include <utility>
 
-#include "runtime/compare/scene_draw.h"
 #include "runtime/vulkan/context.h"
-#include "runtime/vulkan/draw.h"
+#include "runtime/vulkan/scene_draw.h"
 
 namespace ps1x::compare {
 namespace {
 
 GpuStatus Fail(const vulkan::Error& e, std::string* error) {
-  *error = "vulkan: " + e.message;
+  *error = e.message;
   return e.kind == vulkan::ErrorKind::kNoDevice ? GpuStatus::kNoDevice : GpuStatus::kInvalidInput;
 }
 
-GpuStatus Run(const GpuRequest& req, GpuRun* out, std::string* error) {
+GpuStatus Run(vulkan::Context* given, const GpuRequest& req, GpuRun* out, std::string* error) {
+  vulkan::Context* context = given;
+  if (context == nullptr) {
+    auto ctx = vulkan::ProcessContext();
+    if (!ctx) return Fail({ctx.error().kind, "vulkan: " + ctx.error().message}, error);
+    context = *ctx;
+  }
   const scene::LoadedScene& ls = *req.scene;
-  std::optional<glsl::TraceOptions> trace;
-  if (req.trace) trace = glsl::TraceOptions{uint32_t(req.trace_x), uint32_t(req.trace_y)};
-  std::optional<SceneDrawRequest> request =
-      MakeSceneDrawRequest(ls, *req.model, req.stages, trace, error);
-  if (!request) return GpuStatus::kInvalidInput;
-  request->request.capture_inputs = req.capture_inputs;
-
-  auto ctx = ProcessContext();
-  if (!ctx) return Fail(ctx.error(), error);
-  auto drawn = vulkan::Draw(**ctx, request->request);
+  vulkan::SceneDrawOptions options;
+  options.stages = &req.stages;
+  if (req.trace) options.trace = glsl::TraceOptions{uint32_t(req.trace_x), uint32_t(req.trace_y)};
+  options.capture_inputs = req.capture_inputs;
+  auto drawn = vulkan::DrawScene(*context, ls, *req.model, options);
   if (!drawn) return Fail(drawn.error(), error);
-  vulkan::DrawResult& r = *drawn;
+  vulkan::SceneDrawn& r = *drawn;
 
-  CopyDrawnFrame(r, request->writes_depth, &out->frame);
+  out->frame = std::move(r.frame);
   out->inputs.clear();
   for (vulkan::CapturedInput& c : r.inputs) out->inputs.push_back({c.name, std::move(c.values)});
-  const vulkan::DeviceInfo& info = (*ctx)->info();
-  out->device = vulkan::DescribeDevice(vulkan::ListingOf(info));
+  out->device = vulkan::DescribeDevice(vulkan::ListingOf(context->info()));
   out->notes = std::move(r.notes);
   out->trace.reset();
   out->trace_error.clear();
@@ -46,8 +45,10 @@ GpuStatus Run(const GpuRequest& req, GpuRun* out, std::string* error) {
 
 }  // namespace
 
-GpuRunner VulkanRunner() {
-  return &Run;
+GpuRunner VulkanRunner(vulkan::Context* context) {
+  return [context](const GpuRequest& req, GpuRun* out, std::string* error) {
+    return Run(context, req, out, error);
+  };
 }
 
 }  // namespace ps1x::compare

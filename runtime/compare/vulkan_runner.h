@@ -1,13 +1,20 @@
-// The GPU side of `ps1x check`: a GpuRunner that translates the scene's shader to GLSL for the
-// request's numeric model and sampler variant, compiles it to SPIR-V in process, and draws it
-// on a headless Vulkan device (lavapipe by default) with input capture.
+// The GPU side of `ps1x check` and of ps1x::CheckScene: a GpuRunner over the GPU scene runner
+// (vulkan::DrawScene), which translates the scene's shader to GLSL for the request's numeric
+// model and sampler variant, compiles it to SPIR-V in process, and draws it on a headless
+// Vulkan device (lavapipe by default) with input capture.
 #pragma once
 
 #include "runtime/compare/cross_check.h"
 
+namespace ps1x::vulkan {
+class Context;
+}  // namespace ps1x::vulkan
+
 namespace ps1x::compare {
 
-/// The runner. Every call uses one device per process, created on the first call.
-GpuRunner VulkanRunner();
+/// The runner on `context`, or, when it is null, on the process's device
+/// (vulkan::ProcessContext, created on the first call). A given context must outlive the
+/// runner.
+GpuRunner VulkanRunner(vulkan::Context* context = nullptr);
 
 }  // namespace ps1x::compare

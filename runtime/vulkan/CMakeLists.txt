@@ -1,9 +1,18 @@
-# ps1x_vulkan: the headless Vulkan runtime (context, RAII handles, full-screen-quad draws with
-# readback of colour, depth, discard mask and the interpolated inputs).
-file(GLOB PS1X_VULKAN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-add_library(ps1x_vulkan STATIC ${PS1X_VULKAN_SOURCES})
+# ps1x_vulkan: the headless Vulkan runtime (context, RAII handles, full-screen-quad and mesh
+# draws with readback of colour, depth, discard mask and the interpolated inputs).
+add_library(ps1x_vulkan STATIC context.cc draw.cc glsl_compile.cc pipeline.cc
+                               reflection_request.cc resources.cc)
 target_include_directories(ps1x_vulkan PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(ps1x_vulkan PUBLIC Vulkan::Vulkan ps1x_support ps1x_texture
                       PRIVATE glslang::glslang glslang::SPIRV
                               glslang::glslang-default-resource-limits)
 ps1x_target_warnings(ps1x_vulkan)
+
+# ps1x_vulkan_scene: the GPU scene runner (scene_draw.h), a loaded scene translated, compiled
+# and drawn on the runtime, and the process's device; used by `ps1x run`, `ps1x check`, the
+# fuzz campaign and the embedding API.
+add_library(ps1x_vulkan_scene STATIC scene_draw.cc)
+target_include_directories(ps1x_vulkan_scene PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_link_libraries(ps1x_vulkan_scene PUBLIC ps1x_vulkan ps1x_scene ps1x_interp ps1x_backend
+                                        PRIVATE ps1x_spirv)
+ps1x_target_warnings(ps1x_vulkan_scene)

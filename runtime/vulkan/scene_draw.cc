@@ -1,4 +1,4 @@
-#include "runtime/compare/scene_draw.h"
+#include "runtime/vulkan/scene_draw.h"
 
 #include <cstdlib>
 #include <memory>
@@ -9,11 +9,11 @@
 #include "backend/spirv/compiler.h"
 #include "runtime/vulkan/reflection_request.h"
 
-namespace ps1x::compare {
+namespace ps1x::vulkan {
 namespace {
 
-std::unique_ptr<vulkan::Context>& ProcessContextSlot() {
-  static std::unique_ptr<vulkan::Context> context;
+std::unique_ptr<Context>& ProcessContextSlot() {
+  static std::unique_ptr<Context> context;
   return context;
 }
 
@@ -27,26 +27,26 @@ std::string& ProcessDeviceSlot() {
   return selection;
 }
 
-vulkan::InputGradient Gradient(const scene::Input& in) {
+InputGradient Gradient(const scene::Input& in) {
   return {in.top_left, in.top_right, in.bottom_left};
 }
 
-vulkan::InputGradient Constant(const vulkan::Float4& v) {
+InputGradient Constant(const Float4& v) {
   return {v, v, v};
 }
 
 /// Scenes with geometry: the request draws the scene's mesh, each varying taking the mesh's
 /// per-vertex values of its register where the geometry has an output for it.
-void AttachMesh(const scene::LoadedScene& ls, vulkan::DrawRequest* request) {
+void AttachMesh(const scene::LoadedScene& ls, DrawRequest* request) {
   if (!ls.mesh) return;
-  vulkan::Mesh m;
+  Mesh m;
   m.positions.assign(ls.mesh->clip.begin(), ls.mesh->clip.end());
   m.indices = ls.mesh->indices;
-  for (const vulkan::Varying& v : request->varyings) {
+  for (const Varying& v : request->varyings) {
     int reg = -1;
     if (v.name.size() == 2 && v.name[0] == 'v') reg = v.name[1] - '0';
     if (v.name.size() == 2 && v.name[0] == 't') reg = 2 + (v.name[1] - '0');
-    std::vector<vulkan::Float4> values;
+    std::vector<Float4> values;
     if (reg >= 0 && reg < 8)
       values.assign(ls.mesh->attributes[size_t(reg)].begin(),
                     ls.mesh->attributes[size_t(reg)].end());
@@ -84,13 +84,12 @@ std::optional<SceneDrawRequest> MakeSceneDrawRequest(const scene::LoadedScene& l
 
   // Inputs the scene leaves out take the interpreter's (Direct3D's) defaults: v0 (1, 1, 1, 1),
   // v1 (0, 0, 0, 0), texture coordinates (0, 0, 0, 1).
-  vulkan::ShaderBindings bindings;
+  ShaderBindings bindings;
   for (int i = 0; i < 2; ++i) {
     auto it = sc.colors.find(i);
-    bindings.colors[size_t(i)] =
-        it != sc.colors.end()
-            ? Gradient(it->second)
-            : Constant(i == 0 ? vulkan::Float4{1, 1, 1, 1} : vulkan::Float4{0, 0, 0, 0});
+    bindings.colors[size_t(i)] = it != sc.colors.end()
+                                     ? Gradient(it->second)
+                                     : Constant(i == 0 ? Float4{1, 1, 1, 1} : Float4{0, 0, 0, 0});
   }
   for (int i = 0; i < 6; ++i) {
     auto it = sc.texcoords.find(i);
@@ -101,8 +100,8 @@ std::optional<SceneDrawRequest> MakeSceneDrawRequest(const scene::LoadedScene& l
     if (index >= 0 && index < 8) bindings.constants[size_t(index)] = value;
   bindings.stages = stages;
 
-  auto request = vulkan::MakeDrawRequest(generated->reflection, std::move(*words), bindings,
-                                         uint32_t(sc.width), uint32_t(sc.height));
+  auto request = MakeDrawRequest(generated->reflection, std::move(*words), bindings,
+                                 uint32_t(sc.width), uint32_t(sc.height));
   if (!request) {
     *error = request.error().message;
     return std::nullopt;
@@ -112,7 +111,7 @@ std::optional<SceneDrawRequest> MakeSceneDrawRequest(const scene::LoadedScene& l
   return SceneDrawRequest{std::move(*request), generated->reflection.writes_depth};
 }
 
-void CopyDrawnFrame(vulkan::DrawResult& r, bool writes_depth, interp::Output* f) {
+void CopyDrawnFrame(DrawResult& r, bool writes_depth, interp::Output* f) {
   const size_t pixels = size_t(r.width) * r.height;
   f->width = int(r.width);
   f->height = int(r.height);
@@ -130,22 +129,43 @@ void CopyDrawnFrame(vulkan::DrawResult& r, bool writes_depth, interp::Output* f)
   f->depth = std::move(r.depth);
 }
 
-vulkan::Result<vulkan::Context*> ProcessContext() {
-  std::unique_ptr<vulkan::Context>& context = ProcessContextSlot();
-  static std::optional<vulkan::Error> failure;
+Result<SceneDrawn> DrawScene(Context& context, const scene::LoadedScene& ls,
+                             const NumericModel& model, const SceneDrawOptions& options) {
+  std::string error;
+  std::optional<SceneDrawRequest> request = MakeSceneDrawRequest(
+      ls, model, options.stages ? *options.stages : ls.stages, options.trace, &error);
+  if (!request) return Error{ErrorKind::kInvalidRequest, error};
+  request->request.capture_inputs = options.capture_inputs;
+  request->request.repeat = options.repeat;
+  Result<DrawResult> drawn = Draw(context, request->request);
+  if (!drawn) return Error{drawn.error().kind, "vulkan: " + drawn.error().message};
+  DrawResult& r = *drawn;
+  SceneDrawn out;
+  CopyDrawnFrame(r, request->writes_depth, &out.frame);
+  out.covered = std::move(r.covered);
+  out.inputs = std::move(r.inputs);
+  out.storage = std::move(r.storage);
+  out.timing = std::move(r.timing);
+  out.notes = std::move(r.notes);
+  return out;
+}
+
+Result<Context*> ProcessContext() {
+  std::unique_ptr<Context>& context = ProcessContextSlot();
+  static std::optional<Error> failure;
   if (!context && !failure) {
-    vulkan::ContextOptions options;
+    ContextOptions options;
     std::string selection = ProcessDeviceSlot();
     if (selection.empty())
       if (const char* env = std::getenv("PS1X_DEVICE"); env != nullptr) selection = env;
     if (!selection.empty()) {
       std::string error;
       if (!ParseDeviceSelection(selection, &options, &error)) {
-        failure = vulkan::Error{vulkan::ErrorKind::kNoDevice, error};
+        failure = Error{ErrorKind::kNoDevice, error};
         return *failure;
       }
     }
-    auto created = vulkan::Context::Create(options);
+    auto created = Context::Create(options);
     if (created)
       context = std::move(created.value());
     else
@@ -155,8 +175,7 @@ vulkan::Result<vulkan::Context*> ProcessContext() {
   return context.get();
 }
 
-bool ParseDeviceSelection(const std::string& text, vulkan::ContextOptions* options,
-                          std::string* error) {
+bool ParseDeviceSelection(const std::string& text, ContextOptions* options, std::string* error) {
   if (text.empty() || text.find_first_not_of(" \t") == std::string::npos) {
     *error = "the device selection is empty; give an index or a name from 'ps1x devices'";
     return false;
@@ -181,8 +200,8 @@ void SelectProcessDevice(const std::string& selection) {
   ProcessDeviceSlot() = selection;
 }
 
-const vulkan::Context* ProcessContextIfCreated() {
+const Context* ProcessContextIfCreated() {
   return ProcessContextSlot().get();
 }
 
-}  // namespace ps1x::compare
+}  // namespace ps1x::vulkan

@@ -1,12 +1,17 @@
-// One scene draw on the Vulkan runtime, shared by `ps1x run --backend vulkan`, the GPU side of
-// `ps1x check` and the embedding API: the scene's shader translated to GLSL for a numeric
-// model and the sampler variant of the bound textures, compiled to SPIR-V, with the scene's
-// inputs (Direct3D's defaults where it gives none), constants, stages and mesh.
+// The GPU scene runner: the one draw of a loaded scene on the Vulkan runtime, used by
+// `ps1x run --backend vulkan`, the GPU side of `ps1x check` (compare::VulkanRunner), the fuzz
+// campaign and the embedding API (RunScene, CheckScene). The scene's shader is translated to
+// GLSL for a numeric model and the sampler variant of the bound textures, compiled to SPIR-V,
+// and drawn with the scene's inputs (Direct3D's defaults where it gives none), constants,
+// stages and mesh; the result is the frame in the interpreter's layout, the coverage mask of
+// a mesh, the captured inputs and the trace buffer when asked for.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "backend/glsl/writer.h"
 #include "frontend/semantics/numeric_model.h"
@@ -15,12 +20,44 @@
 #include "runtime/vulkan/context.h"
 #include "runtime/vulkan/draw.h"
 
-namespace ps1x::compare {
+namespace ps1x::vulkan {
 
 struct SceneDrawRequest {
-  vulkan::DrawRequest request;
+  DrawRequest request;
   bool writes_depth = false;
 };
+
+/// How DrawScene draws a scene.
+struct SceneDrawOptions {
+  /// The stages to bind instead of the scene's own (such as point-sampled ones); null = the
+  /// scene's.
+  const tex::StageArray* stages = nullptr;
+  /// Generate the traced variant of the shader for this pixel (its buffer is `storage`).
+  std::optional<glsl::TraceOptions> trace;
+  /// Read back the interpolated inputs.
+  bool capture_inputs = false;
+  /// Timed draws after the first; 0 = one untimed draw.
+  uint32_t repeat = 0;
+};
+
+/// What DrawScene returns.
+struct SceneDrawn {
+  /// The frame in the interpreter's layout (row 0 first; colour = rgba8 / 255, rgba8,
+  /// discarded, depth when the shader writes it).
+  interp::Output frame;
+  /// Scenes with geometry: the GPU's coverage mask (W*H, 1 = covered); empty otherwise.
+  std::vector<uint8_t> covered;
+  std::vector<CapturedInput> inputs;  ///< when capture_inputs
+  std::vector<uint8_t> storage;       ///< the trace buffer's bytes, when tracing
+  std::optional<Timing> timing;       ///< when repeat > 0
+  std::vector<std::string> notes;     ///< replaced border colours
+};
+
+/// Draws `ls` under `model` on `context`. Errors: kInvalidRequest when the shader cannot be
+/// translated or the scene's request is invalid (the message says why), and the draw's own
+/// errors (kNoDevice, kUnsupported, kVulkan) prefixed "vulkan: ".
+Result<SceneDrawn> DrawScene(Context& context, const scene::LoadedScene& ls,
+                             const NumericModel& model, const SceneDrawOptions& options = {});
 
 /// Builds the draw of `ls` under `model` with `stages` (the scene's own, or replacements such
 /// as point-sampled ones). Returns nullopt with a message in `error` when the shader cannot be
@@ -33,11 +70,11 @@ std::optional<SceneDrawRequest> MakeSceneDrawRequest(const scene::LoadedScene& l
 
 /// Copies a draw's RGBA8 image, discard mask and depth into `frame`. The render target holds
 /// only the UNORM value, so `frame.color` is rgba8 / 255 (r0 itself is not read back).
-void CopyDrawnFrame(vulkan::DrawResult& drawn, bool writes_depth, interp::Output* frame);
+void CopyDrawnFrame(DrawResult& drawn, bool writes_depth, interp::Output* frame);
 
 /// The process's Vulkan device (default options), created on the first call and kept until
 /// exit. A failure to create it is remembered: every later call returns the same error.
-vulkan::Result<vulkan::Context*> ProcessContext();
+Result<Context*> ProcessContext();
 
 /// A rewrite of the generated GLSL text applied before it is compiled, for tests that inject a
 /// writer bug (the fuzz reducer's test); an empty function (the default) changes nothing. Not
@@ -52,10 +89,9 @@ void SelectProcessDevice(const std::string& selection);
 
 /// Parses a device selection (all digits: an index; otherwise a case-insensitive part of the
 /// name) into `options`; false with a one-sentence `error` for an empty or absurd one.
-bool ParseDeviceSelection(const std::string& text, vulkan::ContextOptions* options,
-                          std::string* error);
+bool ParseDeviceSelection(const std::string& text, ContextOptions* options, std::string* error);
 
 /// The process's device if ProcessContext() has created it, otherwise null.
-const vulkan::Context* ProcessContextIfCreated();
+const Context* ProcessContextIfCreated();
 
-}  // namespace ps1x::compare
+}  // namespace ps1x::vulkan

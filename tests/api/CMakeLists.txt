@@ -2,6 +2,10 @@
 # path), and an installed package used by a separate consumer project.
 ps1x_add_test(api_test SOURCES api_test.cc LIBS ps1x::ps1x)
 ps1x_add_test(api_no_vulkan_test SOURCES no_vulkan_test.cc LIBS ps1x::ps1x)
+# Every scene of testdata/scenes through RunScene and CheckScene, against `ps1x check`.
+ps1x_add_test(api_scenes_test SOURCES scenes_test.cc LIBS ps1x::ps1x nlohmann_json::nlohmann_json)
+target_compile_definitions(api_scenes_test PRIVATE PS1X_BINARY="$<TARGET_FILE:ps1x>")
+add_dependencies(api_scenes_test ps1x)
 
 # `cmake --install` (component Development) into a fresh prefix, then configure, build and run
 # tests/api/consumer against it with find_package(ps1x CONFIG REQUIRED). A sanitizer build's

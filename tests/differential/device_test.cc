@@ -5,11 +5,11 @@
 
 #include <string>
 
-#include "runtime/compare/scene_draw.h"
 #include "runtime/compare/vulkan_runner.h"
 #include "runtime/fuzz/campaign.h"
 #include "runtime/fuzz/generator.h"
 #include "runtime/fuzz/reduce.h"
+#include "runtime/vulkan/scene_draw.h"
 
 namespace ps1x::fuzz {
 namespace {
@@ -17,7 +17,7 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 bool HaveDevice() {
-  return compare::ProcessContext().ok();
+  return vulkan::ProcessContext().ok();
 }
 
 TEST(DeviceFuzzTest, ShortCampaignAgrees) {
@@ -50,7 +50,7 @@ std::string BreakLrp(const std::string& glsl) {
 
 TEST(DeviceFuzzTest, InjectedWriterBugReducesToAFewInstructions) {
   if (!HaveDevice()) GTEST_SKIP() << "no Vulkan device";
-  compare::SetGlslPatchForTesting(&BreakLrp);
+  vulkan::SetGlslPatchForTesting(&BreakLrp);
   const compare::GpuRunner gpu = compare::VulkanRunner();
   // The first generated case with an lrp that the bug changes.
   std::optional<Case> failing;
@@ -69,7 +69,7 @@ TEST(DeviceFuzzTest, InjectedWriterBugReducesToAFewInstructions) {
     return CheckSceneText("bug.json", s, "fixed8", gpu, &r, &error) == Verdict::kFail;
   };
   const Reduction red = Reduce(failing->shader, failing->scene, fails, 300);
-  compare::SetGlslPatchForTesting({});
+  vulkan::SetGlslPatchForTesting({});
   EXPECT_LE(red.instructions, 3) << red.shader;
   EXPECT_NE(red.shader.find("lrp"), std::string::npos) << red.shader;
   EXPECT_TRUE(CompileShader(red.shader, nullptr).has_value());

@@ -171,18 +171,21 @@ struct Printer {
   }
 
   // textureLod of stage `s` at vec4 variable `c`, using the components its dimension reads.
+  // A denormal coordinate component is sampled as 0 (semantics.h SampleCoordinate), so a
+  // device that flushes denormals and one that keeps them address the same texel.
   std::string Sample(int s, const std::string& c) {
-    std::string coord;
+    std::string coord =
+        "mix(" + c + ", vec4(0.0), lessThan(abs(" + c + "), vec4(" + MinNormal() + ")))";
     switch (variant.type[s]) {
       case TextureType::k1d:
-        coord = c + ".x";
+        coord += ".x";
         break;
       case TextureType::k2d:
-        coord = c + ".xy";
+        coord += ".xy";
         break;
       case TextureType::k3d:
       case TextureType::kCube:
-        coord = c + ".xyz";
+        coord += ".xyz";
         break;
     }
     return num.Fetched("textureLod(" + SamplerName(s) + ", " + coord + ", 0.0)");

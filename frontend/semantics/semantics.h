@@ -36,10 +36,11 @@
 // comparison with zero: cmp selects s1 for s0 > -kMinNormal, texkill discards for
 // x <= -kMinNormal, and the zero tests of divisions are |d| < kMinNormal. Vulkan lets a device
 // flush denormals to zero or keep them; with these tests both kinds of device, and this
-// interpreter, take the same branch. Elsewhere a denormal stays as IEEE computes it; no
-// instruction can scale it to a visible 8-bit difference. A division by zero that no rule
-// catches gives +-inf or NaN as IEEE says; clamps map NaN to their lower bound and the sampler
-// reads a NaN coordinate as 0.
+// interpreter, take the same branch. For the same reason every sampled coordinate component
+// that is a denormal is sampled as +0 (SampleCoordinate). Elsewhere a denormal stays as IEEE
+// computes it; no instruction can scale it to a visible 8-bit difference. A division by zero that
+// no rule catches gives +-inf or NaN as IEEE says; clamps map NaN to their lower bound and the
+// sampler reads a NaN coordinate as 0.
 //
 // INPUTS (once per pixel, before the first instruction)
 //   c#  : Clamp(c, -1, 1), then Quantize if quantize_constants. `def` values replace the API
@@ -116,6 +117,7 @@
 //                     their values. texld: F = Sample(m, v) (projection is ignored in 1.4).
 //                     texcrd: result = v, Quantize if quantize_texcoords (no clamp to [0,1]).
 //   texdepth r5     : depth = IsZero(r5.g) ? 1.0f : Saturate(r5.r / r5.g)
+//   Sample replaces each denormal coordinate component by +0 first (SampleCoordinate).
 //   Sampling an unbound stage gives F = (0, 0, 0, 1). The coordinate's meaning follows the
 //   bound texture: 1d reads x, 2d x y, 3d x y z, cube the direction x y z (sampler.h).
 //
@@ -279,6 +281,13 @@ inline constexpr float kMinNormal = 1.17549435e-38f;
 /// x == 0 with -0 and denormals counting as zero (false for NaN).
 inline bool IsZero(float x) {
   return std::fabs(x) < kMinNormal;
+}
+
+/// A texture coordinate component as the sampler receives it: a denormal (or -0) becomes +0,
+/// so that addressing (border, wrap, texel selection) does not depend on whether the device
+/// flushes denormals; every other value, NaN included, passes unchanged.
+inline float SampleCoordinate(float x) {
+  return IsZero(x) ? 0.0f : x;
 }
 
 inline float Cmp(float s0, float s1, float s2) {

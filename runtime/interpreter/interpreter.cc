@@ -295,7 +295,9 @@ void Executor::Commit(const ir::Instruction& inst, Vec& result) {
 }
 
 void Executor::FetchLane(int stage, const float* coord, float* out) {
-  Float4 f = Sample(prep_.inputs->stages[stage], coord, model_.filter);
+  const float c[4] = {sem::SampleCoordinate(coord[0]), sem::SampleCoordinate(coord[1]),
+                      sem::SampleCoordinate(coord[2]), sem::SampleCoordinate(coord[3])};
+  Float4 f = Sample(prep_.inputs->stages[stage], c, model_.filter);
   for (int ch = 0; ch < 4; ++ch) out[ch] = f[ch];
 }
 

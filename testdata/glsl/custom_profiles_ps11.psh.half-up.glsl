@@ -59,7 +59,7 @@ void main() {
   // tex t0
   {
     precise vec4 c = ps1x_tc0;
-    precise vec4 r = ps1x_quantize(textureLod(ps1x_s0, c.xy, 0.0));
+    precise vec4 r = ps1x_quantize(textureLod(ps1x_s0, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).xy, 0.0));
     r = ps1x_store(r);
     T0 = r;
   }
@@ -69,7 +69,7 @@ void main() {
     precise vec4 c = ps1x_tc1;
     precise vec4 m = ps1x_u.bumpenv[1];
     precise vec4 b = vec4(c.x + ((m.x * s.x) + (m.z * s.y)), c.y + ((m.y * s.x) + (m.w * s.y)), 0.0, 1.0);
-    precise vec4 r = ps1x_quantize(textureLod(ps1x_s1, b.xy, 0.0));
+    precise vec4 r = ps1x_quantize(textureLod(ps1x_s1, mix(b, vec4(0.0), lessThan(abs(b), vec4(1.1754944e-38))).xy, 0.0));
     precise vec4 l = ps1x_u.bumplum[1];
     precise float L = (s.z * l.x) + l.y;
     r = r * L;

@@ -31,7 +31,7 @@ void main() {
   // texld r0, t0
   {
     precise vec4 v = ps1x_tc0;
-    precise vec4 r = textureLod(ps1x_s0, v.xy, 0.0);
+    precise vec4 r = textureLod(ps1x_s0, mix(v, vec4(0.0), lessThan(abs(v), vec4(1.1754944e-38))).xy, 0.0);
     R0 = r;
   }
   // texcrd r1.rgb, t1

@@ -56,7 +56,7 @@ void main() {
   // texld r1, t1
   {
     precise vec4 v = ps1x_tc1;
-    precise vec4 r = ps1x_quantize(textureLod(ps1x_s1, v.xy, 0.0));
+    precise vec4 r = ps1x_quantize(textureLod(ps1x_s1, mix(v, vec4(0.0), lessThan(abs(v), vec4(1.1754944e-38))).xy, 0.0));
     r = ps1x_store(r);
     R1 = r;
   }
@@ -92,7 +92,7 @@ void main() {
   // texld r0, r2
   {
     precise vec4 v = R2;
-    precise vec4 r = ps1x_quantize(textureLod(ps1x_s0, v.xy, 0.0));
+    precise vec4 r = ps1x_quantize(textureLod(ps1x_s0, mix(v, vec4(0.0), lessThan(abs(v), vec4(1.1754944e-38))).xy, 0.0));
     r = ps1x_store(r);
     R0 = r;
   }
@@ -101,7 +101,7 @@ void main() {
     precise vec4 v = R4.xyzz;
     precise float d = v.z;
     v.xy = (abs(d) < 1.1754944e-38) ? vec2(1.0) : (v.xy / vec2(d));
-    precise vec4 r = ps1x_quantize(textureLod(ps1x_s4, v.xy, 0.0));
+    precise vec4 r = ps1x_quantize(textureLod(ps1x_s4, mix(v, vec4(0.0), lessThan(abs(v), vec4(1.1754944e-38))).xy, 0.0));
     r = ps1x_store(r);
     R4 = r;
   }
@@ -110,7 +110,7 @@ void main() {
     precise vec4 v = ps1x_tc3.xyww;
     precise float d = v.w;
     v.xy = (abs(d) < 1.1754944e-38) ? vec2(1.0) : (v.xy / vec2(d));
-    precise vec4 r = ps1x_quantize(textureLod(ps1x_s3, v.xy, 0.0));
+    precise vec4 r = ps1x_quantize(textureLod(ps1x_s3, mix(v, vec4(0.0), lessThan(abs(v), vec4(1.1754944e-38))).xy, 0.0));
     r = ps1x_store(r);
     R3 = r;
   }

@@ -44,7 +44,7 @@ void main() {
     precise vec4 c = ps1x_tc0;
     precise float q = c.w;
     c.xyz = (abs(q) < 1.1754944e-38) ? vec3(1.0) : (c.xyz / vec3(q));
-    precise vec4 r = ps1x_quantize(textureLod(ps1x_s0, c.xy, 0.0));
+    precise vec4 r = ps1x_quantize(textureLod(ps1x_s0, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).xy, 0.0));
     r = ps1x_store(r);
     T0 = r;
   }
@@ -53,14 +53,14 @@ void main() {
     precise vec4 c = ps1x_tc1;
     precise float q = c.z;
     c.xyz = (abs(q) < 1.1754944e-38) ? vec3(1.0) : (c.xyz / vec3(q));
-    precise vec4 r = ps1x_quantize(textureLod(ps1x_s1, c.xyz, 0.0));
+    precise vec4 r = ps1x_quantize(textureLod(ps1x_s1, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).xyz, 0.0));
     r = ps1x_store(r);
     T1 = r;
   }
   // tex t2
   {
     precise vec4 c = ps1x_tc2;
-    precise vec4 r = ps1x_quantize(textureLod(ps1x_s2, c.xyz, 0.0));
+    precise vec4 r = ps1x_quantize(textureLod(ps1x_s2, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).xyz, 0.0));
     r = ps1x_store(r);
     T2 = r;
   }
@@ -69,7 +69,7 @@ void main() {
     precise vec4 c = ps1x_tc3;
     precise float q = c.y;
     c.xyz = (abs(q) < 1.1754944e-38) ? vec3(1.0) : (c.xyz / vec3(q));
-    precise vec4 r = ps1x_quantize(textureLod(ps1x_s3, c.x, 0.0));
+    precise vec4 r = ps1x_quantize(textureLod(ps1x_s3, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).x, 0.0));
     r = ps1x_store(r);
     T3 = r;
   }

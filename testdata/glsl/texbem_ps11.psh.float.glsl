@@ -30,7 +30,7 @@ void main() {
   // tex t0
   {
     precise vec4 c = ps1x_tc0;
-    precise vec4 r = textureLod(ps1x_s0, c.xy, 0.0);
+    precise vec4 r = textureLod(ps1x_s0, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).xy, 0.0);
     T0 = r;
   }
   // texbem t1, t0
@@ -41,7 +41,7 @@ void main() {
     c.xyz = (abs(q) < 1.1754944e-38) ? vec3(1.0) : (c.xyz / vec3(q));
     precise vec4 m = ps1x_u.bumpenv[1];
     precise vec4 b = vec4(c.x + ((m.x * s.x) + (m.z * s.y)), c.y + ((m.y * s.x) + (m.w * s.y)), 0.0, 1.0);
-    precise vec4 r = textureLod(ps1x_s1, b.xy, 0.0);
+    precise vec4 r = textureLod(ps1x_s1, mix(b, vec4(0.0), lessThan(abs(b), vec4(1.1754944e-38))).xy, 0.0);
     T1 = r;
   }
   // texbeml t2, t0
@@ -50,7 +50,7 @@ void main() {
     precise vec4 c = ps1x_tc2;
     precise vec4 m = ps1x_u.bumpenv[2];
     precise vec4 b = vec4(c.x + ((m.x * s.x) + (m.z * s.y)), c.y + ((m.y * s.x) + (m.w * s.y)), 0.0, 1.0);
-    precise vec4 r = textureLod(ps1x_s2, b.xy, 0.0);
+    precise vec4 r = textureLod(ps1x_s2, mix(b, vec4(0.0), lessThan(abs(b), vec4(1.1754944e-38))).xy, 0.0);
     precise vec4 l = ps1x_u.bumplum[2];
     precise float L = (s.z * l.x) + l.y;
     r = r * L;

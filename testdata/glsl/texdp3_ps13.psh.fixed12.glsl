@@ -38,7 +38,7 @@ void main() {
   // tex t0
   {
     precise vec4 c = ps1x_tc0;
-    precise vec4 r = ps1x_quantize(textureLod(ps1x_s0, c.xy, 0.0));
+    precise vec4 r = ps1x_quantize(textureLod(ps1x_s0, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).xy, 0.0));
     r = ps1x_store(r);
     T0 = r;
   }
@@ -55,7 +55,7 @@ void main() {
     precise vec4 s = T0;
     precise float d = ((ps1x_tc2.x * s.x) + (ps1x_tc2.y * s.y)) + (ps1x_tc2.z * s.z);
     precise vec4 c = vec4(d, 0.0, 0.0, 1.0);
-    precise vec4 r = ps1x_quantize(textureLod(ps1x_s2, c.x, 0.0));
+    precise vec4 r = ps1x_quantize(textureLod(ps1x_s2, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).x, 0.0));
     r = ps1x_store(r);
     T2 = r;
   }

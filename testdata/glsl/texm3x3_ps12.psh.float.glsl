@@ -24,7 +24,7 @@ void main() {
   // tex t0
   {
     precise vec4 c = ps1x_tc0;
-    precise vec4 r = textureLod(ps1x_s0, c.xy, 0.0);
+    precise vec4 r = textureLod(ps1x_s0, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).xy, 0.0);
     T0 = r;
   }
   // texm3x3pad t1, t0_bx2
@@ -44,7 +44,7 @@ void main() {
     precise vec4 s = (2.0 * (T0 - 0.5));
     precise float d = ((ps1x_tc3.x * s.x) + (ps1x_tc3.y * s.y)) + (ps1x_tc3.z * s.z);
     precise vec4 c = vec4(P1, P2, d, 1.0);
-    precise vec4 r = textureLod(ps1x_s3, c.xyz, 0.0);
+    precise vec4 r = textureLod(ps1x_s3, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).xyz, 0.0);
     T3 = r;
   }
   // mov r0, t3

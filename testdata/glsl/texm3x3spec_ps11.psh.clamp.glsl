@@ -30,7 +30,7 @@ void main() {
   // tex t0
   {
     precise vec4 c = ps1x_tc0;
-    precise vec4 r = textureLod(ps1x_s0, c.xy, 0.0);
+    precise vec4 r = textureLod(ps1x_s0, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).xy, 0.0);
     r = ps1x_store(r);
     T0 = r;
   }
@@ -56,7 +56,7 @@ void main() {
     precise float nn = ((n.x * n.x) + (n.y * n.y)) + (n.z * n.z);
     precise float k = (nn >= 1.1754944e-38) ? ((2.0 * ne) / nn) : 0.0;
     precise vec4 c = vec4((k * n) - e, 1.0);
-    precise vec4 r = textureLod(ps1x_s3, c.xyz, 0.0);
+    precise vec4 r = textureLod(ps1x_s3, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).xyz, 0.0);
     r = ps1x_store(r);
     T3 = r;
   }

@@ -30,7 +30,7 @@ void main() {
   // tex t0
   {
     precise vec4 c = ps1x_tc0;
-    precise vec4 r = textureLod(ps1x_s0, c.xy, 0.0);
+    precise vec4 r = textureLod(ps1x_s0, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).xy, 0.0);
     r = ps1x_store(r);
     T0 = r;
   }
@@ -38,7 +38,7 @@ void main() {
   {
     precise vec4 s = T0;
     precise vec4 c = vec4(s.w, s.x, 0.0, 1.0);
-    precise vec4 r = textureLod(ps1x_s1, c.xy, 0.0);
+    precise vec4 r = textureLod(ps1x_s1, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).xy, 0.0);
     r = ps1x_store(r);
     T1 = r;
   }
@@ -46,7 +46,7 @@ void main() {
   {
     precise vec4 s = T0;
     precise vec4 c = vec4(s.y, s.z, 0.0, 1.0);
-    precise vec4 r = textureLod(ps1x_s2, c.xy, 0.0);
+    precise vec4 r = textureLod(ps1x_s2, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).xy, 0.0);
     r = ps1x_store(r);
     T2 = r;
   }
@@ -54,7 +54,7 @@ void main() {
   {
     precise vec4 s = T0;
     precise vec4 c = vec4(s.x, s.y, s.z, 1.0);
-    precise vec4 r = textureLod(ps1x_s3, c.xyz, 0.0);
+    precise vec4 r = textureLod(ps1x_s3, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).xyz, 0.0);
     r = ps1x_store(r);
     T3 = r;
   }

@@ -25,28 +25,28 @@ void main() {
   // tex t0
   {
     precise vec4 c = ps1x_tc0;
-    precise vec4 r = textureLod(ps1x_s0, c.xy, 0.0);
+    precise vec4 r = textureLod(ps1x_s0, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).xy, 0.0);
     T0 = r;
   }
   // texreg2ar t1, t0
   {
     precise vec4 s = T0;
     precise vec4 c = vec4(s.w, s.x, 0.0, 1.0);
-    precise vec4 r = textureLod(ps1x_s1, c.xy, 0.0);
+    precise vec4 r = textureLod(ps1x_s1, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).xy, 0.0);
     T1 = r;
   }
   // texreg2gb t2, t0
   {
     precise vec4 s = T0;
     precise vec4 c = vec4(s.y, s.z, 0.0, 1.0);
-    precise vec4 r = textureLod(ps1x_s2, c.xy, 0.0);
+    precise vec4 r = textureLod(ps1x_s2, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).xy, 0.0);
     T2 = r;
   }
   // texreg2rgb t3, t0
   {
     precise vec4 s = T0;
     precise vec4 c = vec4(s.x, s.y, s.z, 1.0);
-    precise vec4 r = textureLod(ps1x_s3, c.xyz, 0.0);
+    precise vec4 r = textureLod(ps1x_s3, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).xyz, 0.0);
     T3 = r;
   }
   // mul r0, t1, t2

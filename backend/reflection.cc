@@ -57,7 +57,7 @@ struct Collector {
       coord_read[s] = a.coord_mask;
       if (a.coords_by_texture_type) coord_read[s] |= TypeMask(variant.type[s]);
       // ps.1.0-1.3: D3DTTFF_PROJECTED applies to tex and texbem's base coordinate, not to
-      // cube maps (reference §4.4, §8.2); ps.1.4 ignores it. The divisor is read too.
+      // cube maps (§4.4, §8.2); ps.1.4 ignores it. The divisor is read too.
       if (a.projectable_fetch && !ps14 && variant.type[s] != TextureType::kCube &&
           variant.projected[s] != 0) {
         projected_use[s] = true;

@@ -1,7 +1,7 @@
 // The ps.1.x lexer: turns shader text into tokens on demand (clox style: a token is a kind and
 // a span into the source, no copies).
 //
-// Lexical rules (reference §6.1):
+// Lexical rules (§6.1):
 //   - `;` and `//` start a comment that runs to the end of the line; `/* ... */` is a block
 //     comment (one that contains a line break counts as a line break);
 //   - spaces, tabs, \v and \f separate tokens; "\n", "\r\n" and a lone "\r" end a line;

@@ -8,6 +8,7 @@
 #include "frontend/parser_codes.h"
 #include "frontend/parser_internal.h"
 #include "frontend/suggest.h"
+#include "frontend/support/check.h"
 
 namespace ps1x::parse_detail {
 
@@ -285,10 +286,17 @@ bool Parser::ToSrc(const RawOperand& raw, ir::SrcOperand& src) {
       case SrcMod::kX2:
         mod = SrcMod::kX2Neg;
         break;
-      default:
+      case SrcMod::kDz:
+      case SrcMod::kDw:
         Error(raw.prefix_span, pc::kInvalidModifierCombination,
               "the projective divides _dz and _dw cannot be negated");
         return false;
+      case SrcMod::kNeg:
+      case SrcMod::kBiasNeg:
+      case SrcMod::kBx2Neg:
+      case SrcMod::kComp:
+      case SrcMod::kX2Neg:
+        PS1X_UNREACHABLE("a suffix alone never gives a negated or complemented modifier");
     }
   }
   if (raw.complement) mod = SrcMod::kComp;

@@ -1,5 +1,5 @@
 // Diagnostic codes of the token-stream front end (E6xxx): one code per rule a Direct3D 8
-// pixel shader token stream can break (reference §7), and the syntax of hex token lists.
+// pixel shader token stream can break (§7), and the syntax of hex token lists.
 #pragma once
 
 #include <cstdint>

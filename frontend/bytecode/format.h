@@ -1,4 +1,4 @@
-// The Direct3D 8/9 shader token layout as far as ps.1.x uses it (reference §7).
+// The Direct3D 8/9 shader token layout as far as ps.1.x uses it (§7).
 #pragma once
 
 #include <cstdint>

@@ -1,4 +1,4 @@
-// The token reader: a Direct3D 8 pixel shader token stream (ps.1.0 - ps.1.4, reference §7) to
+// The token reader: a Direct3D 8 pixel shader token stream (ps.1.0 - ps.1.4, §7) to
 // the same ir::Program the text parser produces, then the same validator.
 //
 // Diagnostics point into a disassembly listing of the stream, one line per statement (the

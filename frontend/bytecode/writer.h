@@ -3,7 +3,7 @@
 // the instructions with the `phase` token in place, the end token, and no comment tokens.
 // Destination tokens carry the write mask as given (0xF when none was written), source tokens
 // the full expanded swizzle (0xE4 when none was written), and ps.1.x instruction tokens leave
-// the length field 0 (reference §7).
+// the length field 0 (§7).
 #pragma once
 
 #include <cstdint>

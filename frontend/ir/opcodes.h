@@ -119,7 +119,7 @@ inline bool IsArith(Opcode op) {
   return Info(op).kind == OpKind::kArith;
 }
 
-/// Slot cost of one instruction in a version (reference §3.2 and its exceptions).
+/// Slot cost of one instruction in a version (§3.2 and its exceptions).
 struct SlotCost {
   uint8_t texture = 0;
   uint8_t arith = 0;

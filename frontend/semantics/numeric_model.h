@@ -77,10 +77,10 @@ struct NumericModel {
 
   // Quirks, each a documented hardware or runtime behaviour:
   /// ps.1.0-1.3: a co-issued `cnd` with a colour-only mask selects src1 regardless of r0.a
-  /// (Wine dlls/d3d8/tests/visual.c cnd_test; reference §8.3).
+  /// (Wine dlls/d3d8/tests/visual.c cnd_test; §8.3).
   bool quirk_coissued_cnd_selects_src1 = false;
   /// texbeml: clamp the luminance factor (t(n).b * LSCALE + LOFFSET) to [0, 1]
-  /// (DXVK dxso/dxbc-spirv; Wine does not clamp; reference §8.2).
+  /// (DXVK dxso/dxbc-spirv; Wine does not clamp; §8.2).
   bool quirk_texbeml_clamp_luminance = false;
 
   /// The texture filter's arithmetic and the cube-face tie rule.

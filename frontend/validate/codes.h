@@ -1,5 +1,5 @@
 // Diagnostic codes of the ps.1.x validator: one code per rule of the reference
-// (/spec/ps1x-reference.md, cited as §N). Errors print as E2xxx; the rules that only the D9
+// (docs/semantics.md, cited as §N). Errors print as E2xxx; the rules that only the D9
 // documentation states (§10, last list) are warnings W27xx unless ValidateOptions::strict_d9
 // makes them errors (the number stays the same).
 //

@@ -9,7 +9,7 @@ namespace ps1x {
 
 struct ValidateOptions {
   /// Report the D9-documented rules that the DX8.1 runtime does not enforce as errors
-  /// instead of warnings (reference §10, last list).
+  /// instead of warnings (§10, last list).
   bool strict_d9 = false;
 };
 

@@ -566,7 +566,7 @@ class ProgramBuilder {
         if (texcrd && s.sel == 0) s.sel = 'x';
         // No selector reads like .xyz for the one-selector-per-t# rule.
         t_selector_[s.index] = s.sel == 'w' ? 'w' : 'x';
-        // texcrd writes .rgb, or .rg with a _dw source (reference §10).
+        // texcrd writes .rgb, or .rg with a _dw source (§10).
         if (texcrd) mask = s.mod == SrcMod::kDw ? uint8_t(kR | kG) : kRgb;
         src = SrcText(s);
       }

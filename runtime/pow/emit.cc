@@ -40,12 +40,12 @@ std::string VersionName(int code) {
   return "ps.1." + std::to_string(code - 10);
 }
 
-// Register range of ps.1.x temporaries a driver must at least provide (reference §2.4).
+// Register range of ps.1.x temporaries a driver must at least provide (§2.4).
 double RegisterRange(int version_code) {
   return version_code >= 14 ? 8.0 : 1.0;
 }
 
-// Read-port limits (reference §2.2): how many different t# / v# one instruction may read.
+// Read-port limits (§2.2): how many different t# / v# one instruction may read.
 int TexturePorts(int version_code) {
   switch (version_code) {
     case 10:

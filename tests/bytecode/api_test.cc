@@ -12,7 +12,7 @@
 namespace {
 
 constexpr char kText[] = "ps.1.1\ntex t0\nmul r0, t0, v0\n";
-// The same program as tokens (reference §7.7 for tex t0; mul is opcode 5).
+// The same program as tokens (§7.7 for tex t0; mul is opcode 5).
 const std::vector<uint32_t> kTokens = {0xFFFF0101, 0x00000042, 0xB00F0000, 0x00000005,
                                        0x800F0000, 0xB0E40000, 0x90E40000, 0x0000FFFF};
 

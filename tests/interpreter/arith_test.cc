@@ -1,6 +1,6 @@
 // Arithmetic instructions, source modifiers, result shifts, saturation, range clamping,
 // quantization and co-issue. Every expected value is derived by hand from the reference
-// (ps1x-reference.md §4.3, §5) and semantics.h; the derivation is beside each check.
+// (docs/semantics.md §4.3, §5) and semantics.h; the derivation is beside each check.
 #include <gtest/gtest.h>
 
 #include <cmath>

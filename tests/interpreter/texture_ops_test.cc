@@ -1,4 +1,4 @@
-// Texture-address instructions (reference §4.4, §4.5, §8.2; semantics.h TEXTURE ADDRESSING).
+// Texture-address instructions (§4.4, §4.5, §8.2; semantics.h TEXTURE ADDRESSING).
 // Most tests sample Grid(4), a 4x4 rgba8 point-sampled texture whose texel (x, y) holds codes
 // (64x, 64y, 0, 255), so the output code names the texel that was hit: a coordinate s picks
 // texel floor(4s) (wrap addressing).

@@ -22,9 +22,8 @@ include(Ps1xSanitizers)
 include(Ps1xDependencies)
 
 add_subdirectory(frontend)
-add_subdirectory(runtime)
 add_subdirectory(backend)
-add_subdirectory(runtime/cli)
+add_subdirectory(runtime)
 
 if(PS1X_BUILD_TESTS)
   enable_testing()

@@ -1,6 +1,3 @@
-# Each component of the backend lives in its own folder with its own CMakeLists.txt.
-foreach(dir glsl spirv)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
-endforeach()
+# The backend: the GLSL writer and its reflection (ps1x_backend), then GLSL to SPIR-V (ps1x_spirv).
+add_subdirectory(glsl)
+add_subdirectory(spirv)

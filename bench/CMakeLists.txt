@@ -1,5 +1,5 @@
-foreach(dir interpreter vulkan pow gpu article)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
-endforeach()
+add_subdirectory(interpreter)
+add_subdirectory(vulkan)
+add_subdirectory(gpu)
+add_subdirectory(pow)  # links bench/gpu's ps1x_bench_gpu_common
+add_subdirectory(article)

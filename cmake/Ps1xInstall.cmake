@@ -8,46 +8,43 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-if(TARGET ps1x)
-  install(TARGETS ps1x RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT Runtime)
-endif()
+install(TARGETS ps1x RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT Runtime)
 
-if(TARGET ps1x_api)
-  set(PS1X_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/ps1x)
-  # Every library of the project that ps1x::ps1x links, directly or through another one, so
-  # the exported link closure is complete (imported targets come from find_dependency).
-  set(PS1X_EXPORTED ps1x_api)
-  set(pending ps1x_api)
-  while(pending)
-    list(POP_FRONT pending current)
-    get_target_property(links ${current} LINK_LIBRARIES)
-    if(NOT links)
-      set(links "")
-    endif()
-    foreach(lib IN LISTS links)
-      if(TARGET ${lib} AND NOT lib IN_LIST PS1X_EXPORTED)
-        get_target_property(imported ${lib} IMPORTED)
-        get_target_property(aliased ${lib} ALIASED_TARGET)
-        if(NOT imported AND NOT aliased)
-          list(APPEND PS1X_EXPORTED ${lib})
-          list(APPEND pending ${lib})
-        endif()
+set(PS1X_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/ps1x)
+# Every library of the project that ps1x::ps1x links, directly or through another one, so
+# the exported link closure is complete (imported targets come from find_dependency).
+set(PS1X_EXPORTED ps1x_api)
+set(pending ps1x_api)
+while(pending)
+  list(POP_FRONT pending current)
+  get_target_property(links ${current} LINK_LIBRARIES)
+  if(NOT links)
+    set(links "")
+  endif()
+  foreach(lib IN LISTS links)
+    if(TARGET ${lib} AND NOT lib IN_LIST PS1X_EXPORTED)
+      get_target_property(imported ${lib} IMPORTED)
+      get_target_property(aliased ${lib} ALIASED_TARGET)
+      if(NOT imported AND NOT aliased)
+        list(APPEND PS1X_EXPORTED ${lib})
+        list(APPEND pending ${lib})
       endif()
-    endforeach()
-  endwhile()
-  install(TARGETS ${PS1X_EXPORTED}
-          EXPORT ps1xTargets
-          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT Development
-          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT Development
-          INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-  install(DIRECTORY ${PROJECT_SOURCE_DIR}/runtime/include/ps1x
-          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT Development
-          FILES_MATCHING PATTERN "*.h")
-  install(EXPORT ps1xTargets NAMESPACE ps1x:: FILE ps1xTargets.cmake
-          DESTINATION ${PS1X_INSTALL_CMAKEDIR} COMPONENT Development)
+    endif()
+  endforeach()
+endwhile()
+install(TARGETS ${PS1X_EXPORTED}
+        EXPORT ps1xTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT Development
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT Development
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/runtime/include/ps1x
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT Development
+        FILES_MATCHING PATTERN "*.h")
+install(EXPORT ps1xTargets NAMESPACE ps1x:: FILE ps1xTargets.cmake
+        DESTINATION ${PS1X_INSTALL_CMAKEDIR} COMPONENT Development)
 
-  # The package configuration: the dependencies of the static libraries, then the targets.
-  file(CONFIGURE OUTPUT ${PROJECT_BINARY_DIR}/ps1xConfig.cmake @ONLY CONTENT [=[
+# The package configuration: the dependencies of the static libraries, then the targets.
+file(CONFIGURE OUTPUT ${PROJECT_BINARY_DIR}/ps1xConfig.cmake @ONLY CONTENT [=[
 # ps1x @PROJECT_VERSION@: find_package(ps1x CONFIG) provides ps1x::ps1x (<ps1x/ps1x.h>).
 include(CMakeFindDependencyMacro)
 find_dependency(Threads)  # before glslang
@@ -69,9 +66,8 @@ if(NOT TARGET PkgConfig::OIIO)
 endif()
 include("${CMAKE_CURRENT_LIST_DIR}/ps1xTargets.cmake")
 ]=])
-  write_basic_package_version_file(${PROJECT_BINARY_DIR}/ps1xConfigVersion.cmake
-                                   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
-  install(FILES ${PROJECT_BINARY_DIR}/ps1xConfig.cmake
-                ${PROJECT_BINARY_DIR}/ps1xConfigVersion.cmake
-          DESTINATION ${PS1X_INSTALL_CMAKEDIR} COMPONENT Development)
-endif()
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/ps1xConfigVersion.cmake
+                                 VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/ps1xConfig.cmake
+              ${PROJECT_BINARY_DIR}/ps1xConfigVersion.cmake
+        DESTINATION ${PS1X_INSTALL_CMAKEDIR} COMPONENT Development)

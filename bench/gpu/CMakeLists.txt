@@ -1,13 +1,11 @@
 # GPU benchmarks: frame time of the numeric profiles on the headless Vulkan runtime and the
 # compile time of the ps1x pipeline. ps1x_bench_gpu_common is shared with bench/pow.
-if(TARGET ps1x_vulkan AND TARGET ps1x_backend AND TARGET ps1x_spirv)
-  add_library(ps1x_bench_gpu_common STATIC shader_bench.cc)
-  target_include_directories(ps1x_bench_gpu_common PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-  target_link_libraries(ps1x_bench_gpu_common
-    PUBLIC ps1x_vulkan ps1x_backend ps1x_spirv ps1x_interp ps1x_frontend ps1x_semantics)
-  ps1x_target_warnings(ps1x_bench_gpu_common)
+add_library(ps1x_bench_gpu_common STATIC shader_bench.cc)
+target_include_directories(ps1x_bench_gpu_common PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_link_libraries(ps1x_bench_gpu_common
+  PUBLIC ps1x_vulkan ps1x_backend ps1x_spirv ps1x_interp ps1x_frontend ps1x_semantics)
+ps1x_target_warnings(ps1x_bench_gpu_common)
 
-  add_executable(ps1x_bench_gpu gpu_profiles.cc)
-  target_link_libraries(ps1x_bench_gpu PRIVATE ps1x_bench_gpu_common CLI11::CLI11)
-  ps1x_target_warnings(ps1x_bench_gpu)
-endif()
+add_executable(ps1x_bench_gpu gpu_profiles.cc)
+target_link_libraries(ps1x_bench_gpu PRIVATE ps1x_bench_gpu_common CLI11::CLI11)
+ps1x_target_warnings(ps1x_bench_gpu)

@@ -7,7 +7,6 @@ target_include_directories(ps1x_api
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/runtime/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_features(ps1x_api PUBLIC cxx_std_20)
-# The backend targets are defined after runtime/; names are resolved when generating.
 target_link_libraries(ps1x_api
   PUBLIC Vulkan::Headers
   PRIVATE ps1x_frontend ps1x_semantics ps1x_interp ps1x_scene ps1x_image ps1x_vulkan

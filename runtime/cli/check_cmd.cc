@@ -30,11 +30,9 @@
 #include "runtime/cli/output.h"
 #include "runtime/compare/cross_check.h"
 #include "runtime/compare/report.h"
+#include "runtime/compare/vulkan_runner.h"
 #include "runtime/scene/image_io.h"
 #include "runtime/scene/scene_loader.h"
-#ifdef PS1X_HAVE_CHECK_VULKAN
-#include "runtime/compare/vulkan_runner.h"
-#endif
 
 namespace ps1x::cli {
 namespace {
@@ -52,17 +50,6 @@ struct CheckOptions {
   int64_t max_image_pixels = scene::kDefaultMaxImagePixels;
   int64_t max_frame_pixels = kDefaultMaxFramePixels;
 };
-
-compare::GpuRunner MakeRunner() {
-#ifdef PS1X_HAVE_CHECK_VULKAN
-  return compare::VulkanRunner();
-#else
-  return [](const compare::GpuRequest&, compare::GpuRun*, std::string* error) {
-    *error = "this ps1x was built without the Vulkan runtime, so there is no GPU to check against";
-    return compare::GpuStatus::kNoDevice;
-  };
-#endif
-}
 
 // Precedence of exit codes over several scenes: bad usage, then invalid input, then a failed
 // check.
@@ -206,7 +193,7 @@ int CheckCommand(const CheckOptions& o) {
 
   // Scenes are checked in parallel; the draws share the one device and are serialized, while
   // loading, the reference interpreter and the comparison run on every core.
-  const compare::GpuRunner device_runner = MakeRunner();
+  const compare::GpuRunner device_runner = compare::VulkanRunner();
   std::mutex device_mutex;
   const compare::GpuRunner runner = [&](const compare::GpuRequest& req, compare::GpuRun* run,
                                         std::string* error) {

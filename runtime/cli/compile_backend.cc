@@ -2,8 +2,6 @@
 // [--projected S=COUNT]`: the GLSL writer, glslang and SPIRV-Tools behind the compile command.
 #include "runtime/cli/compile_backend.h"
 
-#ifdef PS1X_HAVE_BACKEND
-
 #include <cerrno>
 #include <charconv>
 #include <cstdio>
@@ -128,5 +126,3 @@ int EmitBackend(const ir::Program& program, const SourceFile& source,
 }
 
 }  // namespace ps1x::cli
-
-#endif  // PS1X_HAVE_BACKEND

@@ -1,6 +1,6 @@
 // The part of `ps1x compile` that needs the GLSL/SPIR-V backend. The compile command parses
 // and validates the shader, writes `--emit ir` itself, and hands everything else to
-// EmitBackend (built only when PS1X_HAVE_BACKEND is defined for the ps1x target).
+// EmitBackend.
 #pragma once
 
 #include <string>

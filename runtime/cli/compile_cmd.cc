@@ -109,7 +109,6 @@ int RunCompile(const CompileOptions& o) {
     if (!WriteOutput(o.output, out)) return kExitUsage;
     if (o.reflect.empty()) return kExitOk;
   }
-#ifdef PS1X_HAVE_BACKEND
   CompileBackendRequest request;
   request.emit = o.emit;
   request.output_path = o.output;
@@ -118,12 +117,6 @@ int RunCompile(const CompileOptions& o) {
   request.samplers = o.samplers;
   request.projected = o.projected;
   return EmitBackend(program, source, request);
-#else
-  std::fprintf(stderr,
-               "ps1x: error: this ps1x was not built with the GLSL backend; only '--emit ir' "
-               "without '--reflect' is available\n");
-  return kExitUsage;
-#endif
 }
 
 }  // namespace

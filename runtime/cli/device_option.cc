@@ -4,10 +4,8 @@
 
 #include "runtime/cli/output.h"
 
-#ifdef PS1X_HAVE_VULKAN
 #include "runtime/vulkan/context.h"
 #include "runtime/vulkan/scene_draw.h"
-#endif
 
 namespace ps1x::cli {
 
@@ -18,7 +16,6 @@ void AddDeviceOption(CLI::App* sub, std::string* selection) {
 }
 
 bool ApplyDeviceOption(const std::string& selection, std::string* error) {
-#ifdef PS1X_HAVE_VULKAN
   if (!selection.empty()) {
     vulkan::ContextOptions options;
     if (!vulkan::ParseDeviceSelection(selection, &options, error)) {
@@ -27,10 +24,6 @@ bool ApplyDeviceOption(const std::string& selection, std::string* error) {
     }
   }
   vulkan::SelectProcessDevice(selection);
-#else
-  (void)selection;
-  (void)error;
-#endif
   return true;
 }
 
@@ -41,7 +34,6 @@ int ApplyDeviceOptionOrFail(const std::string& selection) {
 }
 
 nlohmann::ordered_json DeviceJson() {
-#ifdef PS1X_HAVE_VULKAN
   const vulkan::Context* context = vulkan::ProcessContextIfCreated();
   if (context == nullptr) return nullptr;
   const vulkan::DeviceListing d = vulkan::ListingOf(context->info());
@@ -54,19 +46,12 @@ nlohmann::ordered_json DeviceJson() {
   j["driver_info"] = d.driver_info;
   j["api_version"] = d.api_version_text;
   return j;
-#else
-  return nullptr;
-#endif
 }
 
 std::string DeviceText() {
-#ifdef PS1X_HAVE_VULKAN
   const vulkan::Context* context = vulkan::ProcessContextIfCreated();
   if (context == nullptr) return "";
   return vulkan::DescribeDevice(vulkan::ListingOf(context->info()));
-#else
-  return "";
-#endif
 }
 
 }  // namespace ps1x::cli

@@ -9,9 +9,7 @@
 #include <string>
 
 #include "runtime/cli/commands.h"
-#ifdef PS1X_HAVE_VULKAN
 #include "runtime/vulkan/context.h"
-#endif
 
 namespace ps1x::cli {
 namespace {
@@ -21,7 +19,6 @@ struct DevicesOptions {
 };
 
 int DevicesCommand(const DevicesOptions& o) {
-#ifdef PS1X_HAVE_VULKAN
   auto listed = vulkan::ListDevices();
   if (!listed) {
     if (o.json) {
@@ -76,11 +73,6 @@ int DevicesCommand(const DevicesOptions& o) {
     return kExitNoDevice;
   }
   return kExitOk;
-#else
-  (void)o;
-  std::fprintf(stderr, "ps1x: error: this ps1x was built without the Vulkan runtime\n");
-  return kExitNoDevice;
-#endif
 }
 
 }  // namespace

@@ -36,19 +36,11 @@ int main(int argc, char** argv) {
     commands.emplace_back(app.get_subcommands({})[before], std::move(a));
   };
   add(&AddCompileCommand);
-#ifdef PS1X_HAVE_RUN_COMMAND
   add(&AddRunCommand);
-#endif
-#ifdef PS1X_HAVE_CHECK_COMMAND
   add(&AddCheckCommand);
-#endif
-#ifdef PS1X_HAVE_POW_COMMAND
   add(&AddPowCommand);
-#endif
   add(&AddDevicesCommand);
-#ifdef PS1X_HAVE_FUZZ_COMMAND
   add(&AddFuzzCommand);
-#endif
 
   // Whatever was printed must have reached standard output: a full disk or a closed pipe
   // there is a failed write (exit code 2) like any other output.

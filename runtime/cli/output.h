@@ -8,11 +8,18 @@
 // expectation or cross-check failed; 4 no usable Vulkan device.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 
 #include "runtime/cli/commands.h"
 #include "runtime/io/file_io.h"
+#include "runtime/scene/image_io.h"
+#include "runtime/scene/scene_loader.h"
+
+namespace CLI {
+class App;
+}
 
 namespace ps1x::cli {
 
@@ -28,22 +35,15 @@ bool WriteOutput(const std::string& path, std::string_view data);
 /// On failure prints "ps1x: error: cannot read 'PATH': REASON" and returns false.
 bool ReadCommandLineFile(const std::string& path, std::string* text);
 
-}  // namespace ps1x::cli
-
-#if defined(PS1X_HAVE_RUN_COMMAND)
-#include "runtime/scene/image_io.h"
-#include "runtime/scene/scene_loader.h"
-namespace CLI {
-class App;
-}
-namespace ps1x::cli {
 /// The largest framebuffer `run` and `check` accept unless --max-frame-pixels raises it:
 /// 2048 x 2048 (`check` then needs about 800 MB).
 inline constexpr int64_t kDefaultMaxFramePixels = int64_t(2048) * 2048;
+
 /// The image reader of `run` and `check`: scene::ReadImageWithin with the pixel budget
 /// `max_pixels` (--max-image-pixels).
 scene::ImageReader BudgetedImageReader(int64_t max_pixels);
+
 /// Adds --max-frame-pixels and --max-image-pixels, the input budgets of `run` and `check`.
 void AddBudgetOptions(CLI::App* sub, int64_t* max_frame_pixels, int64_t* max_image_pixels);
+
 }  // namespace ps1x::cli
-#endif

@@ -27,10 +27,8 @@
 #include "runtime/cli/output.h"
 #include "runtime/pow/emit.h"
 #include "runtime/pow/fit.h"
-#include "runtime/pow/range.h"
-#ifdef PS1X_HAVE_POW_OPTIMIZE
 #include "runtime/pow/optimize.h"
-#endif
+#include "runtime/pow/range.h"
 
 namespace ps1x::cli {
 namespace {
@@ -181,7 +179,6 @@ int RunEmit(const PowOptions& o, bool has_n) {
   return WriteOutput(o.output, shader->text) ? kExitOk : kExitUsage;
 }
 
-#ifdef PS1X_HAVE_POW_OPTIMIZE
 int RunOptimize(const PowOptions& o) {
   std::string error;
   pow::OptimizeRequest req;
@@ -248,7 +245,6 @@ int RunOptimize(const PowOptions& o) {
   if (!o.output.empty() && !WriteOutput(o.output, r->best_text)) return kExitUsage;
   return kExitOk;
 }
-#endif
 
 }  // namespace
 
@@ -280,7 +276,6 @@ Action AddPowCommand(CLI::App& root) {
   emit->add_option("--modifiers", o->modifiers, "multiplier table (default x4 everywhere)");
   emit->add_option("-o,--output", o->output, "output file (default: standard output)");
 
-#ifdef PS1X_HAVE_POW_OPTIMIZE
   CLI::App* optimize = pow->add_subcommand(
       "optimize", "constants with the least error measured on the reference interpreter");
   optimize->add_option("--n", o->n, "exponent n > 1")->required();
@@ -292,15 +287,12 @@ Action AddPowCommand(CLI::App& root) {
       ->check(CLI::Range(0, 64));
   optimize->add_option("-o,--output", o->output, "write the optimized program (x = v0)");
   optimize->add_flag("--json", o->json, "print one JSON object");
-#endif
 
   return [=]() -> int {
     if (fit->parsed()) return RunFit(*o);
     if (range->parsed()) return RunRange(*o, range_m->count() > 0);
     if (emit->parsed()) return RunEmit(*o, n_opt->count() > 0);
-#ifdef PS1X_HAVE_POW_OPTIMIZE
     if (optimize->parsed()) return RunOptimize(*o);
-#endif
     return kExitUsage;
   };
 }

@@ -23,11 +23,9 @@
 #include "runtime/cli/commands.h"
 #include "runtime/cli/device_option.h"
 #include "runtime/cli/output.h"
+#include "runtime/cli/run_vulkan.h"
 #include "runtime/scene/image_io.h"
 #include "runtime/scene/scene_loader.h"
-#ifdef PS1X_HAVE_VULKAN
-#include "runtime/cli/run_vulkan.h"
-#endif
 
 namespace ps1x::cli {
 namespace {
@@ -170,19 +168,12 @@ int RunSceneCommand(const RunOptions& o) {
     RunRecord r;
     r.profile = Describe(model);
     if (o.backend == "vulkan") {
-#ifdef PS1X_HAVE_VULKAN
       std::string error;
       int rc = RunSceneOnVulkan(ls, model, o.repeat, &r.frame, &r.times_ms, &error, &r.covered);
       if (rc != kExitOk) {
         std::fprintf(stderr, "ps1x: error: %s\n", error.c_str());
         return rc;
       }
-#else
-      std::fprintf(stderr,
-                   "ps1x: error: this ps1x was built without the Vulkan backend; use "
-                   "--backend reference\n");
-      return kExitNoDevice;
-#endif
     } else {
       for (int i = 0; i < o.repeat; ++i) {
         auto t0 = std::chrono::steady_clock::now();

@@ -1,6 +1,5 @@
 // The Vulkan backend of `ps1x run`: renders a loaded scene on a Vulkan device (lavapipe by
-// default). Implemented by the Vulkan runtime; `run` calls it only when the build defines
-// PS1X_HAVE_VULKAN.
+// default). Implemented by the Vulkan runtime.
 #pragma once
 
 #include <cstdint>

@@ -7,8 +7,6 @@ ps1x_target_warnings(ps1x_pow)
 
 # ps1x_pow_optimize: constants tuned by measuring emitted programs on the reference
 # interpreter under a precision model.
-if(TARGET ps1x_interp)
-  add_library(ps1x_pow_optimize STATIC optimize.cc)
-  target_link_libraries(ps1x_pow_optimize PUBLIC ps1x_pow ps1x_interp ps1x_frontend ps1x_semantics)
-  ps1x_target_warnings(ps1x_pow_optimize)
-endif()
+add_library(ps1x_pow_optimize STATIC optimize.cc)
+target_link_libraries(ps1x_pow_optimize PUBLIC ps1x_pow ps1x_interp ps1x_frontend ps1x_semantics)
+ps1x_target_warnings(ps1x_pow_optimize)

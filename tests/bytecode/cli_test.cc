@@ -134,7 +134,6 @@ TEST_F(BytecodeCliTest, GlslFromTokensEqualsGlslFromText) {
   Write("s.psh", kShader);
   Write("s.pso", kBinary);
   RunResult text = Ps1x("compile s.psh --emit glsl");
-  if (text.exit_code == 2) GTEST_SKIP() << "built without the GLSL backend";
   ASSERT_EQ(text.exit_code, 0) << text.err;
   RunResult tokens = Ps1x("compile s.pso --emit glsl");
   ASSERT_EQ(tokens.exit_code, 0) << tokens.err;

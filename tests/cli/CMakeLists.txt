@@ -1,24 +1,16 @@
 # The command line's error handling as a table: every subcommand against unreadable,
 # unwritable, full-disk, FIFO and oversized inputs and outputs (exit code, message, and that no
 # partial file is left).
-if(TARGET ps1x)
-  ps1x_add_test(cli_errors_test SOURCES cli_errors_test.cc LIBS)
-  target_compile_definitions(cli_errors_test PRIVATE PS1X_BINARY="$<TARGET_FILE:ps1x>")
-  add_dependencies(cli_errors_test ps1x)
-endif()
+ps1x_add_test(cli_errors_test SOURCES cli_errors_test.cc LIBS)
+target_compile_definitions(cli_errors_test PRIVATE PS1X_BINARY="$<TARGET_FILE:ps1x>")
+add_dependencies(cli_errors_test ps1x)
 # Messages: byte order mark, operand counts, suggestions, scene keys, paths, decoder output.
-if(TARGET ps1x)
-  ps1x_add_test(cli_messages_test SOURCES cli_messages_test.cc LIBS ps1x_frontend)
-  target_compile_definitions(cli_messages_test PRIVATE PS1X_BINARY="$<TARGET_FILE:ps1x>")
-  add_dependencies(cli_messages_test ps1x)
-endif()
+ps1x_add_test(cli_messages_test SOURCES cli_messages_test.cc LIBS ps1x_frontend)
+target_compile_definitions(cli_messages_test PRIVATE PS1X_BINARY="$<TARGET_FILE:ps1x>")
+add_dependencies(cli_messages_test ps1x)
 # The HTML report in headless Chromium (skipped without the `chromium` package).
-if(TARGET ps1x_compare)
-  ps1x_add_test(report_browser_test SOURCES report_browser_test.cc LIBS ps1x_compare ps1x_image)
-endif()
+ps1x_add_test(report_browser_test SOURCES report_browser_test.cc LIBS ps1x_compare ps1x_image)
 # The README's pictures: the script that makes them runs (into a scratch folder) and succeeds.
-if(TARGET ps1x)
-  add_test(NAME readme_images
-           COMMAND bash ${PROJECT_SOURCE_DIR}/docs/images/make-images.sh $<TARGET_FILE:ps1x>
-                   ${CMAKE_CURRENT_BINARY_DIR}/readme_images)
-endif()
+add_test(NAME readme_images
+         COMMAND bash ${PROJECT_SOURCE_DIR}/docs/images/make-images.sh $<TARGET_FILE:ps1x>
+                 ${CMAKE_CURRENT_BINARY_DIR}/readme_images)

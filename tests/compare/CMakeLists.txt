@@ -8,14 +8,10 @@ ps1x_add_test(compare_divergence_test SOURCES divergence_test.cc LIBS ps1x_compa
 ps1x_no_fp_contract(compare_divergence_test)
 
 # The cross-check of every corpus scene on the Vulkan device (skipped without one).
-if(TARGET ps1x_compare_vulkan)
-  ps1x_add_test(check_corpus_test SOURCES check_corpus_test.cc LIBS ps1x_compare_vulkan ps1x_image)
-endif()
+ps1x_add_test(check_corpus_test SOURCES check_corpus_test.cc LIBS ps1x_compare_vulkan ps1x_image)
 
 # `ps1x check` itself over every corpus scene.
-if(TARGET ps1x)
-  ps1x_add_test(check_command_test SOURCES check_command_test.cc
-                LIBS nlohmann_json::nlohmann_json)
-  target_compile_definitions(check_command_test PRIVATE PS1X_BINARY="$<TARGET_FILE:ps1x>")
-  add_dependencies(check_command_test ps1x)
-endif()
+ps1x_add_test(check_command_test SOURCES check_command_test.cc
+              LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(check_command_test PRIVATE PS1X_BINARY="$<TARGET_FILE:ps1x>")
+add_dependencies(check_command_test ps1x)

@@ -7,4 +7,3 @@ ps1x_add_test(ps1x_pow_cli_test
   SOURCES pow_cmd_test.cc ${PROJECT_SOURCE_DIR}/runtime/cli/pow_cmd.cc
           ${PROJECT_SOURCE_DIR}/runtime/cli/output.cc
   LIBS ps1x_pow ps1x_pow_optimize ps1x_io CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_compile_definitions(ps1x_pow_cli_test PRIVATE PS1X_HAVE_POW_OPTIMIZE)

@@ -10,7 +10,7 @@ namespace {
 
 constexpr float kMaxUnnormalized = 16777216.0f;  // 2^24
 
-// s * n for the point and kFloat/kFixed paths, made safe to convert to an integer.
+// s * n for the kFloat/kFixed paths, made safe to convert to an integer.
 float Unnormalize(float s, int n) {
   float x = s * static_cast<float>(n);
   if (std::isnan(x)) return 0.0f;
@@ -119,6 +119,34 @@ Axis LavapipeAxis(float s, int n, AddressMode mode) {
   return a;
 }
 
+// llvmpipe's lp_build_sample_wrap_nearest (sampler.h): the texel index of a point lookup,
+// or -1 for a border texel.
+int LavapipeNearest(float s, int n, AddressMode mode) {
+  const float nf = static_cast<float>(n);
+  switch (mode) {
+    case AddressMode::kWrap: {
+      if ((n & (n - 1)) == 0) return static_cast<int>(ToInt(std::floor(s * nf)) & (n - 1));
+      // fract, kept below 1 (NaN gives the largest float below 1).
+      constexpr float kBelowOne = 1.0f - 0x1p-24f;
+      const float f = s - std::floor(s);
+      const float fs = f < kBelowOne ? f : kBelowOne;
+      return std::clamp<int32_t>(ToInt(fs * nf), 0, n - 1);
+    }
+    case AddressMode::kClamp:
+      return std::clamp<int32_t>(ToInt(s * nf), 0, n - 1);
+    case AddressMode::kBorder:
+      return Border(ToInt(std::floor(s * nf)), n);
+    case AddressMode::kMirror: {
+      const float h = s * 0.5f;
+      const float d = h - std::nearbyint(h);
+      float m = std::fabs(d + d);
+      if (std::isnan(m)) m = 0.0f;
+      return std::clamp<int32_t>(ToInt(m * nf), 0, n - 1);
+    }
+  }
+  return 0;
+}
+
 // Fixed-point sub-texel weights (sampler.h).
 Axis FixedAxis(float s, int n, AddressMode mode, int bits) {
   const float scaled = Unnormalize(s, n) * std::ldexp(1.0f, bits);  // exact: a power of two
@@ -207,8 +235,10 @@ Float4 SampleImage(const Texture& t, const SamplerState& s, const float* coord, 
   if (s.filter == Filter::kPoint) {
     int idx[3] = {0, 0, 0};
     for (int d = 0; d < dims; ++d)
-      idx[d] = Wrap(static_cast<int64_t>(std::floor(Unnormalize(coord[d], sizes[d]))), sizes[d],
-                    modes[d]);
+      idx[d] = fm.math == FilterMath::kLavapipe
+                   ? LavapipeNearest(coord[d], sizes[d], modes[d])
+                   : Wrap(static_cast<int64_t>(std::floor(Unnormalize(coord[d], sizes[d]))),
+                          sizes[d], modes[d]);
     return Texel(t, s, idx[0], idx[1], idx[2], face);
   }
   Axis ax[3];

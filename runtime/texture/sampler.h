@@ -7,9 +7,19 @@
 // roundeven() and int() are exact; int(f) of a value outside the int32 range (or NaN) is
 // INT32_MIN, as x86's conversion gives. For an axis of n texels and normalized coordinate s:
 //
-// Point (every FilterMath): i = wrap(int(floor(s * n))), wrap being the address mode on an
-//   integer texel index: wrap i mod n, clamp to [0, n-1], mirror t = i mod 2n,
-//   t < n ? t : 2n-1-t, border: outside [0, n-1] reads the border colour.
+// Point, FilterMath::kLavapipe (llvmpipe's lp_build_sample_wrap_nearest), per axis:
+//   wrap, n a power of two: i = int(floor(s*n)) & (n - 1)
+//   wrap, other n:        f = s - floor(s); f = f < 1 ? f : 1 - 2^-24 (NaN too);
+//                         i = min(int(f*n), n - 1)   (int truncates; the fract comes first,
+//                         so s = -4/3 with n = 3 gives 1, where floor(s*n) mod n gives 2)
+//   clamp (to edge):      i = clamp(int(s*n), 0, n - 1)   (truncation; INT32_MIN gives 0)
+//   border:               i = int(floor(s*n)); outside [0, n-1] reads the border colour
+//   mirror:               m as for the linear mirror below; i = min(int(m*n), n - 1)
+//
+// Point, FilterMath::kFloat and kFixed (Direct3D's and Vulkan's texel selection):
+//   i = wrap(int(floor(s * n))), wrap being the address mode on an integer texel index: wrap
+//   i mod n, clamp to [0, n-1], mirror t = i mod 2n, t < n ? t : 2n-1-t, border: outside
+//   [0, n-1] reads the border colour (s*n clamped to [-2^24, 2^24], NaN as 0).
 //
 // Linear, FilterMath::kLavapipe (llvmpipe's float32 datapath, lp_build_sample_wrap_linear).
 // Each axis gives two texel indices i0, i1 and the weight w of i1:
@@ -44,12 +54,12 @@
 //   +X: sc = -z, tc = -y   -X: sc = +z, tc = -y   +Y: sc = +x, tc = +z
 //   -Y: sc = +x, tc = -z   +Z: sc = +x, tc = -y   -Z: sc = -x, tc = -y
 //   k = |ma| > 0 ? 0.5 / |ma| : 0;  s = (sc * k) + 0.5,  t = (tc * k) + 0.5
-// Point sampling clamps to the face's edge. Linear kLavapipe filtering is seamless, as Vulkan
-// requires: x = max(s, 0)*n - 0.5 (NaN: -0.5), i0 = int(floor(x)), i1 = i0 + 1, w = x - floor(x)
-// (the same for t), and a tap that falls off an edge is read from the adjacent face (the
-// table in sampler.cc). At a corner (a tap off two edges) the four weights are
-// (1-wx)*(1-wy), wx*(1-wy), (1-wx)*wy, wx*wy, the missing tap's weight times 1/3 is added to
-// each of the three others and the taps are summed in the order T00, T10, T01, T11.
+// Point sampling clamps to the face's edge (the point clamp formula of the FilterMath). Linear
+// kLavapipe filtering is seamless, as Vulkan requires: x = max(s, 0)*n - 0.5 (NaN: -0.5), i0 =
+// int(floor(x)), i1 = i0 + 1, w = x - floor(x) (the same for t), and a tap that falls off an edge
+// is read from the adjacent face (the table in sampler.cc). At a corner (a tap off two edges) the
+// four weights are (1-wx)*(1-wy), wx*(1-wy), (1-wx)*wy, wx*wy, the missing tap's weight times 1/3
+// is added to each of the three others and the taps are summed in the order T00, T10, T01, T11.
 // kFloat and kFixed filter within the face with clamp-to-edge addressing (no seamless
 // filtering, as Direct3D 8 hardware).
 #pragma once

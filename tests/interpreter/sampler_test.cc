@@ -53,6 +53,34 @@ TEST(SamplerTest, PointAddressModes) {
   }
 }
 
+TEST(SamplerTest, PointWrapOfANonPowerOfTwoTakesTheFractionFirstOnLavapipe) {
+  // Width 3, u = float(-4/3) = -1.33333337. Vulkan's formula: u*3 = -4.00000011 rounds to
+  // -4.0, floor -4, -4 mod 3 = 2. llvmpipe: fract(u) = u + 2 = 0.666666627 (exact), times 3 =
+  // 2 - 2^-23 (exact), truncated to 1. Mirror: h = u/2 = -0.666666687, h - roundeven(h) =
+  // 0.333333313, m = 0.666666627, m*3 = 2 - 2^-23 -> 1; Vulkan's mirror of texel -4 is 2.
+  Texture t = Ramp(3);
+  SamplerState s;
+  FilterModel plain;
+  plain.math = FilterMath::kFloat;
+  const float u = -4.0f / 3.0f;
+  const float coord[4] = {u, 0.5f, 0, 1};
+  for (AddressMode mode : {AddressMode::kWrap, AddressMode::kMirror}) {
+    s.SetAddress(mode);
+    EXPECT_EQ(SampleTexture(t, s, coord)[0], 1) << int(mode);
+    EXPECT_EQ(SampleTexture(t, s, coord, plain)[0], 2) << int(mode);
+  }
+  // A power of two wraps after the floor: width 4, u*4 = -5.33333349 -> -6 & 3 = 2.
+  Texture t4 = Ramp(4);
+  s.SetAddress(AddressMode::kWrap);
+  EXPECT_EQ(SampleTexture(t4, s, coord)[0], 2);
+  // The fraction of a NaN, and of a value just below an integer that rounds to 1, is kept
+  // below 1: the last texel.
+  const float nan_coord[4] = {std::nanf(""), 0.5f, 0, 1};
+  EXPECT_EQ(SampleTexture(t, s, nan_coord)[0], 2);
+  const float tiny[4] = {-1e-10f, 0.5f, 0, 1};  // -1e-10 - floor = 1.0 after rounding
+  EXPECT_EQ(SampleTexture(t, s, tiny)[0], 2);
+}
+
 TEST(SamplerTest, AddressModesPerAxis) {
   // 2x2 texture; u wraps, v clamps: (u, v) = (1.25, 1.25) -> x = floor(2.5) = 2 -> 0,
   // y = 2 -> 1. Texel (x, y) holds R = x + 2y, so R = 2.
@@ -284,14 +312,24 @@ TEST(SamplerTest, UnboundStageAndBadCoordinates) {
   StageState stage;
   const float c[4] = {0.5f, 0.5f, 0, 1};
   EXPECT_EQ(Sample(stage, c), (Float4{0, 0, 0, 1}));
-  // NaN and infinite coordinates never crash: NaN reads as 0, inf clamps.
+  // NaN and infinite coordinates never crash. On lavapipe a NaN reads texel 0 (wrap of a
+  // power of two: int(NaN) = INT32_MIN, & 3 = 0), and with clamp to edge s*n outside the
+  // int32 range (infinity too) converts to INT32_MIN, which clamps to texel 0. Vulkan's
+  // formula (kFloat) reads NaN as 0 and clamps infinity to the last texel.
   Texture t = Ramp(4);
   stage.texture = std::make_shared<const Texture>(t);
+  FilterModel plain;
+  plain.math = FilterMath::kFloat;
   const float nan_c[4] = {std::nanf(""), 0, 0, 1};
   EXPECT_EQ(Sample(stage, nan_c)[0], 0);
+  EXPECT_EQ(Sample(stage, nan_c, plain)[0], 0);
   const float inf_c[4] = {INFINITY, -INFINITY, 0, 1};
+  const float big_c[4] = {3e9f, 0.5f, 0, 1};  // 1.2e10 texels
   stage.sampler.SetAddress(AddressMode::kClamp);
-  EXPECT_EQ(Sample(stage, inf_c)[0], 3);
+  EXPECT_EQ(Sample(stage, inf_c)[0], 0);
+  EXPECT_EQ(Sample(stage, big_c)[0], 0);
+  EXPECT_EQ(Sample(stage, inf_c, plain)[0], 3);
+  EXPECT_EQ(Sample(stage, big_c, plain)[0], 3);
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 # ps1x_vulkan: the headless Vulkan runtime (context, RAII handles, full-screen-quad and mesh
 # draws with readback of colour, depth, discard mask and the interpolated inputs).
-add_library(ps1x_vulkan STATIC context.cc draw.cc glsl_compile.cc pipeline.cc
-                               reflection_request.cc resources.cc)
+add_library(ps1x_vulkan STATIC context.cc draw.cc draw_check.cc draw_pipeline.cc draw_readback.cc
+                               draw_record.cc draw_resources.cc draw_submit.cc draw_texture.cc
+                               glsl_compile.cc pipeline.cc reflection_request.cc resources.cc)
 target_include_directories(ps1x_vulkan PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(ps1x_vulkan PUBLIC Vulkan::Vulkan ps1x_support ps1x_texture
                       PRIVATE glslang::glslang glslang::SPIRV

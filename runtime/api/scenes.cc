@@ -98,7 +98,7 @@ SceneResult RunLoaded(scene::LoadResult loaded, const SceneOptions& options, Dev
       r.error = drawn.error().message;
       return r;
     }
-    out = std::move(drawn->frame);
+    out = compare::InterpreterFrame(std::move(drawn->frame));
     covered = std::move(drawn->covered);
     if (drawn->timing)
       r.timing = Timing{drawn->timing->median_ms, drawn->timing->min_ms, drawn->timing->max_ms,

@@ -3,6 +3,7 @@
 #include "runtime/cli/run_vulkan.h"
 
 #include "runtime/cli/commands.h"
+#include "runtime/compare/vulkan_runner.h"
 #include "runtime/vulkan/context.h"
 #include "runtime/vulkan/scene_draw.h"
 
@@ -29,7 +30,7 @@ int RunSceneOnVulkan(const scene::LoadedScene& ls, const NumericModel& model, in
     *error = drawn.error().message;
     return drawn.error().kind == vulkan::ErrorKind::kNoDevice ? kExitNoDevice : kExitInvalidInput;
   }
-  *out = std::move(drawn->frame);
+  *out = compare::InterpreterFrame(std::move(drawn->frame));
   if (times_ms != nullptr && drawn->timing) *times_ms = drawn->timing->samples_ms;
   if (covered != nullptr) *covered = std::move(drawn->covered);
   return kExitOk;

@@ -30,7 +30,7 @@ GpuStatus Run(vulkan::Context* given, const GpuRequest& req, GpuRun* out, std::s
   if (!drawn) return Fail(drawn.error(), error);
   vulkan::SceneDrawn& r = *drawn;
 
-  out->frame = std::move(r.frame);
+  out->frame = InterpreterFrame(std::move(r.frame));
   out->inputs.clear();
   for (vulkan::CapturedInput& c : r.inputs) out->inputs.push_back({c.name, std::move(c.values)});
   out->device = vulkan::DescribeDevice(vulkan::ListingOf(context->info()));
@@ -44,6 +44,26 @@ GpuStatus Run(vulkan::Context* given, const GpuRequest& req, GpuRun* out, std::s
 }
 
 }  // namespace
+
+interp::Output InterpreterFrame(vulkan::DrawnFrame frame) {
+  const size_t pixels = size_t(frame.width) * frame.height;
+  interp::Output out;
+  out.width = int(frame.width);
+  out.height = int(frame.height);
+  out.rgba8.resize(pixels);
+  out.color.resize(pixels);
+  out.discarded.assign(pixels, 0);
+  for (size_t p = 0; p < pixels; ++p) {
+    for (size_t c = 0; c < 4; ++c) {
+      out.rgba8[p][c] = frame.rgba8[p * 4 + c];
+      out.color[p][c] = float(frame.rgba8[p * 4 + c]) / 255.0f;
+    }
+    if (!frame.discarded.empty()) out.discarded[p] = frame.discarded[p];
+  }
+  out.depth_written = frame.writes_depth;
+  out.depth = std::move(frame.depth);
+  return out;
+}
 
 GpuRunner VulkanRunner(vulkan::Context* context) {
   return [context](const GpuRequest& req, GpuRun* out, std::string* error) {

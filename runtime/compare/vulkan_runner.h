@@ -8,6 +8,7 @@
 
 namespace ps1x::vulkan {
 class Context;
+struct DrawnFrame;
 }  // namespace ps1x::vulkan
 
 namespace ps1x::compare {
@@ -16,5 +17,9 @@ namespace ps1x::compare {
 /// (vulkan::ProcessContext, created on the first call). A given context must outlive the
 /// runner.
 GpuRunner VulkanRunner(vulkan::Context* context = nullptr);
+
+/// A frame the GPU scene runner drew, in the interpreter's layout. The render target holds
+/// only the UNORM value, so `color` is rgba8 / 255 (r0 itself is not read back).
+interp::Output InterpreterFrame(vulkan::DrawnFrame frame);
 
 }  // namespace ps1x::compare

@@ -14,6 +14,6 @@ ps1x_target_warnings(ps1x_vulkan)
 # fuzz campaign and the embedding API.
 add_library(ps1x_vulkan_scene STATIC scene_draw.cc)
 target_include_directories(ps1x_vulkan_scene PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(ps1x_vulkan_scene PUBLIC ps1x_vulkan ps1x_scene ps1x_interp ps1x_backend
+target_link_libraries(ps1x_vulkan_scene PUBLIC ps1x_vulkan ps1x_scene ps1x_backend
                                         PRIVATE ps1x_spirv)
 ps1x_target_warnings(ps1x_vulkan_scene)

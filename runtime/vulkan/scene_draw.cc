@@ -111,24 +111,6 @@ std::optional<SceneDrawRequest> MakeSceneDrawRequest(const scene::LoadedScene& l
   return SceneDrawRequest{std::move(*request), generated->reflection.writes_depth};
 }
 
-void CopyDrawnFrame(DrawResult& r, bool writes_depth, interp::Output* f) {
-  const size_t pixels = size_t(r.width) * r.height;
-  f->width = int(r.width);
-  f->height = int(r.height);
-  f->rgba8.resize(pixels);
-  f->color.resize(pixels);
-  f->discarded.assign(pixels, 0);
-  for (size_t p = 0; p < pixels; ++p) {
-    for (size_t c = 0; c < 4; ++c) {
-      f->rgba8[p][c] = r.rgba8[p * 4 + c];
-      f->color[p][c] = float(r.rgba8[p * 4 + c]) / 255.0f;
-    }
-    if (!r.discarded.empty()) f->discarded[p] = r.discarded[p];
-  }
-  f->depth_written = writes_depth;
-  f->depth = std::move(r.depth);
-}
-
 Result<SceneDrawn> DrawScene(Context& context, const scene::LoadedScene& ls,
                              const NumericModel& model, const SceneDrawOptions& options) {
   std::string error;
@@ -141,7 +123,12 @@ Result<SceneDrawn> DrawScene(Context& context, const scene::LoadedScene& ls,
   if (!drawn) return Error{drawn.error().kind, "vulkan: " + drawn.error().message};
   DrawResult& r = *drawn;
   SceneDrawn out;
-  CopyDrawnFrame(r, request->writes_depth, &out.frame);
+  out.frame.width = r.width;
+  out.frame.height = r.height;
+  out.frame.rgba8 = std::move(r.rgba8);
+  out.frame.discarded = std::move(r.discarded);
+  out.frame.writes_depth = request->writes_depth;
+  out.frame.depth = std::move(r.depth);
   out.covered = std::move(r.covered);
   out.inputs = std::move(r.inputs);
   out.storage = std::move(r.storage);

@@ -3,8 +3,9 @@
 // campaign and the embedding API (RunScene, CheckScene). The scene's shader is translated to
 // GLSL for a numeric model and the sampler variant of the bound textures, compiled to SPIR-V,
 // and drawn with the scene's inputs (Direct3D's defaults where it gives none), constants,
-// stages and mesh; the result is the frame in the interpreter's layout, the coverage mask of
-// a mesh, the captured inputs and the trace buffer when asked for.
+// stages and mesh; the result is the frame as drawn (the callers that compare it with the
+// interpreter convert it with compare::InterpreterFrame), the coverage mask of a mesh, the
+// captured inputs and the trace buffer when asked for.
 #pragma once
 
 #include <cstdint>
@@ -15,7 +16,6 @@
 
 #include "backend/glsl/writer.h"
 #include "frontend/semantics/numeric_model.h"
-#include "runtime/interpreter/interpreter.h"
 #include "runtime/scene/scene_loader.h"
 #include "runtime/vulkan/context.h"
 #include "runtime/vulkan/draw.h"
@@ -40,11 +40,19 @@ struct SceneDrawOptions {
   uint32_t repeat = 0;
 };
 
+/// A drawn frame: the render target's UNORM8 values, the discard mask and the depth.
+struct DrawnFrame {
+  uint32_t width = 0;
+  uint32_t height = 0;
+  std::vector<uint8_t> rgba8;      ///< W x H x 4, row 0 at the top
+  std::vector<uint8_t> discarded;  ///< W x H of 0/1 when the shader may discard, else empty
+  bool writes_depth = false;
+  std::vector<float> depth;  ///< W x H when the shader writes depth, else empty
+};
+
 /// What DrawScene returns.
 struct SceneDrawn {
-  /// The frame in the interpreter's layout (row 0 first; colour = rgba8 / 255, rgba8,
-  /// discarded, depth when the shader writes it).
-  interp::Output frame;
+  DrawnFrame frame;
   /// Scenes with geometry: the GPU's coverage mask (W*H, 1 = covered); empty otherwise.
   std::vector<uint8_t> covered;
   std::vector<CapturedInput> inputs;  ///< when capture_inputs
@@ -67,10 +75,6 @@ std::optional<SceneDrawRequest> MakeSceneDrawRequest(const scene::LoadedScene& l
                                                      const tex::StageArray& stages,
                                                      const std::optional<glsl::TraceOptions>& trace,
                                                      std::string* error);
-
-/// Copies a draw's RGBA8 image, discard mask and depth into `frame`. The render target holds
-/// only the UNORM value, so `frame.color` is rgba8 / 255 (r0 itself is not read back).
-void CopyDrawnFrame(DrawResult& drawn, bool writes_depth, interp::Output* frame);
 
 /// The process's Vulkan device (default options), created on the first call and kept until
 /// exit. A failure to create it is remembered: every later call returns the same error.

@@ -8,6 +8,7 @@
 #include <mutex>
 #include <spirv-tools/libspirv.hpp>
 #include <sstream>
+#include <utility>
 
 namespace ps1x::spirv {
 namespace {
@@ -57,48 +58,65 @@ std::string DescribeLog(std::string_view log, std::string_view glsl) {
   return out;
 }
 
-}  // namespace
+/// Compile()'s words, or its error and the step that failed (CompileFragment's code).
+struct Compiled {
+  Result<std::vector<uint32_t>> words;
+  Code failure = kGlslCompileFailed;
+};
 
-std::optional<std::vector<uint32_t>> CompileFragment(std::string_view glsl,
-                                                     const CompileOptions& options,
-                                                     Diagnostics& diags, Span span) {
+Compiled Failed(Code code, std::string message) {
+  return {Error{ErrorKind::kShaderCompile, std::move(message)}, code};
+}
+
+Compiled CompileWords(std::string_view glsl, const CompileOptions& options) {
   InitializeOnce();
-  glslang::TShader shader(EShLangFragment);
+  const EShLanguage lang = options.stage == Stage::kVertex ? EShLangVertex : EShLangFragment;
+  glslang::TShader shader(lang);
   const char* text = glsl.data();
   const int length = static_cast<int>(glsl.size());
   shader.setStringsWithLengths(&text, &length, 1);
-  shader.setEnvInput(glslang::EShSourceGlsl, EShLangFragment, glslang::EShClientVulkan, 100);
+  shader.setEnvInput(glslang::EShSourceGlsl, lang, glslang::EShClientVulkan, 100);
   shader.setEnvClient(glslang::EShClientVulkan, glslang::EShTargetVulkan_1_0);
   shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_0);
   const auto messages = static_cast<EShMessages>(EShMsgSpvRules | EShMsgVulkanRules);
-  if (!shader.parse(GetDefaultResources(), 450, ENoProfile, false, false, messages)) {
-    diags.AddError(span, kGlslCompileFailed,
-                   "internal error: glslang rejected the generated GLSL: " +
-                       DescribeLog(shader.getInfoLog(), glsl));
-    return std::nullopt;
-  }
+  if (!shader.parse(GetDefaultResources(), 450, ENoProfile, false, false, messages))
+    return Failed(kGlslCompileFailed,
+                  "glslang rejected the generated GLSL: " + DescribeLog(shader.getInfoLog(), glsl));
   glslang::TProgram program;
   program.addShader(&shader);
-  if (!program.link(messages)) {
-    diags.AddError(span, kGlslLinkFailed,
-                   "internal error: glslang could not link the generated GLSL: " +
-                       DescribeLog(program.getInfoLog(), glsl));
-    return std::nullopt;
-  }
+  if (!program.link(messages))
+    return Failed(kGlslLinkFailed, "glslang could not link the generated GLSL: " +
+                                       DescribeLog(program.getInfoLog(), glsl));
   std::vector<uint32_t> words;
   spv::SpvBuildLogger logger;
   glslang::SpvOptions spv_options;
   spv_options.generateDebugInfo = options.debug_info;
   spv_options.disableOptimizer = true;  // keep the operations exactly as written
   spv_options.validate = false;         // validated below with a message we control
-  glslang::GlslangToSpv(*program.getIntermediate(EShLangFragment), words, &logger, &spv_options);
+  glslang::GlslangToSpv(*program.getIntermediate(lang), words, &logger, &spv_options);
   std::string error;
-  if (options.validate && !Validate(words, &error)) {
-    diags.AddError(span, kSpirvInvalid,
-                   "internal error: the SPIR-V generated from the GLSL is invalid: " + error);
+  if (options.validate && !Validate(words, &error))
+    return Failed(kSpirvInvalid, "the SPIR-V generated from the GLSL is invalid: " + error);
+  return {std::move(words)};
+}
+
+}  // namespace
+
+Result<std::vector<uint32_t>> Compile(std::string_view glsl, const CompileOptions& options) {
+  return CompileWords(glsl, options).words;
+}
+
+std::optional<std::vector<uint32_t>> CompileFragment(std::string_view glsl,
+                                                     const CompileOptions& options,
+                                                     Diagnostics& diags, Span span) {
+  CompileOptions fragment = options;
+  fragment.stage = Stage::kFragment;
+  Compiled compiled = CompileWords(glsl, fragment);
+  if (!compiled.words) {
+    diags.AddError(span, compiled.failure, "internal error: " + compiled.words.error().message);
     return std::nullopt;
   }
-  return words;
+  return std::move(compiled.words).value();
 }
 
 bool Validate(const std::vector<uint32_t>& words, std::string* error) {

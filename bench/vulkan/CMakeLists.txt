@@ -1,3 +1,3 @@
 add_executable(ps1x_vulkan_bench vulkan_bench.cc)
-target_link_libraries(ps1x_vulkan_bench PRIVATE ps1x_vulkan benchmark::benchmark)
+target_link_libraries(ps1x_vulkan_bench PRIVATE ps1x_vulkan ps1x_spirv benchmark::benchmark)
 ps1x_target_warnings(ps1x_vulkan_bench)

@@ -11,9 +11,9 @@
 #include <memory>
 #include <string>
 
+#include "backend/spirv/compiler.h"
 #include "runtime/vulkan/context.h"
 #include "runtime/vulkan/draw.h"
-#include "runtime/vulkan/glsl_compile.h"
 
 namespace ps1x::vulkan {
 namespace {
@@ -50,7 +50,7 @@ void RunDraw(benchmark::State& state, const std::string& glsl, bool with_input, 
     state.SkipWithError("no Vulkan device");
     return;
   }
-  auto words = CompileGlsl(glsl, ShaderStage::kFragment);
+  auto words = spirv::Compile(glsl, {.validate = false});
   if (!words.ok()) {
     state.SkipWithError(words.error().message.c_str());
     return;

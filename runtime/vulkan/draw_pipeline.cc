@@ -6,15 +6,17 @@
 #include <string_view>
 #include <utility>
 
+#include "backend/spirv/compiler.h"
 #include "runtime/vulkan/draw_internal.h"
-#include "runtime/vulkan/glsl_compile.h"
 
 namespace ps1x::vulkan::draw_internal {
 namespace {
 
+/// A module of the runtime's own GLSL (fixed templates, not validated with SPIRV-Tools: the
+/// Vulkan tests run them under the validation layer).
 Result<ShaderModule> CompileShaderModule(const Context& ctx, std::string_view glsl,
-                                         ShaderStage stage) {
-  auto words = CompileGlsl(glsl, stage);
+                                         spirv::Stage stage) {
+  auto words = spirv::Compile(glsl, {.validate = false, .stage = stage});
   if (!words) return words.error();
   return CreateShaderModule(ctx, *words);
 }
@@ -139,7 +141,7 @@ Status CreateExtraTarget(const Context& ctx, const DrawRequest& req, const DrawF
 /// The fragment shader `glsl` and the pipeline of an extra pass (no depth writes, no stencil).
 Status CreateExtraPipeline(const Context& ctx, const MainPass& main_pass, const ExtraPasses& extra,
                            std::string_view glsl, CapturePass& cp) {
-  auto module = CompileShaderModule(ctx, glsl, ShaderStage::kFragment);
+  auto module = CompileShaderModule(ctx, glsl, spirv::Stage::kFragment);
   if (!module) return module.error();
   cp.fragment = std::move(*module);
   PipelineDesc desc = main_pass.desc;
@@ -182,7 +184,7 @@ Status CreateCapturePasses(const Context& ctx, const DrawRequest& req, const Dra
 Result<MainPass> CreateMainPass(const Context& ctx, const DrawRequest& req,
                                 const DrawFormats& formats) {
   MainPass main_pass;
-  auto vs = CompileShaderModule(ctx, QuadVertexShaderGlsl(req.varyings), ShaderStage::kVertex);
+  auto vs = CompileShaderModule(ctx, QuadVertexShaderGlsl(req.varyings), spirv::Stage::kVertex);
   if (!vs) return vs.error();
   main_pass.vertex = std::move(*vs);
   auto fs = CreateShaderModule(ctx, req.fragment_spirv);

@@ -45,6 +45,30 @@ TEST(Spirv, ReportsAGlslErrorWithTheOffendingLine) {
   EXPECT_NE(d.message.find("internal error"), std::string::npos) << d.message;
 }
 
+TEST(Spirv, CompilesAVertexShader) {
+  constexpr const char* kVertex =
+      "#version 450\n"
+      "layout(location = 0) in vec4 position;\n"
+      "void main() { gl_Position = position; }\n";
+  auto words = Compile(kVertex, {.stage = Stage::kVertex});
+  ASSERT_TRUE(words.ok()) << words.error().message;
+  std::string error;
+  auto text = Disassemble(*words, &error);
+  ASSERT_TRUE(text) << error;
+  EXPECT_NE(text->find("OpEntryPoint Vertex"), std::string::npos) << *text;
+  // The stage decides the language: gl_Position does not exist in a fragment shader.
+  EXPECT_FALSE(Compile(kVertex, {}).ok());
+}
+
+TEST(Spirv, CompileErrorsAreShaderCompileErrors) {
+  auto words = Compile(
+      "#version 450\nlayout(location = 0) out vec4 o;\nvoid main() {\n  o = nope;\n}\n", {});
+  ASSERT_FALSE(words.ok());
+  EXPECT_EQ(words.error().kind, ErrorKind::kShaderCompile);
+  EXPECT_NE(words.error().message.find("GLSL line 4: `o = nope;`"), std::string::npos)
+      << words.error().message;
+}
+
 TEST(Spirv, ValidationRejectsBrokenModules) {
   std::string error;
   EXPECT_FALSE(Validate({0x07230203u, 0x00010000u}, &error));

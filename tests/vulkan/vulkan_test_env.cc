@@ -5,7 +5,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "runtime/vulkan/glsl_compile.h"
+#include "backend/spirv/compiler.h"
 
 namespace ps1x::vulkan::testing {
 
@@ -63,7 +63,7 @@ void VulkanTest::TearDown() {
 }
 
 std::vector<uint32_t> VulkanTest::Fragment(const std::string& glsl) {
-  auto words = CompileGlsl(glsl, ShaderStage::kFragment);
+  auto words = spirv::Compile(glsl, {.validate = false});
   EXPECT_TRUE(words.ok()) << (words.ok() ? "" : words.error().message);
   return words.ok() ? words.value() : std::vector<uint32_t>{};
 }

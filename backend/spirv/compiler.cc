@@ -94,9 +94,10 @@ Compiled CompileWords(std::string_view glsl, const CompileOptions& options) {
   spv_options.disableOptimizer = true;  // keep the operations exactly as written
   spv_options.validate = false;         // validated below with a message we control
   glslang::GlslangToSpv(*program.getIntermediate(lang), words, &logger, &spv_options);
-  std::string error;
-  if (options.validate && !Validate(words, &error))
-    return Failed(kSpirvInvalid, "the SPIR-V generated from the GLSL is invalid: " + error);
+  if (options.validate)
+    if (Status valid = Validate(words); !valid)
+      return Failed(kSpirvInvalid,
+                    "the SPIR-V generated from the GLSL is invalid: " + valid.error().message);
   return {std::move(words)};
 }
 
@@ -119,7 +120,7 @@ std::optional<std::vector<uint32_t>> CompileFragment(std::string_view glsl,
   return std::move(compiled.words).value();
 }
 
-bool Validate(const std::vector<uint32_t>& words, std::string* error) {
+Status Validate(const std::vector<uint32_t>& words) {
   spvtools::SpirvTools tools(SPV_ENV_VULKAN_1_0);
   std::string messages;
   tools.SetMessageConsumer(
@@ -128,12 +129,12 @@ bool Validate(const std::vector<uint32_t>& words, std::string* error) {
         messages += message;
         messages += " (word " + std::to_string(pos.index) + ")";
       });
-  bool ok = tools.Validate(words);
-  if (!ok && error) *error = messages.empty() ? "validation failed" : messages;
-  return ok;
+  if (!tools.Validate(words))
+    return Error{ErrorKind::kInvalidInput, messages.empty() ? "validation failed" : messages};
+  return {};
 }
 
-std::optional<std::string> Disassemble(const std::vector<uint32_t>& words, std::string* error) {
+Result<std::string> Disassemble(const std::vector<uint32_t>& words) {
   spvtools::SpirvTools tools(SPV_ENV_VULKAN_1_0);
   std::string messages;
   tools.SetMessageConsumer([&](spv_message_level_t, const char*, const spv_position_t&,
@@ -141,10 +142,8 @@ std::optional<std::string> Disassemble(const std::vector<uint32_t>& words, std::
   std::string text;
   if (!tools.Disassemble(
           words, &text,
-          SPV_BINARY_TO_TEXT_OPTION_FRIENDLY_NAMES | SPV_BINARY_TO_TEXT_OPTION_INDENT)) {
-    if (error) *error = messages.empty() ? "disassembly failed" : messages;
-    return std::nullopt;
-  }
+          SPV_BINARY_TO_TEXT_OPTION_FRIENDLY_NAMES | SPV_BINARY_TO_TEXT_OPTION_INDENT))
+    return Error{ErrorKind::kInvalidInput, messages.empty() ? "disassembly failed" : messages};
   return text;
 }
 

@@ -50,10 +50,12 @@ std::optional<std::vector<uint32_t>> CompileFragment(std::string_view glsl,
                                                      const CompileOptions& options,
                                                      Diagnostics& diags, Span span = {});
 
-/// Validates SPIR-V words for Vulkan 1.0; on failure returns false and sets `error`.
-bool Validate(const std::vector<uint32_t>& words, std::string* error);
+/// Validates SPIR-V words for Vulkan 1.0. Errors are ErrorKind::kInvalidInput, the message
+/// listing SPIRV-Tools' complaints.
+Status Validate(const std::vector<uint32_t>& words);
 
-/// SPIR-V assembly text of `words` (friendly names, indented), or nullopt with `error` set.
-std::optional<std::string> Disassemble(const std::vector<uint32_t>& words, std::string* error);
+/// SPIR-V assembly text of `words` (friendly names, indented). Errors are
+/// ErrorKind::kInvalidInput.
+Result<std::string> Disassemble(const std::vector<uint32_t>& words);
 
 }  // namespace ps1x::spirv

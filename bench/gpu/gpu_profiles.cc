@@ -168,10 +168,7 @@ bool MeasureCompile(const BenchShader& s, const std::string& profile, int warmup
     std::optional<std::vector<uint32_t>> words;
     const double gl =
         MillisecondsOf([&] { words = spirv::CompileFragment(glsl, no_validation, diags); });
-    const double va = MillisecondsOf([&] {
-      std::string e;
-      ok = ok && words && spirv::Validate(*words, &e);
-    });
+    const double va = MillisecondsOf([&] { ok = ok && words && spirv::Validate(*words).ok(); });
     // glslang alone, with the same validation.
     const double gl_total =
         MillisecondsOf([&] { ok = ok && spirv::CompileFragment(glsl, {}, diags).has_value(); });

@@ -241,10 +241,12 @@ CompileResult CompileBytecode(std::span<const std::byte> bytes, std::string_view
 
 std::optional<std::string> DisassembleSpirv(const std::vector<uint32_t>& words,
                                             std::string* error) {
-  std::string why;
-  auto text = spirv::Disassemble(words, &why);
-  if (!text && error) *error = why;
-  return text;
+  auto text = spirv::Disassemble(words);
+  if (!text) {
+    if (error) *error = text.error().message;
+    return std::nullopt;
+  }
+  return std::move(text).value();
 }
 
 namespace api {

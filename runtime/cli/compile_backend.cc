@@ -108,10 +108,10 @@ int EmitBackend(const ir::Program& program, const SourceFile& source,
           return kExitUsage;
         break;
       }
-      auto text = spirv::Disassemble(*words, &why);
+      auto text = spirv::Disassemble(*words);
       if (!text) {
         std::fprintf(stderr, "ps1x: error: internal error: cannot disassemble SPIR-V: %s\n",
-                     why.c_str());
+                     text.error().message.c_str());
         return kExitInvalidInput;
       }
       if (!WriteBytes(request.output_path, text->data(), text->size())) return kExitUsage;

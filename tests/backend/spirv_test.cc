@@ -23,10 +23,10 @@ TEST(Spirv, CompilesAndValidates) {
   ASSERT_TRUE(words) << diags.Format(SourceFile("x", ""));
   ASSERT_GT(words->size(), 5u);
   EXPECT_EQ((*words)[0], 0x07230203u);  // the SPIR-V magic number
-  std::string error;
-  EXPECT_TRUE(Validate(*words, &error)) << error;
-  auto text = Disassemble(*words, &error);
-  ASSERT_TRUE(text) << error;
+  Status valid = Validate(*words);
+  EXPECT_TRUE(valid.ok()) << valid.error().message;
+  auto text = Disassemble(*words);
+  ASSERT_TRUE(text.ok()) << text.error().message;
   // precise keeps the multiply and add separate and marks them NoContraction.
   EXPECT_NE(text->find("NoContraction"), std::string::npos) << *text;
   EXPECT_NE(text->find("OpEntryPoint Fragment"), std::string::npos) << *text;
@@ -52,9 +52,8 @@ TEST(Spirv, CompilesAVertexShader) {
       "void main() { gl_Position = position; }\n";
   auto words = Compile(kVertex, {.stage = Stage::kVertex});
   ASSERT_TRUE(words.ok()) << words.error().message;
-  std::string error;
-  auto text = Disassemble(*words, &error);
-  ASSERT_TRUE(text) << error;
+  auto text = Disassemble(*words);
+  ASSERT_TRUE(text.ok()) << text.error().message;
   EXPECT_NE(text->find("OpEntryPoint Vertex"), std::string::npos) << *text;
   // The stage decides the language: gl_Position does not exist in a fragment shader.
   EXPECT_FALSE(Compile(kVertex, {}).ok());
@@ -70,10 +69,13 @@ TEST(Spirv, CompileErrorsAreShaderCompileErrors) {
 }
 
 TEST(Spirv, ValidationRejectsBrokenModules) {
-  std::string error;
-  EXPECT_FALSE(Validate({0x07230203u, 0x00010000u}, &error));
-  EXPECT_FALSE(error.empty());
-  EXPECT_FALSE(Disassemble({1, 2, 3}, &error));
+  Status valid = Validate({0x07230203u, 0x00010000u});
+  ASSERT_FALSE(valid.ok());
+  EXPECT_EQ(valid.error().kind, ErrorKind::kInvalidInput);
+  EXPECT_FALSE(valid.error().message.empty());
+  auto text = Disassemble({1, 2, 3});
+  ASSERT_FALSE(text.ok());
+  EXPECT_FALSE(text.error().message.empty());
 }
 
 TEST(Spirv, CompilesFromSeveralThreads) {

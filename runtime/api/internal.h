@@ -10,6 +10,7 @@
 #include "frontend/ir/program.h"
 #include "frontend/semantics/numeric_model.h"
 #include "frontend/source.h"
+#include "frontend/support/result.h"
 #include "ps1x/ps1x.h"
 #include "runtime/interpreter/interpreter.h"
 
@@ -40,6 +41,10 @@ namespace api {
 NumericProfile ToPublic(const NumericModel& m);
 NumericModel FromPublic(const NumericProfile& p);
 Reflection ToPublic(const backend::Reflection& r);
+
+/// The status a call reports for a library error: kNoDevice, kInvalidInput for a request or
+/// input the caller can correct, kDeviceError for everything else.
+RunStatus RunStatusOf(ErrorKind kind);
 
 /// Builds the interpreter's stage state of `inputs` for `shader`; on failure returns false
 /// and sets `error`.

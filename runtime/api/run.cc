@@ -61,24 +61,6 @@ void Fill(const Varying& v, int w, int h, std::vector<tex::Float4>* pixels,
   input->pixels = *pixels;
 }
 
-RunStatus StatusOf(vulkan::ErrorKind kind) {
-  switch (kind) {
-    case vulkan::ErrorKind::kNoDevice:
-      return RunStatus::kNoDevice;
-    case vulkan::ErrorKind::kInvalidRequest:
-    case vulkan::ErrorKind::kInvalidInput:
-    case vulkan::ErrorKind::kLimit:
-      return RunStatus::kInvalidInput;
-    case vulkan::ErrorKind::kUnsupported:
-    case vulkan::ErrorKind::kShaderCompile:
-    case vulkan::ErrorKind::kVulkan:
-    case vulkan::ErrorKind::kIo:
-    case vulkan::ErrorKind::kInternal:
-      return RunStatus::kDeviceError;
-  }
-  return RunStatus::kDeviceError;
-}
-
 RunResult Fail(RunStatus status, std::string error) {
   RunResult r;
   r.status = status;
@@ -120,6 +102,24 @@ bool Frame::DiscardedAt(int x, int y) const {
 }
 
 namespace api {
+
+RunStatus RunStatusOf(ErrorKind kind) {
+  switch (kind) {
+    case ErrorKind::kNoDevice:
+      return RunStatus::kNoDevice;
+    case ErrorKind::kInvalidRequest:
+    case ErrorKind::kInvalidInput:
+    case ErrorKind::kLimit:
+      return RunStatus::kInvalidInput;
+    case ErrorKind::kUnsupported:
+    case ErrorKind::kShaderCompile:
+    case ErrorKind::kVulkan:
+    case ErrorKind::kIo:
+    case ErrorKind::kInternal:
+      return RunStatus::kDeviceError;
+  }
+  return RunStatus::kDeviceError;
+}
 
 bool MakeStages(const Shader& shader, const DrawInputs& inputs, tex::StageArray* stages,
                 std::string* error) {
@@ -230,7 +230,7 @@ DeviceResult CreateDevice(const DeviceOptions& options) {
   context_options.device_index = options.device_index;
   auto created = vulkan::Context::Create(context_options);
   if (!created) {
-    r.status = StatusOf(created.error().kind);
+    r.status = api::RunStatusOf(created.error().kind);
     r.error = created.error().message;
     return r;
   }
@@ -295,11 +295,11 @@ RunResult RunVulkan(Device& device, const Shader& shader, const DrawInputs& in,
     return Fail(RunStatus::kInvalidInput, error);
   auto request = vulkan::MakeDrawRequest(*shader.reflection, shader.spirv, bindings,
                                          uint32_t(in.width), uint32_t(in.height));
-  if (!request) return Fail(StatusOf(request.error().kind), request.error().message);
+  if (!request) return Fail(api::RunStatusOf(request.error().kind), request.error().message);
   request->clear_color = in.clear;
   request->repeat = options.repeat;
   auto drawn = vulkan::Draw(*device.context, *request);
-  if (!drawn) return Fail(StatusOf(drawn.error().kind), "vulkan: " + drawn.error().message);
+  if (!drawn) return Fail(api::RunStatusOf(drawn.error().kind), "vulkan: " + drawn.error().message);
 
   vulkan::DrawResult& d = *drawn;
   RunResult r;

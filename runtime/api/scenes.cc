@@ -26,24 +26,6 @@ scene::LoadOptions SceneLoadOptions() {
   return o;
 }
 
-RunStatus StatusOf(const vulkan::Error& e) {
-  switch (e.kind) {
-    case vulkan::ErrorKind::kNoDevice:
-      return RunStatus::kNoDevice;
-    case vulkan::ErrorKind::kInvalidRequest:
-    case vulkan::ErrorKind::kInvalidInput:
-    case vulkan::ErrorKind::kLimit:
-      return RunStatus::kInvalidInput;
-    case vulkan::ErrorKind::kUnsupported:
-    case vulkan::ErrorKind::kShaderCompile:
-    case vulkan::ErrorKind::kVulkan:
-    case vulkan::ErrorKind::kIo:
-    case vulkan::ErrorKind::kInternal:
-      return RunStatus::kDeviceError;
-  }
-  return RunStatus::kDeviceError;
-}
-
 // The caller's device, or one created for this call into `owned`.
 vulkan::Context* ObtainContext(Device* device, DeviceResult* owned) {
   if (device) return device->context.get();
@@ -94,7 +76,7 @@ SceneResult RunLoaded(scene::LoadResult loaded, const SceneOptions& options, Dev
     draw.repeat = options.repeat;
     auto drawn = vulkan::DrawScene(*context, ls, *model, draw);
     if (!drawn) {
-      r.status = StatusOf(drawn.error());
+      r.status = api::RunStatusOf(drawn.error().kind);
       r.error = drawn.error().message;
       return r;
     }

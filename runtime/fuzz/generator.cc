@@ -1,9 +1,13 @@
 #include "runtime/fuzz/generator.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include "frontend/frontend.h"
+#include "frontend/support/check.h"
 #include "runtime/fuzz/generator_program.h"
+#include "runtime/fuzz/generator_values.h"
 
 namespace ps1x::fuzz {
 
@@ -21,6 +25,48 @@ uint32_t Rng::Below(uint32_t n) {
 float Rng::Uniform(float lo, float hi) {
   const float u = float(Next() >> 40) / float(1ull << 24);  // [0, 1), 24 bits
   return lo + (hi - lo) * u;
+}
+
+float BiasedValue(Rng& rng, std::span<const ValueKind> kinds, float rounded_bound) {
+  switch (kinds[rng.Below(uint32_t(kinds.size()))]) {
+    case ValueKind::kZero:
+      return 0.0f;
+    case ValueKind::kOne:
+      return 1.0f;
+    case ValueKind::kMinusOne:
+      return -1.0f;
+    case ValueKind::kAlmostOne:
+      return 1.0f - 1.0f / 255.0f;
+    case ValueKind::kHalf:
+      return 0.5f;
+    case ValueKind::kTie255:
+      return (float(rng.Below(255)) + 0.5f) / 255.0f;
+    case ValueKind::kGrid255:
+      return float(rng.Below(256)) / 255.0f;
+    case ValueKind::kSignedTie255:
+      return (float(int(rng.Below(510)) - 255) + 0.5f) / 255.0f;
+    case ValueKind::kSignedGrid255:
+      return float(int(rng.Below(511)) - 255) / 255.0f;
+    case ValueKind::kTie4096:
+      return (float(int(rng.Below(8192)) - 4096) + 0.5f) / 4096.0f;
+    case ValueKind::kOutOfRange:
+      return rng.Chance(1, 2) ? 1.5f : -2.0f;
+    case ValueKind::kRangeBound:
+      return rng.Chance(1, 2) ? 8.0f : -8.0f;
+    case ValueKind::kDenormal:
+      return rng.Chance(1, 2) ? 1.0e-40f : -3.0e-39f;
+    case ValueKind::kNanOrInfinity: {
+      const uint32_t k = rng.Below(3);
+      return k == 0   ? std::numeric_limits<float>::quiet_NaN()
+             : k == 1 ? std::numeric_limits<float>::infinity()
+                      : -std::numeric_limits<float>::infinity();
+    }
+    case ValueKind::kTwo:
+      return 2.0f;
+    case ValueKind::kRounded:
+      return std::round(rng.Uniform(-rounded_bound, rounded_bound) * 1000.0f) / 1000.0f;
+  }
+  PS1X_UNREACHABLE("unknown value kind");
 }
 
 std::optional<ir::Program> CompileShader(const std::string& text, std::string* error) {

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <array>
-#include <cmath>
 #include <vector>
 
 #include "frontend/ir/printer.h"
 #include "runtime/fuzz/generator_operands.h"
+#include "runtime/fuzz/generator_values.h"
 
 namespace ps1x::fuzz::gen {
 namespace {
@@ -68,28 +68,11 @@ class ProgramBuilder {
 
   // A def value: finite, biased toward the places where numerics break.
   float DefValue() {
-    switch (rng_.Below(12)) {
-      case 0:
-        return 0.0f;
-      case 1:
-        return 1.0f;
-      case 2:
-        return -1.0f;
-      case 3:
-        return 1.0f - 1.0f / 255.0f;
-      case 4:  // an exact quantization tie of the 1/255 grid
-        return (float(int(rng_.Below(510)) - 255) + 0.5f) / 255.0f;
-      case 5:  // a value on the grid
-        return float(int(rng_.Below(511)) - 255) / 255.0f;
-      case 6:  // out of range: clamped on load
-        return rng_.Chance(1, 2) ? 1.5f : -2.0f;
-      case 7:
-        return 0.5f;
-      case 8:  // a 4096 tie
-        return (float(int(rng_.Below(8192)) - 4096) + 0.5f) / 4096.0f;
-      default:
-        return std::round(rng_.Uniform(-1.2f, 1.2f) * 1000.0f) / 1000.0f;
-    }
+    using enum ValueKind;
+    static constexpr ValueKind kDefValues[] = {
+        kZero,       kOne,  kMinusOne, kAlmostOne, kSignedTie255, kSignedGrid255,
+        kOutOfRange, kHalf, kTie4096,  kRounded,   kRounded,      kRounded};
+    return BiasedValue(rng_, kDefValues, 1.2f);
   }
 
   void Defs() {

@@ -2,51 +2,31 @@
 // what a program reads, with values biased toward the places where numerics break.
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <string>
 
 #include "frontend/ir/opcodes.h"
 #include "frontend/ir/printer.h"
 #include "runtime/fuzz/generator.h"
+#include "runtime/fuzz/generator_values.h"
 #include "runtime/scene/scene_loader.h"
 
 namespace ps1x::fuzz {
 namespace {
 
-// An input or API-constant component, biased toward the extremes.
+// An input or API-constant component, biased toward the extremes; NaN and infinities only
+// when `allow_special`.
 float ExtremeValue(Rng& rng, bool allow_special) {
-  switch (rng.Below(16)) {
-    case 0:
-      return 0.0f;
-    case 1:
-      return 1.0f;
-    case 2:
-      return -1.0f;
-    case 3:
-      return 1.0f - 1.0f / 255.0f;
-    case 4:
-      return (float(rng.Below(255)) + 0.5f) / 255.0f;  // a tie
-    case 5:
-      return float(rng.Below(256)) / 255.0f;  // on the grid
-    case 6:
-      return 0.5f;
-    case 7:
-      return rng.Chance(1, 2) ? 1.0e-40f : -3.0e-39f;  // denormals
-    case 8:
-      return rng.Chance(1, 2) ? 8.0f : -8.0f;  // the ps.1.4 range bounds
-    case 9:
-      if (allow_special) {
-        const uint32_t k = rng.Below(3);
-        return k == 0   ? std::numeric_limits<float>::quiet_NaN()
-               : k == 1 ? std::numeric_limits<float>::infinity()
-                        : -std::numeric_limits<float>::infinity();
-      }
-      return 2.0f;
-    case 10:
-      return (float(int(rng.Below(8192)) - 4096) + 0.5f) / 4096.0f;
-    default:
-      return std::round(rng.Uniform(-1.5f, 1.5f) * 1000.0f) / 1000.0f;
-  }
+  using enum ValueKind;
+  static constexpr ValueKind kFinite[] = {
+      kZero,       kOne, kMinusOne, kAlmostOne, kTie255,  kGrid255, kHalf,    kDenormal,
+      kRangeBound, kTwo, kTie4096,  kRounded,   kRounded, kRounded, kRounded, kRounded};
+  static constexpr ValueKind kWithSpecials[] = {
+      kZero,       kOne,           kMinusOne, kAlmostOne, kTie255,  kGrid255, kHalf,    kDenormal,
+      kRangeBound, kNanOrInfinity, kTie4096,  kRounded,   kRounded, kRounded, kRounded, kRounded};
+  return BiasedValue(rng,
+                     allow_special ? std::span<const ValueKind>(kWithSpecials)
+                                   : std::span<const ValueKind>(kFinite),
+                     1.5f);
 }
 
 nlohmann::ordered_json Number(float v) {

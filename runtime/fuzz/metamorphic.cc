@@ -3,6 +3,7 @@
 #include <optional>
 #include <utility>
 
+#include "frontend/ir/analysis.h"
 #include "frontend/ir/printer.h"
 #include "frontend/ir/verify.h"
 
@@ -17,16 +18,9 @@ bool Arith(const ir::Instruction& in) {
 
 // Components of register `reg` that instruction `in` reads.
 uint8_t ReadsOf(const ir::Instruction& in, ir::Register reg) {
-  uint8_t channels = in.dst.mask;
-  if (in.op == Opcode::kDp3) channels = 0x7;
-  if (in.op == Opcode::kDp4) channels = 0xF;
-  if (in.op == Opcode::kBem) channels = 0x3;
   uint8_t out = 0;
-  for (int s = 0; s < in.num_src; ++s) {
-    if (!(in.src[s].reg == reg)) continue;
-    for (int ch = 0; ch < 4; ++ch)
-      if (channels & (1 << ch)) out |= uint8_t(1 << ir::SwizzleComponent(in.src[s].swizzle, ch));
-  }
+  for (int s = 0; s < in.num_src; ++s)
+    if (in.src[s].reg == reg) out |= ir::SourceReadMask(in, s);
   return out;
 }
 

@@ -9,6 +9,7 @@
 
 #include "frontend/bytecode/input.h"
 #include "frontend/frontend.h"
+#include "frontend/ir/analysis.h"
 #include "frontend/source.h"
 #include "runtime/geometry/raster.h"
 #include "runtime/io/file_io.h"
@@ -16,9 +17,6 @@
 
 namespace ps1x::scene {
 namespace {
-
-using ir::Opcode;
-using ir::RegFile;
 
 bool ReadFile(const std::string& path, std::string* text, std::string* error) {
   if (ReadInputFile(path, text, error)) return true;
@@ -53,41 +51,23 @@ void CheckPrecisions(Scene& scene, int version, const SourceFile& file, Diagnost
 }  // namespace
 
 ShaderUse FindShaderUse(const ir::Program& program) {
+  const ir::Access access = ir::Analyze(program);
   ShaderUse u;
-  const bool v14 = program.version.code() >= 14;
   for (const ir::Constant& c : program.defs)
     if (c.index < 8) u.defined[c.index] = true;
-  for (const ir::Instruction& ins : program.instructions) {
-    for (int i = 0; i < ins.num_src; ++i) {
-      const ir::Register& reg = ins.src[i].reg;
-      if (reg.file == RegFile::kConst && reg.index < 8 && !u.defined[reg.index])
-        u.constants[reg.index] = true;
-      if (reg.file == RegFile::kInput && reg.index < 2) u.colors[reg.index] = true;
-      // ps.1.4 t# are coordinate iterators (texld, texcrd); in 1.0-1.3 a t# source is a
-      // register written by an earlier texture instruction.
-      if (v14 && reg.file == RegFile::kTexture && reg.index < 6) u.texcoords[reg.index] = true;
-    }
-    const int m = ins.dst.reg.index;
-    if (!ins.has_dst || m >= 6) continue;
-    if (ins.op == Opcode::kTexdepth || ins.op == Opcode::kTexm3x2depth) u.writes_depth = true;
-    if (ins.op == Opcode::kTexkill) u.discards = true;
-    if (v14) {
-      if (ins.op == Opcode::kTexld) u.sampled[m] = true;
-      if (ins.op == Opcode::kBem) u.bumpenv[m] = true;
-      if (ins.op == Opcode::kTexkill && ins.dst.reg.file == RegFile::kTexture)
-        u.texcoords[m] = true;
-      continue;
-    }
-    if (!ir::IsTexture(ins.op)) continue;
-    if (ir::Info(ins.op).reads_own_coords()) u.texcoords[m] = true;
-    if (ir::Info(ins.op).samples_stage()) u.sampled[m] = true;
-    if (ins.op == Opcode::kTexbem || ins.op == Opcode::kTexbeml) {
-      u.bumpenv[m] = true;
-      u.projects[m] = true;
-    }
-    if (ins.op == Opcode::kTex) u.projects[m] = true;
-    if (ins.op == Opcode::kTexbeml) u.luminance[m] = true;
+  for (size_t i = 0; i < u.constants.size(); ++i)
+    u.constants[i] = access.const_read[i] && !u.defined[i];
+  for (size_t i = 0; i < u.colors.size(); ++i) u.colors[i] = access.color_read[i] != 0;
+  for (size_t n = 0; n < access.stages.size(); ++n) {
+    const ir::StageAccess& stage = access.stages[n];
+    u.texcoords[n] = stage.coord_mask != 0 || stage.coords_by_texture_type;
+    u.sampled[n] = stage.sampled;
+    u.bumpenv[n] = stage.bump_matrix;
+    u.luminance[n] = stage.bump_luminance;
+    u.projects[n] = stage.projectable_fetch;
   }
+  u.writes_depth = access.writes_depth;
+  u.discards = access.discards;
   return u;
 }
 

@@ -20,7 +20,7 @@
 
 namespace ps1x::scene {
 
-/// What a program reads, found by walking its instructions (§4).
+/// What a program reads (§4), from the program analysis (frontend/ir/analysis.h).
 struct ShaderUse {
   std::array<bool, 8> constants{};  ///< c# read as a source and not set by `def`
   std::array<bool, 8> defined{};    ///< c# set by `def`

@@ -61,10 +61,9 @@ enum OpFlag : uint16_t {
   kDiscards = 1u << 1,
   kBumpMatrix = 1u << 2,
   kBumpLuminance = 1u << 3,
-  kDependent = 1u << 4,
-  kProjectable = 1u << 5,
-  kNeverPaired = 1u << 6,
-  kConstSecondSrc = 1u << 7,
+  kProjectable = 1u << 4,
+  kNeverPaired = 1u << 5,
+  kConstSecondSrc = 1u << 6,
 };
 
 struct OpcodeInfo {
@@ -89,7 +88,6 @@ struct OpcodeInfo {
   bool discards() const { return Has(kDiscards); }
   bool bump_matrix() const { return Has(kBumpMatrix); }
   bool bump_luminance() const { return Has(kBumpLuminance); }
-  bool dependent() const { return Has(kDependent); }
   bool projectable() const { return Has(kProjectable); }
   bool never_paired() const { return Has(kNeverPaired); }
   bool const_second_src() const { return Has(kConstSecondSrc); }

@@ -275,10 +275,9 @@ std::vector<Row> BuildRows(double n, std::string* error) {
     req.m = m;
     req.n = n;
     req.input = pow::Operand{'v', 0, 0};
-    pow::EmitError e;
-    std::optional<pow::EmittedShader> s = pow::EmitPowerShader(req, &e);
+    Result<pow::EmittedShader> s = pow::EmitPowerShader(req);
     if (!s) {
-      r.skipped = e.message;
+      r.skipped = s.error().message;
       rows.push_back(r);
       continue;
     }
@@ -351,8 +350,7 @@ bool Evaluate(Row* row, std::string* error) {
     req.m = row->m;
     req.n = row->n;
     req.input = pow::Operand{'v', 0, 0};
-    pow::EmitError ee;
-    std::optional<pow::EmittedShader> s = pow::EmitPowerShader(req, &ee);
+    Result<pow::EmittedShader> s = pow::EmitPowerShader(req);
     double a_prime = kNaN, b_prime = kNaN;
     for (const ir::Constant& d : p->defs) {
       if (d.index == 0) a_prime = d.value[0];

@@ -109,15 +109,13 @@ std::string BadM(int m) {
 }
 
 int RunRange(const PowOptions& o, bool has_m) {
-  std::string error;
   std::optional<int> version;
   if (!o.version.empty()) {
     version = pow::ParseVersion(o.version);
     if (!version) return UsageError("unknown version '" + o.version + "'; use ps.1.0 ... ps.1.4");
   }
-  std::optional<pow::MultiplierTable> table =
-      pow::ParseMultiplierTable(o.modifiers, version, &error);
-  if (!table) return UsageError(error);
+  Result<pow::MultiplierTable> table = pow::ParseMultiplierTable(o.modifiers, version);
+  if (!table) return UsageError(table.error().message);
   if (has_m && !pow::IsValidM(o.m)) return UsageError(BadM(o.m));
   if (has_m)
     if (std::optional<std::string> why = TableLengthError(*table, o.m)) return UsageError(*why);
@@ -148,33 +146,32 @@ int RunRange(const PowOptions& o, bool has_m) {
 }
 
 int RunEmit(const PowOptions& o, bool has_n) {
-  std::string error;
   pow::EmitRequest req;
   std::optional<int> version = pow::ParseVersion(o.version);
   if (!version) return UsageError("unknown version '" + o.version + "'; use ps.1.0 ... ps.1.4");
   req.version_code = *version;
   req.m = o.m;
   if (has_n) req.n = o.n;
-  std::optional<pow::Operand> input = pow::ParseOperand(o.input, *version, &error);
-  if (!input) return UsageError("--input: " + error);
+  Result<pow::Operand> input = pow::ParseOperand(o.input, *version);
+  if (!input) return UsageError("--input: " + input.error().message);
   req.input = *input;
   if (!o.per_pixel.empty()) {
-    std::optional<pow::Operand> pp = pow::ParseOperand(o.per_pixel, *version, &error);
-    if (!pp) return UsageError("--per-pixel: " + error);
+    Result<pow::Operand> pp = pow::ParseOperand(o.per_pixel, *version);
+    if (!pp) return UsageError("--per-pixel: " + pp.error().message);
     req.per_pixel = *pp;
   }
   if (!pow::IsValidM(o.m)) return UsageError(BadM(o.m));
   if (!o.modifiers.empty()) {
-    req.table = pow::ParseMultiplierTable(o.modifiers, *version, &error);
-    if (!req.table) return UsageError("--modifiers: " + error);
-    if (std::optional<std::string> why = TableLengthError(*req.table, o.m))
+    Result<pow::MultiplierTable> table = pow::ParseMultiplierTable(o.modifiers, *version);
+    if (!table) return UsageError("--modifiers: " + table.error().message);
+    if (std::optional<std::string> why = TableLengthError(*table, o.m))
       return UsageError("--modifiers: " + *why);
+    req.table = *table;
   }
-  pow::EmitError emit_error;
-  std::optional<pow::EmittedShader> shader = pow::EmitPowerShader(req, &emit_error);
+  Result<pow::EmittedShader> shader = pow::EmitPowerShader(req);
   if (!shader) {
-    std::fprintf(stderr, "ps1x: error: %s\n", emit_error.message.c_str());
-    return emit_error.kind == pow::EmitErrorKind::kDoesNotFit ? kExitInvalidInput : kExitUsage;
+    std::fprintf(stderr, "ps1x: error: %s\n", shader.error().message.c_str());
+    return shader.error().kind == ErrorKind::kLimit ? kExitInvalidInput : kExitUsage;
   }
   return WriteOutput(o.output, shader->text) ? kExitOk : kExitUsage;
 }
@@ -191,18 +188,19 @@ int RunOptimize(const PowOptions& o) {
   req.version_code = *version;
   if (!pow::IsValidM(o.m)) return UsageError(BadM(o.m));
   if (!o.modifiers.empty()) {
-    req.table = pow::ParseMultiplierTable(o.modifiers, *version, &error);
-    if (!req.table) return UsageError("--modifiers: " + error);
-    if (std::optional<std::string> why = TableLengthError(*req.table, o.m))
+    Result<pow::MultiplierTable> table = pow::ParseMultiplierTable(o.modifiers, *version);
+    if (!table) return UsageError("--modifiers: " + table.error().message);
+    if (std::optional<std::string> why = TableLengthError(*table, o.m))
       return UsageError("--modifiers: " + *why);
+    req.table = *table;
   }
   if (!ResolveNumericModel(o.precision, *version, &error))
     return UsageError("invalid --precision '" + o.precision + "': " + error);
   if (Result<pow::PowerFit> fit = pow::FitPower(o.n, o.m); !fit)
     return UsageError(fit.error().message);
-  std::optional<pow::OptimizeResult> r = pow::OptimizeConstants(req, &error);
+  Result<pow::OptimizeResult> r = pow::OptimizeConstants(req);
   if (!r) {
-    std::fprintf(stderr, "ps1x: error: %s\n", error.c_str());
+    std::fprintf(stderr, "ps1x: error: %s\n", r.error().message.c_str());
     return kExitInvalidInput;
   }
   auto side = [](const pow::Candidate& c) {

@@ -106,10 +106,9 @@ std::string Operand::ToString() const {
   return s;
 }
 
-std::optional<Operand> ParseOperand(std::string_view text, int version_code, std::string* error) {
-  auto fail = [&](std::string message) -> std::optional<Operand> {
-    if (error) *error = std::move(message);
-    return std::nullopt;
+Result<Operand> ParseOperand(std::string_view text, int version_code) {
+  auto fail = [](std::string message) {
+    return Error{ErrorKind::kInvalidInput, std::move(message)};
   };
   std::string s = Lower(text);
   Operand op;
@@ -191,37 +190,34 @@ std::string SuggestFit(double n, const MultiplierTable& t, int version_code) {
   return out;
 }
 
-std::optional<EmittedShader> EmitPowerShader(const EmitRequest& req, EmitError* error) {
-  auto fail = [&](EmitErrorKind kind, std::string message) -> std::optional<EmittedShader> {
-    if (error) *error = {kind, std::move(message)};
-    return std::nullopt;
-  };
+Result<EmittedShader> EmitPowerShader(const EmitRequest& req) {
+  auto fail = [](ErrorKind kind, std::string message) { return Error{kind, std::move(message)}; };
   const int v = req.version_code;
-  if (v < 10 || v > 14) return fail(EmitErrorKind::kBadRequest, "the version must be ps.1.0-1.4");
+  if (v < 10 || v > 14) return fail(ErrorKind::kInvalidRequest, "the version must be ps.1.0-1.4");
   if (!IsValidM(req.m))
-    return fail(EmitErrorKind::kBadRequest, "m must be a power of two from 1 to " +
+    return fail(ErrorKind::kInvalidRequest, "m must be a power of two from 1 to " +
                                                 std::to_string(kMaxM) + " (got " +
                                                 std::to_string(req.m) + ")");
   EmittedShader out;
   out.table = req.table ? *req.table : DefaultTable(req.m);
   const MultiplierTable& table = out.table;
   if (table.m() != req.m)
-    return fail(EmitErrorKind::kBadRequest, "the multiplier table " + table.ToString() + " has " +
+    return fail(ErrorKind::kInvalidRequest, "the multiplier table " + table.ToString() + " has " +
                                                 std::to_string(table.shifts.size()) +
                                                 " entries but m = " + std::to_string(req.m) +
                                                 " needs " + std::to_string(SquaringsOf(req.m) + 1) +
                                                 " (the mad and log2(m) squarings)");
   for (int s : table.shifts)
     if (s > MaxShift(v) || s < (v >= 14 ? -3 : -1))
-      return fail(EmitErrorKind::kBadRequest, "the multiplier table " + table.ToString() +
+      return fail(ErrorKind::kInvalidRequest, "the multiplier table " + table.ToString() +
                                                   " uses a modifier that " + VersionName(v) +
                                                   " does not have (x8, d4 and d8 need ps.1.4)");
   if (!req.n && !req.per_pixel)
-    return fail(EmitErrorKind::kBadRequest,
+    return fail(ErrorKind::kInvalidRequest,
                 "a constant exponent needs n; give n or a per-pixel exponent source");
   if (req.n) {
     Result<PowerFit> fit = FitPower(*req.n, req.m);
-    if (!fit) return fail(EmitErrorKind::kBadRequest, fit.error().message);
+    if (!fit) return fail(ErrorKind::kInvalidRequest, fit.error().message);
     out.fit = *fit;
   }
 
@@ -229,12 +225,12 @@ std::optional<EmittedShader> EmitPowerShader(const EmitRequest& req, EmitError* 
   // [0, 1]) and every squaring must stay within the version's range.
   out.ab_range = AbRange(table);
   if (MadPeak(table) > 1.0 + 1e-12)
-    return fail(EmitErrorKind::kDoesNotFit,
+    return fail(ErrorKind::kLimit,
                 "the multiplier table " + table.ToString() + " makes the mad reach " +
                     Fmt("%.4g", MadPeak(table)) +
                     ", which _sat clamps to 1; put the larger multipliers on later instructions");
   if (PeakIntermediate(table) > RegisterRange(v) * (1.0 + 1e-12))
-    return fail(EmitErrorKind::kDoesNotFit,
+    return fail(ErrorKind::kLimit,
                 "the multiplier table " + table.ToString() + " makes a squaring reach " +
                     Fmt("%.4g", PeakIntermediate(table)) + ", outside the register range +-" +
                     Fmt("%g", RegisterRange(v)) + " of " + VersionName(v));
@@ -245,15 +241,15 @@ std::optional<EmittedShader> EmitPowerShader(const EmitRequest& req, EmitError* 
         max_n ? "the largest exponent it admits is " + Distinct(*max_n, *req.n).first
               : "it admits no exponent";
     const auto [a, range] = Distinct(out.fit->a, out.ab_range);
-    return fail(EmitErrorKind::kDoesNotFit,
-                "exponent " + Fmt("%.10g", *req.n) + " does not fit the multiplier table " +
-                    table.ToString() + ": A = " + a + " is outside the range +-" + range +
-                    " that constants in [-1, 1] reach; " + largest + "; " +
-                    SuggestFit(*req.n, table, v));
+    return fail(ErrorKind::kLimit, "exponent " + Fmt("%.10g", *req.n) +
+                                       " does not fit the multiplier table " + table.ToString() +
+                                       ": A = " + a + " is outside the range +-" + range +
+                                       " that constants in [-1, 1] reach; " + largest + "; " +
+                                       SuggestFit(*req.n, table, v));
   }
   if (req.per_pixel && out.ab_range < 1.0)
     return fail(
-        EmitErrorKind::kDoesNotFit,
+        ErrorKind::kLimit,
         "a per-pixel exponent needs the constant K^(-1/m) = " + Fmt("%.4g", 1.0 / out.ab_range) +
             " within [-1, 1]; the multiplier table " + table.ToString() + " scales down too much");
 
@@ -310,7 +306,7 @@ std::optional<EmittedShader> EmitPowerShader(const EmitRequest& req, EmitError* 
   out.arith_slots = static_cast<int>(arith_lines.size());
   out.texture_slots = static_cast<int>(tex_lines.size());
   if (out.arith_slots > 8)
-    return fail(EmitErrorKind::kDoesNotFit,
+    return fail(ErrorKind::kLimit,
                 "the program needs " + std::to_string(out.arith_slots) +
                     " arithmetic instructions but ps.1.x has 8 arithmetic slots; use a smaller m");
 

@@ -22,6 +22,7 @@
 #include <string>
 #include <string_view>
 
+#include "frontend/support/result.h"
 #include "runtime/pow/fit.h"
 #include "runtime/pow/range.h"
 
@@ -43,7 +44,8 @@ struct Operand {
 
 /// Parses "t0", "v1.a", "t2.w" (xyzw letters are accepted and printed as rgba). Selectors .r
 /// and .g (and .b, which ps.1.1-1.3 allow only with an alpha-only destination) need ps.1.4.
-std::optional<Operand> ParseOperand(std::string_view text, int version_code, std::string* error);
+/// On failure an ErrorKind::kInvalidInput error.
+Result<Operand> ParseOperand(std::string_view text, int version_code);
 
 struct EmitRequest {
   int version_code = 11;
@@ -55,16 +57,6 @@ struct EmitRequest {
   /// Constant variant: A' and B' to write instead of the fit's A/K^(1/m), B/K^(1/m) (for
   /// constants tuned to a quantized precision model). n is still required.
   std::optional<std::array<double, 2>> constants;
-};
-
-enum class EmitErrorKind {
-  kBadRequest,  ///< inconsistent or unsupported arguments
-  kDoesNotFit,  ///< the exponent or the chain does not fit the multiplier table or the slots
-};
-
-struct EmitError {
-  EmitErrorKind kind = EmitErrorKind::kBadRequest;
-  std::string message;
 };
 
 struct EmittedShader {
@@ -79,8 +71,10 @@ struct EmittedShader {
   int texture_slots = 0;
 };
 
-/// Builds the program. On failure returns nullopt and fills `error`.
-std::optional<EmittedShader> EmitPowerShader(const EmitRequest& request, EmitError* error);
+/// Builds the program. On failure an error of kind ErrorKind::kInvalidRequest (inconsistent or
+/// unsupported arguments) or ErrorKind::kLimit (the exponent or the chain does not fit the
+/// multiplier table or the slots).
+Result<EmittedShader> EmitPowerShader(const EmitRequest& request);
 
 /// A constant as written in a `def`: 6 decimals, never outside [-1, 1] after rounding (a
 /// ps.1.x constant is clamped to that range on load).

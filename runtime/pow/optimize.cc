@@ -59,19 +59,15 @@ struct Harness {
 
 }  // namespace
 
-std::optional<OptimizeResult> OptimizeConstants(const OptimizeRequest& req, std::string* error) {
-  auto fail = [&](std::string message) -> std::optional<OptimizeResult> {
-    if (error) *error = std::move(message);
-    return std::nullopt;
-  };
+Result<OptimizeResult> OptimizeConstants(const OptimizeRequest& req) {
   OptimizeResult res;
   std::string message;
   std::optional<NumericModel> model =
       ResolveNumericModel(req.precision, req.version_code, &message);
-  if (!model) return fail(message);
+  if (!model) return Error{ErrorKind::kInvalidInput, message};
   res.model = *model;
   Result<PowerFit> fit = FitPower(req.n, req.m);
-  if (!fit) return fail(fit.error().message);
+  if (!fit) return fit.error();
   res.fit = *fit;
 
   const MultiplierTable start = req.table ? *req.table : DefaultTable(req.m);
@@ -102,16 +98,16 @@ std::optional<OptimizeResult> OptimizeConstants(const OptimizeRequest& req, std:
     er.n = req.n;
     er.input = Operand{'v', 0, 0};
     er.table = t;
-    EmitError emit_error;
-    std::optional<EmittedShader> shader = EmitPowerShader(er, &emit_error);
+    Result<EmittedShader> shader = EmitPowerShader(er);
     if (!shader) {
-      if (ti == 0) return fail(emit_error.message);
+      if (ti == 0) return shader.error();
       continue;
     }
     SourceFile file("pow.psh", shader->text);
     FrontendResult compiled = CompileText(file);
     if (!compiled.program || compiled.program->defs.size() != 2)
-      return fail("the emitted program does not compile: " + compiled.diagnostics.Format(file));
+      return Error{ErrorKind::kInternal,
+                   "the emitted program does not compile: " + compiled.diagnostics.Format(file)};
     Harness h;
     h.program = std::move(*compiled.program);
     h.model = &res.model;
@@ -121,7 +117,8 @@ std::optional<OptimizeResult> OptimizeConstants(const OptimizeRequest& req, std:
     c.table = t;
     if (ti == 0) {
       if (!h.Measure(shader->a_prime, shader->b_prime, &c))
-        return fail("the reference interpreter cannot run the emitted program");
+        return Error{ErrorKind::kInternal,
+                     "the reference interpreter cannot run the emitted program"};
       ++res.programs_run;
       res.emitted = c;
       res.best = c;
@@ -150,9 +147,8 @@ std::optional<OptimizeResult> OptimizeConstants(const OptimizeRequest& req, std:
   best.input = Operand{'v', 0, 0};
   best.table = res.best.table;
   best.constants = std::array<double, 2>{res.best.a_prime, res.best.b_prime};
-  EmitError emit_error;
-  std::optional<EmittedShader> text = EmitPowerShader(best, &emit_error);
-  if (!text) return fail(emit_error.message);
+  Result<EmittedShader> text = EmitPowerShader(best);
+  if (!text) return text.error();
   res.best_text = text->text;
   return res;
 }

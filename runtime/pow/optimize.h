@@ -10,6 +10,7 @@
 #include <string>
 
 #include "frontend/semantics/numeric_model.h"
+#include "frontend/support/result.h"
 #include "runtime/pow/fit.h"
 #include "runtime/pow/range.h"
 
@@ -41,8 +42,8 @@ struct OptimizeResult {
   std::string best_text;  ///< the best program (input v0)
 };
 
-/// Runs the search. On failure (bad arguments, an exponent that fits no candidate table)
-/// returns nullopt with a message in `error`.
-std::optional<OptimizeResult> OptimizeConstants(const OptimizeRequest& request, std::string* error);
+/// Runs the search. On failure (bad arguments, an exponent that fits no candidate table) the
+/// error of the step that failed.
+Result<OptimizeResult> OptimizeConstants(const OptimizeRequest& request);
 
 }  // namespace ps1x::pow

@@ -70,12 +70,10 @@ std::string_view ShiftSuffix(int shift) {
   }
 }
 
-std::optional<MultiplierTable> ParseMultiplierTable(std::string_view list,
-                                                    std::optional<int> version_code,
-                                                    std::string* error) {
-  auto fail = [&](std::string message) -> std::optional<MultiplierTable> {
-    if (error) *error = std::move(message);
-    return std::nullopt;
+Result<MultiplierTable> ParseMultiplierTable(std::string_view list,
+                                             std::optional<int> version_code) {
+  auto fail = [](std::string message) {
+    return Error{ErrorKind::kInvalidInput, std::move(message)};
   };
   MultiplierTable t;
   size_t pos = 0;

@@ -45,11 +45,10 @@ std::string_view ShiftSuffix(int shift);
 
 /// Parses "x4,x4,x4" (entries none|x1|x2|x4|x8|d2|d4|d8, an optional leading '_', any case).
 /// With a version_code, x8/d4/d8 are rejected below ps.1.4. The list has 1..8 entries
-/// (the mad and up to 7 squarings; m = 2^(entries - 1)). On failure returns nullopt and
-/// sets `error`.
-std::optional<MultiplierTable> ParseMultiplierTable(std::string_view list,
-                                                    std::optional<int> version_code,
-                                                    std::string* error);
+/// (the mad and up to 7 squarings; m = 2^(entries - 1)). On failure an
+/// ErrorKind::kInvalidInput error.
+Result<MultiplierTable> ParseMultiplierTable(std::string_view list,
+                                             std::optional<int> version_code);
 
 /// log2 K.
 double Log2Factor(const MultiplierTable& t);

@@ -14,25 +14,23 @@ namespace ps1x::pow {
 namespace {
 
 Operand Op(std::string_view text, int version) {
-  std::string error;
-  std::optional<Operand> op = ParseOperand(text, version, &error);
-  EXPECT_TRUE(op.has_value()) << text << ": " << error;
-  return op.value_or(Operand{});
+  Result<Operand> op = ParseOperand(text, version);
+  EXPECT_TRUE(op.ok()) << text << ": " << (op ? "" : op.error().message);
+  return op ? *op : Operand{};
 }
 
 EmittedShader Emit(const EmitRequest& req) {
-  EmitError error;
-  std::optional<EmittedShader> s = EmitPowerShader(req, &error);
-  EXPECT_TRUE(s.has_value()) << error.message;
-  return s.value_or(EmittedShader{});
+  Result<EmittedShader> s = EmitPowerShader(req);
+  EXPECT_TRUE(s.ok()) << (s ? "" : s.error().message);
+  return s ? *s : EmittedShader{};
 }
 
-EmitError EmitFails(const EmitRequest& req) {
-  EmitError error;
-  std::optional<EmittedShader> s = EmitPowerShader(req, &error);
-  EXPECT_FALSE(s.has_value()) << s->text;
-  EXPECT_FALSE(error.message.empty());
-  return error;
+Error EmitFails(const EmitRequest& req) {
+  Result<EmittedShader> s = EmitPowerShader(req);
+  EXPECT_FALSE(s.ok()) << s->text;
+  if (s) return Error{};
+  EXPECT_FALSE(s.error().message.empty());
+  return s.error();
 }
 
 // Parses and validates with the project's front end: no errors and no warnings.
@@ -60,12 +58,11 @@ TEST(PowEmit, ProgramsValidate) {
             req.per_pixel = Op(pp, v);
           else
             req.n = 1.5 * m + 0.25;  // inside every default table's range
-          EmitError error;
-          std::optional<EmittedShader> s = EmitPowerShader(req, &error);
+          Result<EmittedShader> s = EmitPowerShader(req);
           if (!s) {
             // Only the copy of A' can overflow the 8 slots (m = 128 in ps.1.0).
-            EXPECT_EQ(error.kind, EmitErrorKind::kDoesNotFit) << error.message;
-            EXPECT_EQ(m, 128) << error.message;
+            EXPECT_EQ(s.error().kind, ErrorKind::kLimit) << s.error().message;
+            EXPECT_EQ(m, 128) << s.error().message;
             continue;
           }
           SCOPED_TRACE(s->text);
@@ -192,8 +189,8 @@ TEST(PowEmit, ExponentAtAndBeyondTheTable) {
   req.m = 2;
   req.input = Op("t0", 11);
   req.n = 30;
-  EmitError e = EmitFails(req);
-  EXPECT_EQ(e.kind, EmitErrorKind::kDoesNotFit);
+  Error e = EmitFails(req);
+  EXPECT_EQ(e.kind, ErrorKind::kLimit);
   EXPECT_NE(e.message.find("21.81"), std::string::npos) << e.message;
   EXPECT_NE(e.message.find("m = 4"), std::string::npos) << e.message;
   EXPECT_NE(e.message.find("ps.1.4"), std::string::npos) << e.message;
@@ -209,13 +206,13 @@ TEST(PowEmit, ExponentAtAndBeyondTheTable) {
   EXPECT_GE(p->defs[1].value[0], -1.0f);
 
   req.n = *max_n * (1 + 1e-6);
-  EXPECT_EQ(EmitFails(req).kind, EmitErrorKind::kDoesNotFit);
+  EXPECT_EQ(EmitFails(req).kind, ErrorKind::kLimit);
 
   // m = 32 with all _x4 admits n up to about 499.9: 500 is just beyond it.
   req.m = 32;
   req.n = 500;
   e = EmitFails(req);
-  EXPECT_EQ(e.kind, EmitErrorKind::kDoesNotFit);
+  EXPECT_EQ(e.kind, ErrorKind::kLimit);
   EXPECT_NE(e.message.find("m = 64"), std::string::npos) << e.message;
   // A lies just outside the range, so the message prints both with enough digits to differ.
   const size_t a_at = e.message.find("A = ");
@@ -237,18 +234,18 @@ TEST(PowEmit, BadRequests) {
   req.version_code = 11;
   req.m = 4;
   req.input = Op("t0", 11);
-  EXPECT_EQ(EmitFails(req).kind, EmitErrorKind::kBadRequest);  // no n, no per-pixel source
+  EXPECT_EQ(EmitFails(req).kind, ErrorKind::kInvalidRequest);  // no n, no per-pixel source
   req.n = 10;
   req.table = MultiplierTable{{2, 2}};  // m = 2 table for m = 4
-  EXPECT_EQ(EmitFails(req).kind, EmitErrorKind::kBadRequest);
+  EXPECT_EQ(EmitFails(req).kind, ErrorKind::kInvalidRequest);
   req.table = MultiplierTable{{3, 3, 3}};  // x8 below ps.1.4
-  EXPECT_EQ(EmitFails(req).kind, EmitErrorKind::kBadRequest);
+  EXPECT_EQ(EmitFails(req).kind, ErrorKind::kInvalidRequest);
   req.table = std::nullopt;
   req.m = 3;
-  EXPECT_EQ(EmitFails(req).kind, EmitErrorKind::kBadRequest);
+  EXPECT_EQ(EmitFails(req).kind, ErrorKind::kInvalidRequest);
   req.m = 4;
   req.n = 0.5;
-  EXPECT_EQ(EmitFails(req).kind, EmitErrorKind::kBadRequest);
+  EXPECT_EQ(EmitFails(req).kind, ErrorKind::kInvalidRequest);
 }
 
 // Chains that would leave the register range or the slots are refused: x4,d2 makes the mad
@@ -260,18 +257,18 @@ TEST(PowEmit, ChainLimits) {
   req.n = 3;
   req.input = Op("t0", 11);
   req.table = MultiplierTable{{2, -1}};
-  EXPECT_EQ(EmitFails(req).kind, EmitErrorKind::kDoesNotFit);
+  EXPECT_EQ(EmitFails(req).kind, ErrorKind::kLimit);
   req.table = MultiplierTable{{-1, -1}};  // K^(1/m) = 2^(-1.5): no exponent fits
-  EXPECT_EQ(EmitFails(req).kind, EmitErrorKind::kDoesNotFit);
+  EXPECT_EQ(EmitFails(req).kind, ErrorKind::kLimit);
   req.per_pixel = Op("t1.a", 11);  // K^(-1/m) = 2.83 is no constant either
   req.n.reset();
-  EXPECT_EQ(EmitFails(req).kind, EmitErrorKind::kDoesNotFit);
+  EXPECT_EQ(EmitFails(req).kind, ErrorKind::kLimit);
 
   req.version_code = 10;
   req.table.reset();
   req.m = 128;
-  EmitError e = EmitFails(req);
-  EXPECT_EQ(e.kind, EmitErrorKind::kDoesNotFit);
+  Error e = EmitFails(req);
+  EXPECT_EQ(e.kind, ErrorKind::kLimit);
   EXPECT_NE(e.message.find("9 arithmetic"), std::string::npos) << e.message;
   req.per_pixel.reset();
   req.n = 1000;
@@ -295,9 +292,9 @@ TEST(PowEmit, Operands) {
                                                                  {"t", 11},
                                                                  {"", 11},
                                                                  {"t99999999999", 11}}) {
-    std::string error;
-    EXPECT_FALSE(ParseOperand(text, v, &error).has_value()) << text;
-    EXPECT_FALSE(error.empty());
+    Result<Operand> op = ParseOperand(text, v);
+    ASSERT_FALSE(op.ok()) << text;
+    EXPECT_FALSE(op.error().message.empty());
   }
   EXPECT_EQ(ParseVersion("ps.1.4"), 14);
   EXPECT_EQ(ParseVersion("ps_1_0"), 10);

@@ -42,9 +42,8 @@ TEST(PowOptimize, Fixed8NeverWorseAndHonest) {
     req.version_code = 11;
     req.precision = "fixed8";
     req.window = 4;
-    std::string error;
-    std::optional<OptimizeResult> r = OptimizeConstants(req, &error);
-    ASSERT_TRUE(r.has_value()) << error;
+    Result<OptimizeResult> r = OptimizeConstants(req);
+    ASSERT_TRUE(r.ok()) << r.error().message;
     EXPECT_EQ(r->model.name, "fixed8");
     EXPECT_DOUBLE_EQ(r->grid_step, 1.0 / 255);
     EXPECT_GT(r->programs_run, 81);
@@ -74,9 +73,8 @@ TEST(PowOptimize, FloatMatchesTheFit) {
   req.m = 2;
   req.precision = "float";
   req.window = 2;
-  std::string error;
-  std::optional<OptimizeResult> r = OptimizeConstants(req, &error);
-  ASSERT_TRUE(r.has_value()) << error;
+  Result<OptimizeResult> r = OptimizeConstants(req);
+  ASSERT_TRUE(r.ok()) << r.error().message;
   EXPECT_LE(r->emitted.measured_error, r->fit.max_error + 1e-4);
   EXPECT_GT(r->emitted.measured_error, r->fit.max_error - 5e-3);
   EXPECT_LE(r->best.measured_error, r->emitted.measured_error);
@@ -86,13 +84,14 @@ TEST(PowOptimize, Refusals) {
   OptimizeRequest req;
   req.n = 30;
   req.m = 2;  // beyond x4,x4
-  std::string error;
-  EXPECT_FALSE(OptimizeConstants(req, &error).has_value());
-  EXPECT_NE(error.find("21.81"), std::string::npos) << error;
+  Result<OptimizeResult> beyond = OptimizeConstants(req);
+  ASSERT_FALSE(beyond.ok());
+  EXPECT_NE(beyond.error().message.find("21.81"), std::string::npos) << beyond.error().message;
   req.n = 10;
   req.precision = "no-such-profile";
-  EXPECT_FALSE(OptimizeConstants(req, &error).has_value());
-  EXPECT_FALSE(error.empty());
+  Result<OptimizeResult> unknown = OptimizeConstants(req);
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_FALSE(unknown.error().message.empty());
 }
 
 }  // namespace

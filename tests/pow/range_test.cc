@@ -8,10 +8,9 @@ namespace ps1x::pow {
 namespace {
 
 MultiplierTable Parse(std::string_view list, std::optional<int> version = std::nullopt) {
-  std::string error;
-  std::optional<MultiplierTable> t = ParseMultiplierTable(list, version, &error);
-  EXPECT_TRUE(t.has_value()) << list << ": " << error;
-  return t.value_or(MultiplierTable{{0}});
+  Result<MultiplierTable> t = ParseMultiplierTable(list, version);
+  EXPECT_TRUE(t.ok()) << list << ": " << (t ? "" : t.error().message);
+  return t ? *t : MultiplierTable{{0}};
 }
 
 // The list is the mad's modifier then one per squaring; m = 2^(entries - 1).
@@ -35,9 +34,9 @@ TEST(PowRange, RejectsBadLists) {
            {"", std::nullopt},
            {"x4,,x4", std::nullopt},
            {"x4,x4,x4,x4,x4,x4,x4,x4,x4", std::nullopt}}) {
-    std::string error;
-    EXPECT_FALSE(ParseMultiplierTable(list, version, &error).has_value()) << list;
-    EXPECT_FALSE(error.empty());
+    Result<MultiplierTable> t = ParseMultiplierTable(list, version);
+    ASSERT_FALSE(t.ok()) << list;
+    EXPECT_FALSE(t.error().message.empty());
   }
 }
 

@@ -45,9 +45,8 @@ int main(int argc, char** argv) {
   // Whatever was printed must have reached standard output: a full disk or a closed pipe
   // there is a failed write (exit code 2) like any other output.
   auto finish = [](int rc) {
-    std::string error;
-    if (!ps1x::io::WriteStream(stdout, "", "standard output", &error) && rc != kExitUsage)
-      return Fail(kExitUsage, error);
+    ps1x::Status flushed = ps1x::io::WriteStream(stdout, "", "standard output");
+    if (!flushed && rc != kExitUsage) return Fail(kExitUsage, flushed.error().message);
     return rc;
   };
   try {

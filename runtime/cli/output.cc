@@ -13,11 +13,10 @@ int Fail(int code, const std::string& message) {
 }
 
 bool WriteOutput(const std::string& path, std::string_view data) {
-  std::string error;
-  bool ok = path.empty() || path == "-" ? io::WriteStream(stdout, data, "standard output", &error)
-                                        : io::WriteFileAtomic(path, data, &error);
-  if (!ok) Fail(kExitUsage, error);
-  return ok;
+  Status written = path.empty() || path == "-" ? io::WriteStream(stdout, data, "standard output")
+                                               : io::WriteFileAtomic(path, data);
+  if (!written) Fail(kExitUsage, written.error().message);
+  return written.ok();
 }
 
 bool ReadCommandLineFile(const std::string& path, std::string* text) {

@@ -551,7 +551,10 @@ bool WriteReport(const std::string& dir, const std::vector<CheckResult>& results
   fs::path target = fs::path(dir).lexically_normal();
   if (target.filename().empty()) target = target.parent_path();  // "out/" -> "out"
   const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  if (!io::CreateFolder(parent.string(), error)) return false;
+  if (Status created = io::CreateFolder(parent.string()); !created) {
+    *error = created.error().message;
+    return false;
+  }
 
   // The report is built in a folder of its own beside the target...
   std::string tmpl = (parent / ("." + target.filename().string() + ".tmpXXXXXX")).string();
@@ -579,8 +582,11 @@ bool WriteReport(const std::string& dir, const std::vector<CheckResult>& results
       }());
   for (size_t i = 0; i < results.size(); ++i)
     if (!WriteCheckImages(work, results[i], i, error)) return abandon();
-  if (!io::WriteFileAtomic((work / "index.html").string(), ReportHtml(results), error))
+  if (Status written = io::WriteFileAtomic((work / "index.html").string(), ReportHtml(results));
+      !written) {
+    *error = written.error().message;
     return abandon();
+  }
 
   // ...and moved into place whole: onto a missing or empty folder by rename, over an earlier
   // report by exchanging the two folders and removing the old one.

@@ -2,4 +2,5 @@
 # image writer and the HTML report.
 add_library(ps1x_io STATIC file_io.cc)
 target_include_directories(ps1x_io PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_link_libraries(ps1x_io PUBLIC ps1x_support)
 ps1x_target_warnings(ps1x_io)

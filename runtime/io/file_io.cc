@@ -19,8 +19,12 @@ std::string Reason(int err) {
   return std::strerror(err);
 }
 
-std::string CannotWrite(const std::string& path, const std::string& why) {
-  return "cannot write '" + ShowPath(path) + "': " + why;
+Error CannotWrite(const std::string& path, const std::string& why) {
+  return Error{ErrorKind::kIo, "cannot write '" + ShowPath(path) + "': " + why};
+}
+
+Error CannotCreate(const std::string& dir, const std::string& why) {
+  return Error{ErrorKind::kIo, "cannot create the folder '" + ShowPath(dir) + "': " + why};
 }
 
 bool WriteAllFd(int fd, std::string_view data, int* err) {
@@ -195,48 +199,40 @@ std::string ShowPath(std::string_view path) {
   return out;
 }
 
-bool WriteFileAtomic(const std::string& path, std::string_view data, std::string* error) {
+Status WriteFileAtomic(const std::string& path, std::string_view data) {
   Target t;
   std::string why;
   if (!Resolve(path, &t, &why)) {
-    *error = CannotWrite(path, why);
-    return false;
+    return CannotWrite(path, why);
   }
   if (t.in_place) {
-    if (WriteInPlace(path, data, &why)) return true;
-    *error = CannotWrite(path, why);
-    return false;
+    if (WriteInPlace(path, data, &why)) return {};
+    return CannotWrite(path, why);
   }
   std::string temp;
   int err = 0;
   int fd = MakeTemp(t.final_path, &temp, &err);
   if (fd < 0) {
-    *error = CannotWrite(path, Reason(err));
-    return false;
+    return CannotWrite(path, Reason(err));
   }
   bool ok = WriteAllFd(fd, data, &err);
   if (::close(fd) != 0 && ok) ok = false, err = errno;
   if (!ok) {
     ::unlink(temp.c_str());
-    *error = CannotWrite(path, Reason(err));
-    return false;
+    return CannotWrite(path, Reason(err));
   }
   if (!Commit(temp, t, &why)) {
-    *error = CannotWrite(path, why);
-    return false;
+    return CannotWrite(path, why);
   }
-  return true;
+  return {};
 }
 
-bool WriteFileAtomicWith(
-    const std::string& path,
-    const std::function<bool(const std::string& temp, std::string* why)>& write,
-    std::string* error) {
+Status WriteFileAtomicWith(const std::string& path,
+                           const std::function<Status(const std::string& temp)>& write) {
   Target t;
   std::string why;
   if (!Resolve(path, &t, &why)) {
-    *error = CannotWrite(path, why);
-    return false;
+    return CannotWrite(path, why);
   }
   // A device or pipe: the writer fills a temporary file in the temporary folder, which is then
   // copied to the target with checked writes.
@@ -248,59 +244,52 @@ bool WriteFileAtomicWith(
   int err = 0;
   int fd = MakeTemp(beside, &temp, &err);
   if (fd < 0) {
-    *error = CannotWrite(path, Reason(err));
-    return false;
+    return CannotWrite(path, Reason(err));
   }
   ::close(fd);
-  if (!write(temp, &why)) {
+  if (Status written = write(temp); !written) {
     ::unlink(temp.c_str());
-    *error = CannotWrite(path, why.empty() ? "the writer failed" : why);
-    return false;
+    const std::string& message = written.error().message;
+    return CannotWrite(path, message.empty() ? "the writer failed" : message);
   }
   if (t.in_place) {
     std::string data;
     bool ok = ReadWhole(temp, &data, &err);
     ::unlink(temp.c_str());
     if (!ok) {
-      *error = CannotWrite(path, Reason(err));
-      return false;
+      return CannotWrite(path, Reason(err));
     }
-    if (WriteInPlace(path, data, &why)) return true;
-    *error = CannotWrite(path, why);
-    return false;
+    if (WriteInPlace(path, data, &why)) return {};
+    return CannotWrite(path, why);
   }
   if (!Commit(temp, t, &why)) {
-    *error = CannotWrite(path, why);
-    return false;
+    return CannotWrite(path, why);
   }
-  return true;
+  return {};
 }
 
-bool WriteStream(std::FILE* stream, std::string_view data, const std::string& name,
-                 std::string* error) {
+Status WriteStream(std::FILE* stream, std::string_view data, const std::string& name) {
   errno = 0;
   bool ok = std::fwrite(data.data(), 1, data.size(), stream) == data.size();
   ok = std::fflush(stream) == 0 && ok && !std::ferror(stream);
-  if (!ok) *error = "cannot write to " + name + ": " + Reason(errno ? errno : EIO);
-  return ok;
+  if (!ok)
+    return Error{ErrorKind::kIo, "cannot write to " + name + ": " + Reason(errno ? errno : EIO)};
+  return {};
 }
 
-bool CreateFolder(const std::string& dir, std::string* error) {
+Status CreateFolder(const std::string& dir) {
   if (dir.find('\0') != std::string::npos) {
-    *error = "cannot create the folder '" + ShowPath(dir) + "': the path contains a NUL byte";
-    return false;
+    return CannotCreate(dir, "the path contains a NUL byte");
   }
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) {
-    *error = "cannot create the folder '" + ShowPath(dir) + "': " + ec.message();
-    return false;
+    return CannotCreate(dir, ec.message());
   }
   if (!std::filesystem::is_directory(dir, ec)) {
-    *error = "cannot create the folder '" + ShowPath(dir) + "': a file of that name exists";
-    return false;
+    return CannotCreate(dir, "a file of that name exists");
   }
-  return true;
+  return {};
 }
 
 }  // namespace ps1x::io

@@ -13,32 +13,32 @@
 #include <string>
 #include <string_view>
 
+#include "frontend/support/result.h"
+
 namespace ps1x::io {
 
 /// `path` as it appears in a message: bytes below 0x20 and 0x7f are escaped (`\0`, `\n`,
 /// `\x1b`), so a NUL or a control character in a path neither cuts nor garbles the message.
 std::string ShowPath(std::string_view path);
 
-/// Writes `data` to `path` atomically (see above). On failure returns false and sets `error`
-/// to "cannot write 'PATH': REASON".
-bool WriteFileAtomic(const std::string& path, std::string_view data, std::string* error);
+/// Writes `data` to `path` atomically (see above). On failure an ErrorKind::kIo error
+/// "cannot write 'PATH': REASON".
+Status WriteFileAtomic(const std::string& path, std::string_view data);
 
 /// The same for a writer that must produce the file itself (an image encoder that only writes
-/// to a named file): `write(temp_path, &why)` is called with a temporary path beside the target
-/// that keeps the target's extension; when it succeeds the temporary file is renamed over the
-/// target, otherwise removed. `error` gets "cannot write 'PATH': WHY".
-bool WriteFileAtomicWith(
-    const std::string& path,
-    const std::function<bool(const std::string& temp, std::string* why)>& write,
-    std::string* error);
+/// to a named file): `write(temp_path)` is called with a temporary path beside the target that
+/// keeps the target's extension; when it succeeds the temporary file is renamed over the
+/// target, otherwise removed and the error is "cannot write 'PATH': WHY", WHY being the
+/// writer's message.
+Status WriteFileAtomicWith(const std::string& path,
+                           const std::function<Status(const std::string& temp)>& write);
 
 /// Writes `data` to `stream` (standard output) and flushes it. `name` names the stream in the
 /// message ("standard output").
-bool WriteStream(std::FILE* stream, std::string_view data, const std::string& name,
-                 std::string* error);
+Status WriteStream(std::FILE* stream, std::string_view data, const std::string& name);
 
-/// Creates the folder `dir` (and its parents). Returns false with "cannot create the folder
-/// 'DIR': REASON".
-bool CreateFolder(const std::string& dir, std::string* error);
+/// Creates the folder `dir` (and its parents). On failure an ErrorKind::kIo error "cannot
+/// create the folder 'DIR': REASON".
+Status CreateFolder(const std::string& dir);
 
 }  // namespace ps1x::io

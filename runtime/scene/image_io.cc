@@ -231,12 +231,18 @@ bool WriteImage8(const std::string& path, int width, int height, int channels,
       *error = "cannot encode image '" + shown + "'" + (why.empty() ? "" : ": " + why);
       return false;
     }
-    return io::WriteFileAtomic(
-        path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), error);
+    Status written = io::WriteFileAtomic(
+        path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+    if (!written) *error = written.error().message;
+    return written.ok();
   }
-  return io::WriteFileAtomicWith(
-      path, [&](const std::string& temp, std::string* why) { return encode(temp, nullptr, why); },
-      error);
+  Status written = io::WriteFileAtomicWith(path, [&](const std::string& temp) -> Status {
+    std::string why;
+    if (encode(temp, nullptr, &why)) return {};
+    return Error{ErrorKind::kIo, why};
+  });
+  if (!written) *error = written.error().message;
+  return written.ok();
 }
 
 void SplitAlpha(const uint8_t* rgba, size_t pixels, std::vector<uint8_t>* rgb,

@@ -27,12 +27,14 @@ enum class Rounding : uint8_t {
   kFloor,        ///< floor(v)
 };
 
-/// The arithmetic of the texture unit's linear filter (runtime/texture/sampler.h and
-/// docs/texture-filtering.md give every formula).
+/// The arithmetic of the texture unit: the linear filter's, and the texel selection of point
+/// sampling (runtime/texture/sampler.h and docs/texture-filtering.md give every formula).
 enum class FilterMath : uint8_t {
   /// llvmpipe's float32 datapath, which lavapipe takes for every ps1x texture (they are
   /// uploaded as R32G32B32A32_SFLOAT): per-axis weight fract(s * n - 0.5) from its own wrap
-  /// formulas, lerps v0 + w * (v1 - v0) fused, x first, then y, then z. The default.
+  /// formulas, lerps v0 + w * (v1 - v0) fused, x first, then y, then z; point sampling with
+  /// its own wrap formulas (a repeat axis of other than a power of two wraps s first). The
+  /// default.
   kLavapipe,
   /// Float32 weights, each tap weighted by the product of its axis weights and the taps
   /// summed in a fixed order (no rounding of the weights; no device does exactly this).

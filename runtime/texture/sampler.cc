@@ -57,6 +57,14 @@ struct Axis {
   float w = 0.0f;
 };
 
+// llvmpipe's lp_build_coord_mirror: the mirrored coordinate in [0, 1] (NaN gives 0).
+float LavapipeMirror(float s) {
+  const float h = s * 0.5f;
+  const float d = h - std::nearbyint(h);
+  const float m = std::fabs(d + d);
+  return std::isnan(m) ? 0.0f : m;
+}
+
 // llvmpipe's lp_build_sample_wrap_linear (sampler.h).
 Axis LavapipeAxis(float s, int n, AddressMode mode) {
   const float nf = static_cast<float>(n);
@@ -103,11 +111,7 @@ Axis LavapipeAxis(float s, int n, AddressMode mode) {
       return a;
     }
     case AddressMode::kMirror: {
-      const float h = s * 0.5f;
-      const float d = h - std::nearbyint(h);
-      float m = std::fabs(d + d);
-      if (std::isnan(m)) m = 0.0f;
-      const float x = (m * nf) - 0.5f;
+      const float x = (LavapipeMirror(s) * nf) - 0.5f;
       const float fl = std::floor(x);
       const int32_t i0 = ToInt(fl);
       a.w = x - fl;
@@ -136,13 +140,8 @@ int LavapipeNearest(float s, int n, AddressMode mode) {
       return std::clamp<int32_t>(ToInt(s * nf), 0, n - 1);
     case AddressMode::kBorder:
       return Border(ToInt(std::floor(s * nf)), n);
-    case AddressMode::kMirror: {
-      const float h = s * 0.5f;
-      const float d = h - std::nearbyint(h);
-      float m = std::fabs(d + d);
-      if (std::isnan(m)) m = 0.0f;
-      return std::clamp<int32_t>(ToInt(m * nf), 0, n - 1);
-    }
+    case AddressMode::kMirror:
+      return std::clamp<int32_t>(ToInt(LavapipeMirror(s) * nf), 0, n - 1);
   }
   return 0;
 }

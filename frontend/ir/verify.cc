@@ -138,13 +138,16 @@ class Verifier {
       Add(span, "register " + PrintRegister(reg) + " does not exist in any ps.1.x version", int(i));
   }
 
-  // texm3x2 / texm3x3 terminators read the dot products of the pads right before them.
+  // texm3x2 / texm3x3 terminators read the dot products of the pads right before them
+  // (nop, which executes nothing, may stand between them).
   void PadsBefore(size_t i, const OpcodeInfo& info) {
     const Instruction& term = p_.instructions[i];
     const int count = info.texm_pads();
     const TexmRole pad = count == 1 ? TexmRole::kPad3x2 : TexmRole::kPad3x3;
+    size_t at = i;
     for (int k = 1; k <= count; ++k) {
-      const Instruction* before = i >= size_t(k) ? &p_.instructions[i - size_t(k)] : nullptr;
+      while (at > 0 && p_.instructions[at - 1].op == Opcode::kNop) --at;
+      const Instruction* before = at > 0 ? &p_.instructions[--at] : nullptr;
       if (before == nullptr || static_cast<size_t>(before->op) >= kOpcodeCount ||
           Info(before->op).texm != pad || before->dst.reg.index + k != term.dst.reg.index) {
         Add(term.span,

@@ -47,8 +47,8 @@ struct Problem {
 ///   - ps.1.4 arithmetic does not read t#;
 ///   - a co-issued instruction is arithmetic and follows one arithmetic instruction that is
 ///     not co-issued itself (nop is neither);
-///   - ps.1.0-1.3: each texm3x2/texm3x3 terminator follows its pads, on the registers right
-///     below its own.
+///   - ps.1.0-1.3: each texm3x2/texm3x3 terminator follows its pads (with nothing but nop
+///     between them), on the registers right below its own.
 std::vector<Problem> VerifyProgram(const Program& program,
                                    VerifyLevel level = VerifyLevel::kStructure);
 

@@ -143,6 +143,14 @@ TEST(VerifyExecutableTest, TexmTerminatorsFollowTheirPads) {
   // The pads must be on the registers right below the terminator's.
   EXPECT_TRUE(
       Mentions(Executable("ps.1.1\ntex t0\ntexm3x2pad t1, t0\ntexm3x2tex t3, t0\n"), message));
+  // nop executes nothing and may stand between them (the validator accepts it there).
+  EXPECT_TRUE(Executable("ps.1.1\ntex t0\ntexm3x2pad t1, t0\nnop\nnop\ntexm3x2tex t2, t0\n"
+                         "mov r0, t2\n")
+                  .empty());
+  EXPECT_TRUE(Executable("ps.1.1\ntex t0\ntexm3x3pad t1, t0\nnop\ntexm3x3pad t2, t0\nnop\n"
+                         "texm3x3tex t3, t0\nmov r0, t3\n")
+                  .empty());
+  EXPECT_TRUE(Mentions(Executable("ps.1.1\ntex t0\nnop\ntexm3x2tex t1, t0\n"), message));
 }
 
 TEST(VerifyExecutableTest, ProblemsCarryTheSpanOfWhatIsWrong) {

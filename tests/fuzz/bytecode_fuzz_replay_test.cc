@@ -69,6 +69,10 @@ TEST(BytecodeFuzzReplayTest, NastyStreams) {
       {0xFFFF0300, 0x0000FFFF},
       {0xFFFF01FF, 0x0000FFFF},
       {0xFFFF0104, 0x00000057, 0x800F0005, 0x0000FFFD, 0x0000FFFF},
+      // nop between texm3x2pad and texm3x2tex (once an internal error)
+      {0xFFFF0100, 0x00000042, 0xB00F0000, 0x00000047, 0xB00F0001, 0xB4E40000, 0x00000000,
+       0x00000048, 0xB00F0002, 0xB4E40000, 0x00000041, 0xB00F0003, 0x00000001, 0x800F0000,
+       0xB0E40002, 0x0000FFFF},
   };
   for (const auto& t : streams) EXPECT_EQ(Check(Bytes(t)), "");
   for (const std::string& s : {std::string("\x01"), std::string("\x01\x01\xff"),

@@ -306,7 +306,7 @@ struct Printer {
       case Opcode::kTexm3x2depth:
         Line("precise float z = " + IsZero("d") +
              " ? 1.0 : " + num.SaturateScalar("(" + PadName(m - 1) + " / d)") + ";");
-        Line("gl_FragDepth = z;");
+        Line("gl_FragDepth = z < " + MinNormal() + " ? 0.0 : z;");
         return;
       case Opcode::kTexm3x3tex:
         Line("precise vec4 c = vec4(" + PadName(m - 2) + ", " + PadName(m - 1) + ", d, 1.0);");
@@ -399,7 +399,7 @@ struct Printer {
         const std::string r = RegisterName(inst.dst.reg, version);
         Line("precise float z = " + IsZero(r + ".y") +
              " ? 1.0 : " + num.SaturateScalar("(" + r + ".x / " + r + ".y)") + ";");
-        Line("gl_FragDepth = z;");
+        Line("gl_FragDepth = z < " + MinNormal() + " ? 0.0 : z;");
         return;
       }
       case Opcode::kNop:

@@ -37,7 +37,8 @@
 // x <= -kMinNormal, and the zero tests of divisions are |d| < kMinNormal. Vulkan lets a device
 // flush denormals to zero or keep them; with these tests both kinds of device, and this
 // interpreter, take the same branch. For the same reason every sampled coordinate component
-// that is a denormal is sampled as +0 (SampleCoordinate). Elsewhere a denormal stays as IEEE
+// that is a denormal is sampled as +0 (SampleCoordinate), and a denormal depth (texdepth,
+// texm3x2depth) is written as +0 (DepthRatio). Elsewhere a denormal stays as IEEE
 // computes it; no instruction can scale it to a visible 8-bit difference. A division by zero that
 // no rule catches gives +-inf or NaN as IEEE says; clamps map NaN to their lower bound and the
 // sampler reads a NaN coordinate as 0.
@@ -99,8 +100,8 @@
 //   texreg2rgb      : F = Sample(m, (S.r, S.g, S.b, 1))
 //   texm3x2pad t(m) : u' = Dp3(TC(m), S); the register is not written
 //   texm3x2tex      : v' = Dp3(TC(m+1), S); F = Sample(m+1, (u', v', 0, 1))
-//   texm3x2depth    : z = u', w = Dp3(TC(m+1), S); depth = IsZero(w) ? 1.0f : Saturate(z / w);
-//                     the register is not written
+//   texm3x2depth    : z = u', w = Dp3(TC(m+1), S); depth = IsZero(w) ? 1.0f : Saturate(z / w),
+//                     +0 where that is a denormal; the register is not written
 //   texm3x3pad x2   : u', v' as above (Dp3 with TC(m), TC(m+1))
 //   texm3x3tex      : w' = Dp3(TC(m+2), S); F = Sample(m+2, (u', v', w', 1))
 //   texm3x3         : result = (u', v', w', 1.0f)
@@ -116,7 +117,8 @@
 //                     IsZero(d) ? (v.x = 1, v.y = 1) : (v.x = v.x / d, v.y = v.y / d); z, w keep
 //                     their values. texld: F = Sample(m, v) (projection is ignored in 1.4).
 //                     texcrd: result = v, Quantize if quantize_texcoords (no clamp to [0,1]).
-//   texdepth r5     : depth = IsZero(r5.g) ? 1.0f : Saturate(r5.r / r5.g)
+//   texdepth r5     : depth = IsZero(r5.g) ? 1.0f : Saturate(r5.r / r5.g), +0 where that is
+//                     a denormal (DepthRatio)
 //   Sample replaces each denormal coordinate component by +0 first (SampleCoordinate).
 //   Sampling an unbound stage gives F = (0, 0, 0, 1). The coordinate's meaning follows the
 //   bound texture: 1d reads x, 2d x y, 3d x y z, cube the direction x y z (sampler.h).
@@ -299,9 +301,12 @@ inline float BumpOffset(float base, float m_du, float du, float m_dv, float dv) 
   return base + ((m_du * du) + (m_dv * dv));
 }
 
-/// texm3x2depth / texdepth: numerator / denominator, 1.0 for a zero denominator, in [0, 1].
+/// texm3x2depth / texdepth: numerator / denominator, 1.0 for a zero denominator, in [0, 1];
+/// a denormal result is written as +0, so that a device that flushes denormals and one that
+/// keeps them write the same depth.
 inline float DepthRatio(float num, float den) {
-  return IsZero(den) ? 1.0f : Saturate(num / den);
+  const float r = IsZero(den) ? 1.0f : Saturate(num / den);
+  return r < kMinNormal ? 0.0f : r;
 }
 
 /// ps.1.0-1.3 D3DTTFF_PROJECTED: divides x, y and z by q in place. A zero q makes all three

@@ -88,7 +88,7 @@ void main() {
   // texdepth r5
   {
     precise float z = (abs(R5.y) < 1.1754944e-38) ? 1.0 : ps1x_saturate1((R5.x / R5.y));
-    gl_FragDepth = z;
+    gl_FragDepth = z < 1.1754944e-38 ? 0.0 : z;
   }
   if (ps1x_trace_here) {
     ps1x_trace.regs[49] = R0;

@@ -53,7 +53,7 @@ void main() {
   // texdepth r5
   {
     precise float z = (abs(R5.y) < 1.1754944e-38) ? 1.0 : ps1x_saturate1((R5.x / R5.y));
-    gl_FragDepth = z;
+    gl_FragDepth = z < 1.1754944e-38 ? 0.0 : z;
   }
   // mov r0, v0
   {

@@ -54,7 +54,7 @@ void main() {
     precise vec4 s = T0;
     precise float d = ((ps1x_tc2.x * s.x) + (ps1x_tc2.y * s.y)) + (ps1x_tc2.z * s.z);
     precise float z = (abs(d) < 1.1754944e-38) ? 1.0 : ps1x_saturate1((P1 / d));
-    gl_FragDepth = z;
+    gl_FragDepth = z < 1.1754944e-38 ? 0.0 : z;
   }
   // mov r0, t0
   {

@@ -119,7 +119,7 @@ TEST(Reflection, TexkillDiscardsAndDepthInstructionsWriteDepth) {
 
   glsl::Output depth = Translate("ps.1.4\ntexcrd r5.rgb, t0\ntexdepth r5\nmov r0, v0\n");
   EXPECT_TRUE(depth.reflection.writes_depth);
-  EXPECT_TRUE(Has(depth.glsl, "gl_FragDepth = z;"));
+  EXPECT_TRUE(Has(depth.glsl, "gl_FragDepth = z < "));
   EXPECT_FALSE(depth.reflection.discards);
 }
 

@@ -1,7 +1,9 @@
 // The scalar operations of semantics.h, by hand.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "frontend/semantics/semantics.h"
 
@@ -118,6 +120,10 @@ TEST(SemanticsTest, DenormalsCountAsZeroInComparisons) {
   EXPECT_TRUE(IsZero(neg_tiny) && IsZero(tiny) && IsZero(-0.0f));
   EXPECT_FALSE(IsZero(min_normal) || IsZero(NAN));
   EXPECT_EQ(DepthRatio(0.5f, tiny), 1.0f);  // a zero denominator
+  // A denormal depth is written as +0; the smallest normal one stays.
+  EXPECT_EQ(std::bit_cast<uint32_t>(DepthRatio(tiny, 0.5f)), 0u);
+  EXPECT_EQ(std::bit_cast<uint32_t>(DepthRatio(0x1p-125f, 4)), 0u);  // 2^-127
+  EXPECT_EQ(DepthRatio(0x1p-125f, 2), min_normal);
   float v[4] = {0.5f, 0.25f, 0, neg_tiny};
   ProjectiveDivide(v, v[3]);
   EXPECT_EQ(v[0], 1.0f);

@@ -12,6 +12,8 @@
 #include "frontend/diagnostics.h"
 #include "frontend/frontend.h"
 #include "frontend/ir/printer.h"
+#include "frontend/lexer.h"
+#include "frontend/parser_codes.h"
 #include "ps1x/ps1x.h"
 #include "runtime/api/internal.h"
 
@@ -22,6 +24,13 @@ namespace {
 constexpr uint16_t kInvalidPrecision = 5001;
 constexpr uint16_t kInvalidProjection = 5002;
 constexpr uint16_t kSkippedValidation = 5003;
+constexpr uint16_t kInvalidNumericProfile = 5004;
+constexpr uint16_t kOutOfMemory = 5005;
+constexpr uint16_t kUnexpectedException = 5006;
+
+// The front end's limit on shader text (frontend/frontend.cc), checked here before the text
+// is copied into a SourceFile and its lines are indexed.
+constexpr size_t kMaxSourceBytes = size_t(64) << 20;
 
 Message::Severity ToPublic(Severity s) {
   switch (s) {
@@ -80,36 +89,73 @@ void FillDiagnostics(const SourceFile& file, const Diagnostics& diags, CompileRe
   out->warnings = diags.warning_count();
 }
 
+// The version a failed compile had read: the first token of the text, when it is a version
+// line the parser accepts ("ps.1.4", "ps_1_1"); else 0.
+int VersionOfText(const SourceFile& file) {
+  Diagnostics scratch;
+  Lexer lexer(file.text(), scratch);
+  Token tok = lexer.Next();
+  while (tok.kind == TokenKind::kNewline) tok = lexer.Next();
+  if (tok.kind != TokenKind::kIdentifier) return 0;
+  std::string v = ToLowerAscii(tok.text);
+  if (v.size() != 6 || v[0] != 'p' || v[1] != 's' || (v[2] != '.' && v[2] != '_') || v[4] != v[2] ||
+      v[3] != '1' || v[5] < '0' || v[5] > '4')
+    return 0;
+  return 10 + (v[5] - '0');
+}
+
+// The version of a token stream whose first token is a ps.1.0-1.4 version token
+// (D3DPS_VERSION: 0xFFFF0000 | major << 8 | minor); else 0.
+int VersionOfToken(std::optional<uint32_t> first) {
+  if (!first || (*first & 0xFFFF0000u) != 0xFFFF0000u) return 0;
+  uint32_t major = (*first >> 8) & 0xFF, minor = *first & 0xFF;
+  return major == 1 && minor <= 4 ? int(10 + minor) : 0;
+}
+
+// The result of a compile an exception stopped: one error at line 1 of the file.
+CompileResult Stopped(std::string_view file_name, api::Failure failure) {
+  CompileResult r;
+  Message m;
+  m.code = failure.out_of_memory ? "E5005" : "E5006";
+  m.file = std::string(file_name);
+  m.text = std::move(failure.sentence);
+  r.diagnostics = m.file + ":1:1: error: " + m.text + " [" + m.code + "]\n";
+  r.messages.push_back(std::move(m));
+  r.errors = 1;
+  return r;
+}
+
+// Runs a compile through api::Guard.
+template <typename Body>
+CompileResult GuardCompile(std::string_view file_name, Body&& body) noexcept {
+  return api::Guard([&] { return "compiling '" + std::string(file_name) + "'"; }, body,
+                    [&](api::Failure f) { return Stopped(file_name, std::move(f)); },
+                    [] {
+                      CompileResult r;
+                      r.errors = 1;
+                      return r;
+                    });
+}
+
 }  // namespace
 
-const char* VersionString() {
+const char* VersionString() noexcept {
   return "0.1.0";
 }
 
-std::optional<NumericProfile> ResolvePrecision(std::string_view precision, int version_code,
-                                               std::string* error) {
-  std::string why;
-  std::optional<NumericModel> m = ResolveNumericModel(precision, version_code, &why);
-  if (!m) {
-    if (error) *error = why;
-    return std::nullopt;
-  }
-  return api::ToPublic(*m);
-}
-
-const StageInfo* Reflection::FindStage(int stage) const {
+const StageInfo* Reflection::FindStage(int stage) const noexcept {
   for (const StageInfo& s : stages)
     if (s.stage == stage) return &s;
   return nullptr;
 }
 
-const InputInfo* Reflection::FindInput(std::string_view name) const {
+const InputInfo* Reflection::FindInput(std::string_view name) const noexcept {
   for (const InputInfo& i : inputs)
     if (i.name == name) return &i;
   return nullptr;
 }
 
-bool Reflection::ReadsConstant(int index) const {
+bool Reflection::ReadsConstant(int index) const noexcept {
   return std::any_of(constants.begin(), constants.end(),
                      [index](const ConstantInfo& c) { return c.index == index; });
 }
@@ -129,9 +175,11 @@ FrontendOptions ToFrontend(const CompileOptions& options) {
 
 // Everything after the front end, for text and token input alike. `file` is the text or the
 // token stream's listing that the diagnostics point into.
+// `version_code` is the version read before an error (0 when none was).
 CompileResult Finish(std::shared_ptr<const SourceFile> file, std::optional<ir::Program> parsed,
-                     Diagnostics& diags, const CompileOptions& options) {
+                     Diagnostics& diags, const CompileOptions& options, int version_code) {
   CompileResult result;
+  result.version_code = version_code;
   if (!parsed || diags.HasErrors()) {
     FillDiagnostics(*file, diags, &result);
     return result;
@@ -151,7 +199,15 @@ CompileResult Finish(std::shared_ptr<const SourceFile> file, std::optional<ir::P
   }
 
   if (options.numeric) {
-    shader->model = api::FromPublic(*options.numeric);
+    std::string why;
+    std::optional<NumericModel> m = api::CheckedModel(*options.numeric, result.version_code, &why);
+    if (!m) {
+      diags.AddError(program.version_span, kInvalidNumericProfile,
+                     "invalid CompileOptions::numeric: " + why);
+      FillDiagnostics(*file, diags, &result);
+      return result;
+    }
+    shader->model = *m;
   } else {
     std::string why;
     std::optional<NumericModel> m =
@@ -209,8 +265,10 @@ CompileResult Finish(std::shared_ptr<const SourceFile> file, std::optional<ir::P
   return result;
 }
 
-CompileResult FinishBytecode(bytecode::ReadResult read, const CompileOptions& options) {
-  CompileResult result = Finish(read.listing, std::move(read.program), read.diagnostics, options);
+CompileResult FinishBytecode(bytecode::ReadResult read, const CompileOptions& options,
+                             int version_code) {
+  CompileResult result =
+      Finish(read.listing, std::move(read.program), read.diagnostics, options, version_code);
   for (bytecode::Comment& c : read.comments) result.comments.push_back(std::move(c.payload));
   return result;
 }
@@ -218,78 +276,67 @@ CompileResult FinishBytecode(bytecode::ReadResult read, const CompileOptions& op
 }  // namespace
 
 CompileResult Compile(std::string_view source, std::string_view file_name,
-                      const CompileOptions& options) {
-  auto file = std::make_shared<SourceFile>(std::string(file_name), std::string(source));
-  FrontendResult parsed = CompileText(*file, ToFrontend(options));
-  // Spans refer to the preprocessed text when the preprocessor ran.
-  std::shared_ptr<const SourceFile> spans = parsed.preprocessed ? parsed.preprocessed : file;
-  return Finish(spans, std::move(parsed.program), parsed.diagnostics, options);
+                      const CompileOptions& options) noexcept {
+  return GuardCompile(file_name, [&] {
+    if (source.size() > kMaxSourceBytes) {
+      // Rejected before anything is copied: the diagnostic points into an empty text.
+      auto empty = std::make_shared<SourceFile>(std::string(file_name), std::string());
+      Diagnostics diags;
+      diags.AddError({0, 0}, parse_codes::kSourceTooLarge,
+                     "the shader source is larger than 64 MiB");
+      return Finish(empty, std::nullopt, diags, options, 0);
+    }
+    auto file = std::make_shared<SourceFile>(std::string(file_name), std::string(source));
+    FrontendResult parsed = CompileText(*file, ToFrontend(options));
+    // Spans refer to the preprocessed text when the preprocessor ran.
+    std::shared_ptr<const SourceFile> spans = parsed.preprocessed ? parsed.preprocessed : file;
+    int version = parsed.program ? parsed.program->version.code() : VersionOfText(*spans);
+    return Finish(spans, std::move(parsed.program), parsed.diagnostics, options, version);
+  });
 }
 
 CompileResult CompileBytecode(std::span<const uint32_t> tokens, std::string_view file_name,
-                              const CompileOptions& options) {
-  return FinishBytecode(bytecode::Read(std::string(file_name), tokens, ToFrontend(options)),
-                        options);
+                              const CompileOptions& options) noexcept {
+  return GuardCompile(file_name, [&] {
+    std::optional<uint32_t> first;
+    if (!tokens.empty()) first = tokens[0];
+    return FinishBytecode(bytecode::Read(std::string(file_name), tokens, ToFrontend(options)),
+                          options, VersionOfToken(first));
+  });
 }
 
 CompileResult CompileBytecode(std::span<const std::byte> bytes, std::string_view file_name,
-                              const CompileOptions& options) {
-  std::string_view view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
-  return FinishBytecode(bytecode::ReadBytes(std::string(file_name), view, ToFrontend(options)),
-                        options);
+                              const CompileOptions& options) noexcept {
+  return GuardCompile(file_name, [&] {
+    std::optional<uint32_t> first;
+    if (bytes.size() >= 4 && bytes.size() % 4 == 0)
+      first = uint32_t(bytes[0]) | uint32_t(bytes[1]) << 8 | uint32_t(bytes[2]) << 16 |
+              uint32_t(bytes[3]) << 24;
+    std::string_view view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    return FinishBytecode(bytecode::ReadBytes(std::string(file_name), view, ToFrontend(options)),
+                          options, VersionOfToken(first));
+  });
 }
 
 std::optional<std::string> DisassembleSpirv(const std::vector<uint32_t>& words,
-                                            std::string* error) {
-  auto text = spirv::Disassemble(words);
-  if (!text) {
-    if (error) *error = text.error().message;
-    return std::nullopt;
-  }
-  return std::move(text).value();
+                                            std::string* error) noexcept {
+  return api::Guard([] { return std::string("disassembling SPIR-V"); },
+                    [&]() -> std::optional<std::string> {
+                      auto text = spirv::Disassemble(words);
+                      if (!text) {
+                        if (error) *error = text.error().message;
+                        return std::nullopt;
+                      }
+                      return std::move(text).value();
+                    },
+                    [&](api::Failure f) -> std::optional<std::string> {
+                      if (error) *error = std::move(f.sentence);
+                      return std::nullopt;
+                    },
+                    []() -> std::optional<std::string> { return std::nullopt; });
 }
 
 namespace api {
-
-NumericProfile ToPublic(const NumericModel& m) {
-  NumericProfile p;
-  p.name = m.name;
-  p.clamp_range = m.clamp_range;
-  p.range_min = m.range_min;
-  p.range_max = m.range_max;
-  p.scale = m.scale;
-  p.rounding = static_cast<RoundingMode>(m.rounding);
-  p.quantize_register_writes = m.quantize_register_writes;
-  p.quantize_constants = m.quantize_constants;
-  p.quantize_color_inputs = m.quantize_color_inputs;
-  p.quantize_texture_fetches = m.quantize_texture_fetches;
-  p.quantize_texcoords = m.quantize_texcoords;
-  p.quirk_coissued_cnd_selects_src1 = m.quirk_coissued_cnd_selects_src1;
-  p.quirk_texbeml_clamp_luminance = m.quirk_texbeml_clamp_luminance;
-  return p;
-}
-
-NumericModel FromPublic(const NumericProfile& p) {
-  NumericModel m;
-  m.name = p.name;
-  m.clamp_range = p.clamp_range;
-  m.range_min = p.range_min;
-  m.range_max = p.range_max;
-  m.scale = p.scale;
-  m.rounding = static_cast<Rounding>(p.rounding);
-  m.quantize_register_writes = p.quantize_register_writes;
-  m.quantize_constants = p.quantize_constants;
-  m.quantize_color_inputs = p.quantize_color_inputs;
-  m.quantize_texture_fetches = p.quantize_texture_fetches;
-  m.quantize_texcoords = p.quantize_texcoords;
-  m.quirk_coissued_cnd_selects_src1 = p.quirk_coissued_cnd_selects_src1;
-  m.quirk_texbeml_clamp_luminance = p.quirk_texbeml_clamp_luminance;
-  return m;
-}
-
-// The public enumerators are declared in the libraries' order.
-static_assert(int(RoundingMode::kFloor) == int(Rounding::kFloor));
-static_assert(int(RoundingMode::kTowardZero) == int(Rounding::kTowardZero));
 
 Reflection ToPublic(const backend::Reflection& r) {
   Reflection p;

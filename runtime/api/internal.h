@@ -2,9 +2,13 @@
 // public structs and the libraries' own types.
 #pragma once
 
+#include <exception>
 #include <memory>
+#include <new>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 
 #include "backend/reflection.h"
 #include "frontend/ir/program.h"
@@ -38,8 +42,53 @@ class Device {
 
 namespace api {
 
+/// What stopped a guarded call: an allocation failure, or another exception (one thrown by an
+/// include callback, or an internal error).
+struct Failure {
+  bool out_of_memory = false;
+  std::string sentence;  ///< "out of memory while compiling 'water.psh'"
+};
+
+/// Every public entry point runs its body through Guard: an exception that leaves `body`
+/// becomes `on_error(failure)`, and should that throw too (memory still exhausted),
+/// `fallback()`, which must not allocate. `action()` says what the call was doing
+/// ("compiling 'water.psh'"); it runs only when something was thrown.
+template <typename Action, typename Body, typename OnError, typename Fallback>
+auto Guard(Action&& action, Body&& body, OnError&& on_error, Fallback&& fallback) noexcept
+    -> decltype(body()) {
+  Failure failure;
+  std::string what;
+  try {
+    return body();
+  } catch (const std::bad_alloc&) {
+    failure.out_of_memory = true;
+  } catch (const std::exception& e) {
+    try {
+      what = e.what();
+    } catch (...) {
+      failure.out_of_memory = true;
+    }
+  } catch (...) {
+  }
+  // Built outside the handlers, once the exception and what the body allocated are gone.
+  try {
+    failure.sentence = std::string(failure.out_of_memory ? "out of memory while "
+                                                         : "unexpected exception while ") +
+                       action();
+    if (!what.empty()) failure.sentence += ": " + what;
+    return on_error(std::move(failure));
+  } catch (...) {
+    return fallback();
+  }
+}
+
 NumericProfile ToPublic(const NumericModel& m);
 NumericModel FromPublic(const NumericProfile& p);
+/// The model of an explicit profile for a shader of `version_code`, or nullopt with a
+/// sentence naming the offending field in `error`. A profile whose fields differ from those
+/// of the profile its name gives is named "custom", so reflection describes what it does.
+std::optional<NumericModel> CheckedModel(const NumericProfile& p, int version_code,
+                                         std::string* error);
 Reflection ToPublic(const backend::Reflection& r);
 
 /// The status a call reports for a library error: kNoDevice, kInvalidInput for a request or

@@ -68,9 +68,32 @@ RunResult Fail(RunStatus status, std::string error) {
   return r;
 }
 
+// Runs a draw through api::Guard: running out of memory is a request too large for this
+// process (kInvalidInput); any other exception is an internal failure (kDeviceError).
+template <typename Body>
+RunResult GuardRun(const char* action, Body&& body) noexcept {
+  return api::Guard([action] { return std::string(action); }, body,
+                    [](api::Failure f) {
+                      return Fail(
+                          f.out_of_memory ? RunStatus::kInvalidInput : RunStatus::kDeviceError,
+                          std::move(f.sentence));
+                    },
+                    [] {
+                      RunResult r;
+                      r.status = RunStatus::kInvalidInput;
+                      return r;
+                    });
+}
+
+RunResult RunReferenceUnguarded(const Shader& shader, const DrawInputs& in,
+                                const ReferenceOptions& options);
+DeviceResult CreateDeviceUnguarded(const DeviceOptions& options);
+RunResult RunVulkanUnguarded(Device& device, const Shader& shader, const DrawInputs& in,
+                             const VulkanOptions& options);
+
 }  // namespace
 
-std::string_view RunStatusName(RunStatus status) {
+std::string_view RunStatusName(RunStatus status) noexcept {
   switch (status) {
     case RunStatus::kOk:
       return "ok";
@@ -86,7 +109,7 @@ std::string_view RunStatusName(RunStatus status) {
   return "failed";
 }
 
-std::array<uint8_t, 4> Frame::Rgba8At(int x, int y) const {
+std::array<uint8_t, 4> Frame::Rgba8At(int x, int y) const noexcept {
   std::array<uint8_t, 4> v{};
   if (x < 0 || y < 0 || x >= width || y >= height) return v;
   size_t p = (size_t(y) * size_t(width) + size_t(x)) * 4;
@@ -95,7 +118,7 @@ std::array<uint8_t, 4> Frame::Rgba8At(int x, int y) const {
   return v;
 }
 
-bool Frame::DiscardedAt(int x, int y) const {
+bool Frame::DiscardedAt(int x, int y) const noexcept {
   if (x < 0 || y < 0 || x >= width || y >= height) return false;
   size_t p = size_t(y) * size_t(width) + size_t(x);
   return p < discarded.size() && discarded[p] != 0;
@@ -190,7 +213,15 @@ std::string DeviceName(const vulkan::Context& context) {
 }  // namespace api
 
 RunResult RunReference(const Shader& shader, const DrawInputs& in,
-                       const ReferenceOptions& options) {
+                       const ReferenceOptions& options) noexcept {
+  return GuardRun("running the shader on the reference interpreter",
+                  [&] { return RunReferenceUnguarded(shader, in, options); });
+}
+
+namespace {
+
+RunResult RunReferenceUnguarded(const Shader& shader, const DrawInputs& in,
+                                const ReferenceOptions& options) {
   std::string error;
   if (!CheckSize(in, &error)) return Fail(RunStatus::kInvalidInput, error);
   interp::Inputs inputs;
@@ -221,9 +252,30 @@ RunResult RunReference(const Shader& shader, const DrawInputs& in,
   return r;
 }
 
+}  // namespace
+
 Device::~Device() = default;
 
-DeviceResult CreateDevice(const DeviceOptions& options) {
+DeviceResult CreateDevice(const DeviceOptions& options) noexcept {
+  return api::Guard([] { return std::string("creating a Vulkan device"); },
+                    [&] { return CreateDeviceUnguarded(options); },
+                    [](api::Failure f) {
+                      DeviceResult r;
+                      r.status =
+                          f.out_of_memory ? RunStatus::kInvalidInput : RunStatus::kDeviceError;
+                      r.error = std::move(f.sentence);
+                      return r;
+                    },
+                    [] {
+                      DeviceResult r;
+                      r.status = RunStatus::kDeviceError;
+                      return r;
+                    });
+}
+
+namespace {
+
+DeviceResult CreateDeviceUnguarded(const DeviceOptions& options) {
   DeviceResult r;
   vulkan::ContextOptions context_options;
   context_options.validation = options.validation;
@@ -239,21 +291,29 @@ DeviceResult CreateDevice(const DeviceOptions& options) {
   return r;
 }
 
-void DeviceDeleter::operator()(Device* device) const {
+}  // namespace
+
+void DeviceDeleter::operator()(Device* device) const noexcept {
   delete device;
 }
 
-DevicePtr WrapDevice(const VulkanHandles& h) {
+DevicePtr WrapDevice(const VulkanHandles& h) noexcept {
   if (h.instance == VK_NULL_HANDLE || h.physical_device == VK_NULL_HANDLE ||
       h.device == VK_NULL_HANDLE || h.queue == VK_NULL_HANDLE)
     return nullptr;
-  DevicePtr device(new Device);
-  device->context =
-      vulkan::Context::Wrap(h.instance, h.physical_device, h.device, h.queue_family, h.queue);
-  return device;
+  // Out of memory (or any exception): no device, as for a null handle.
+  auto none = [] { return DevicePtr(); };
+  return api::Guard([] { return std::string("wrapping a Vulkan device"); },
+                    [&] {
+                      DevicePtr device(new Device);
+                      device->context = vulkan::Context::Wrap(h.instance, h.physical_device,
+                                                              h.device, h.queue_family, h.queue);
+                      return device;
+                    },
+                    [&](api::Failure) { return none(); }, none);
 }
 
-VulkanHandles HandlesOf(const Device& device) {
+VulkanHandles HandlesOf(const Device& device) noexcept {
   VulkanHandles h;
   if (!device.context) return h;
   h.instance = device.context->instance();
@@ -264,21 +324,35 @@ VulkanHandles HandlesOf(const Device& device) {
   return h;
 }
 
-DeviceDescription DescribeDevice(const Device& device) {
-  DeviceDescription d;
-  if (!device.context) return d;
-  const vulkan::DeviceInfo& info = device.context->info();
-  d.name = info.name;
-  d.driver = info.driver_name;
-  d.api_version = info.api_version;
-  d.validation = device.context->validation_enabled();
-  d.validation_errors = device.context->validation_errors();
-  d.validation_warnings = device.context->validation_warnings();
-  return d;
+DeviceDescription DescribeDevice(const Device& device) noexcept {
+  // Out of memory copying the names: an empty description.
+  auto empty = [] { return DeviceDescription(); };
+  return api::Guard([] { return std::string("describing the device"); },
+                    [&] {
+                      DeviceDescription d;
+                      if (!device.context) return d;
+                      const vulkan::DeviceInfo& info = device.context->info();
+                      d.name = info.name;
+                      d.driver = info.driver_name;
+                      d.api_version = info.api_version;
+                      d.validation = device.context->validation_enabled();
+                      d.validation_errors = device.context->validation_errors();
+                      d.validation_warnings = device.context->validation_warnings();
+                      return d;
+                    },
+                    [&](api::Failure) { return empty(); }, empty);
 }
 
 RunResult RunVulkan(Device& device, const Shader& shader, const DrawInputs& in,
-                    const VulkanOptions& options) {
+                    const VulkanOptions& options) noexcept {
+  return GuardRun("drawing on the Vulkan device",
+                  [&] { return RunVulkanUnguarded(device, shader, in, options); });
+}
+
+namespace {
+
+RunResult RunVulkanUnguarded(Device& device, const Shader& shader, const DrawInputs& in,
+                             const VulkanOptions& options) {
   std::string error;
   if (!device.context) return Fail(RunStatus::kNoDevice, "the device has been destroyed");
   if (!shader.reflection || shader.spirv.empty())
@@ -314,6 +388,8 @@ RunResult RunVulkan(Device& device, const Shader& shader, const DrawInputs& in,
     r.timing = Timing{d.timing->median_ms, d.timing->min_ms, d.timing->max_ms, d.timing->runs};
   return r;
 }
+
+}  // namespace
 
 }  // namespace ps1x
 

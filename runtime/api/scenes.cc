@@ -109,20 +109,64 @@ SceneResult RunLoaded(scene::LoadResult loaded, const SceneOptions& options, Dev
   return r;
 }
 
+// Runs a scene call through api::Guard (out of memory: kInvalidInput; any other exception:
+// kDeviceError, as in RunReference and RunVulkan).
+template <typename Body>
+SceneResult GuardScene(const std::string& name, Body&& body) noexcept {
+  return api::Guard([&] { return "running the scene '" + name + "'"; }, body,
+                    [](api::Failure f) {
+                      SceneResult r;
+                      r.status =
+                          f.out_of_memory ? RunStatus::kInvalidInput : RunStatus::kDeviceError;
+                      r.error = std::move(f.sentence);
+                      return r;
+                    },
+                    [] {
+                      SceneResult r;
+                      r.status = RunStatus::kInvalidInput;
+                      return r;
+                    });
+}
+
+std::vector<CheckResult> CheckUnguarded(const std::string& path, const CheckOptions& options,
+                                        Device* device);
+
 }  // namespace
 
-SceneResult RunScene(const std::string& path, const SceneOptions& options, Device* device) {
-  return RunLoaded(scene::LoadScene(path, SceneLoadOptions()), options, device);
+SceneResult RunScene(const std::string& path, const SceneOptions& options,
+                     Device* device) noexcept {
+  return GuardScene(
+      path, [&] { return RunLoaded(scene::LoadScene(path, SceneLoadOptions()), options, device); });
 }
 
 SceneResult RunSceneText(const std::string& name, std::string text, const SceneOptions& options,
-                         Device* device) {
-  return RunLoaded(scene::LoadSceneText(name, std::move(text), SceneLoadOptions()), options,
-                   device);
+                         Device* device) noexcept {
+  return GuardScene(name, [&] {
+    return RunLoaded(scene::LoadSceneText(name, std::move(text), SceneLoadOptions()), options,
+                     device);
+  });
 }
 
 std::vector<CheckResult> CheckScene(const std::string& path, const CheckOptions& options,
-                                    Device* device) {
+                                    Device* device) noexcept {
+  // One failed result carries the sentence; when even that cannot be built, none.
+  return api::Guard([&] { return "checking the scene '" + path + "'"; },
+                    [&] { return CheckUnguarded(path, options, device); },
+                    [&](api::Failure f) {
+                      std::vector<CheckResult> results(1);
+                      results[0].status =
+                          f.out_of_memory ? RunStatus::kInvalidInput : RunStatus::kDeviceError;
+                      results[0].scene = path;
+                      results[0].error = std::move(f.sentence);
+                      return results;
+                    },
+                    [] { return std::vector<CheckResult>(); });
+}
+
+namespace {
+
+std::vector<CheckResult> CheckUnguarded(const std::string& path, const CheckOptions& options,
+                                        Device* device) {
   std::vector<CheckResult> results;
   scene::LoadResult loaded = scene::LoadScene(path, SceneLoadOptions());
   auto fail = [&](RunStatus status, std::string precision, std::string error) {
@@ -187,4 +231,5 @@ std::vector<CheckResult> CheckScene(const std::string& path, const CheckOptions&
   return results;
 }
 
+}  // namespace
 }  // namespace ps1x

@@ -1,6 +1,7 @@
 # The embedding API through its public headers only (ps1x::ps1x carries no internal include
 # path), and an installed package used by a separate consumer project.
 ps1x_add_test(api_test SOURCES api_test.cc LIBS ps1x::ps1x)
+ps1x_add_test(api_edges_test SOURCES edges_test.cc LIBS ps1x::ps1x)
 ps1x_add_test(api_no_vulkan_test SOURCES no_vulkan_test.cc LIBS ps1x::ps1x)
 # Every scene of testdata/scenes through RunScene and CheckScene, against `ps1x check`.
 ps1x_add_test(api_scenes_test SOURCES scenes_test.cc LIBS ps1x::ps1x nlohmann_json::nlohmann_json)

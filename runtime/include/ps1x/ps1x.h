@@ -4,8 +4,10 @@
 // cross-check scene files.
 //
 // Rules of the API:
-//   - Nothing throws. User errors come back as values: compile diagnostics as Message lists
-//     (and their formatted text), run failures as a RunStatus and a one-sentence message.
+//   - Nothing throws: every function is noexcept. User errors come back as values: compile
+//     diagnostics as Message lists (and their formatted text), run failures as a RunStatus and
+//     a one-sentence message. Running out of memory is such an error too ("out of memory
+//     while compiling 'water.psh'": E5005, or kInvalidInput for a run).
 //   - Only the C++ standard library is included here. Vulkan types appear only in
 //     <ps1x/ps1x_vulkan.h>, which an application includes to hand over its own device.
 //   - Compile() creates no Vulkan object: reflection and SPIR-V need no device and no driver.
@@ -37,7 +39,7 @@ inline constexpr int kVersionMinor = 1;
 inline constexpr int kVersionPatch = 0;
 
 /// "0.1.0".
-const char* VersionString();
+const char* VersionString() noexcept;
 
 inline constexpr int kNumStages = 6;     ///< texture stages 0..5
 inline constexpr int kNumConstants = 8;  ///< c0..c7
@@ -81,6 +83,14 @@ enum class RoundingMode : uint8_t {
 /// (when scale > 0). Named profiles: "float", "clamp", "fixed8", "fixed12"; "default" picks
 /// fixed8 for ps.1.0-1.3 and fixed12 for ps.1.4; custom lists such as
 /// "range=8,step=1/4096,round=even" are accepted too.
+///
+/// An explicit profile (CompileOptions::numeric) must have: `name` one of the four names or
+/// "custom"; `scale` 0 or a whole number from 1 to 2^24 (step = 1/N, as in the custom
+/// lists); `rounding` a RoundingMode; and with clamp_range, range_min < range_max, neither
+/// NaN, at most one of them infinite (and only on its own side). Compile rejects any other
+/// profile with E5004 naming the field. The range fields are unused without clamp_range. A
+/// profile whose fields differ from those of its name's profile (for the shader's version)
+/// is reported as "custom", with every field in Reflection::precision.
 struct NumericProfile {
   std::string name = "float";  ///< profile name, or "custom"
   bool clamp_range = false;
@@ -100,7 +110,7 @@ struct NumericProfile {
 /// Resolves a precision text for a shader version (10..14). On failure returns nullopt and
 /// sets `error` (when not null) to a one-sentence message.
 std::optional<NumericProfile> ResolvePrecision(std::string_view precision, int version_code,
-                                               std::string* error = nullptr);
+                                               std::string* error = nullptr) noexcept;
 
 // ---------------------------------------------------------------------------------------------
 // Compiling
@@ -203,9 +213,9 @@ struct Reflection {
   bool writes_depth = false;  ///< gl_FragDepth (texdepth, texm3x2depth)
   bool discards = false;      ///< texkill
 
-  const StageInfo* FindStage(int stage) const;
-  const InputInfo* FindInput(std::string_view name) const;
-  bool ReadsConstant(int index) const;
+  const StageInfo* FindStage(int stage) const noexcept;
+  const InputInfo* FindInput(std::string_view name) const noexcept;
+  bool ReadsConstant(int index) const noexcept;
 };
 
 /// A compiled shader, shared by the run functions. Opaque.
@@ -219,7 +229,9 @@ struct CompileResult {
   size_t errors = 0;
   size_t warnings = 0;
 
-  int version_code = 0;         ///< 10..14 once the version line was read
+  /// 10..14 (major * 10 + minor) once the version line or token was read, also when the
+  /// compile failed after it; 0 when there is none.
+  int version_code = 0;
   NumericProfile numeric;       ///< the resolved model
   std::string ir;               ///< canonical ps.1.x text of the program
   std::string glsl;             ///< GLSL 450 for Vulkan (when emit_glsl)
@@ -236,24 +248,25 @@ struct CompileResult {
   bool ok() const { return errors == 0 && shader != nullptr; }
 };
 
-/// Compiles ps.1.x assembly. `file_name` names the text in diagnostics.
+/// Compiles ps.1.x assembly. `file_name` names the text in diagnostics. A source larger
+/// than 64 MiB is rejected (E1025) before any of it is copied or read.
 CompileResult Compile(std::string_view source, std::string_view file_name,
-                      const CompileOptions& options = {});
+                      const CompileOptions& options = {}) noexcept;
 
 /// Compiles a Direct3D 8 pixel shader token stream (what an application hands
 /// CreatePixelShader: version token, instructions, end token), with the same result,
 /// diagnostics and reflection as text. Malformed streams get E6xxx diagnostics located by
 /// byte offset (Message::stream_offset).
 CompileResult CompileBytecode(std::span<const uint32_t> tokens, std::string_view file_name,
-                              const CompileOptions& options = {});
+                              const CompileOptions& options = {}) noexcept;
 /// The same for the stream's little-endian bytes (a length that is not a multiple of 4 is an
 /// error).
 CompileResult CompileBytecode(std::span<const std::byte> bytes, std::string_view file_name,
-                              const CompileOptions& options = {});
+                              const CompileOptions& options = {}) noexcept;
 
 /// SPIR-V assembly text of `words`, or nullopt with `error` set.
 std::optional<std::string> DisassembleSpirv(const std::vector<uint32_t>& words,
-                                            std::string* error = nullptr);
+                                            std::string* error = nullptr) noexcept;
 
 // ---------------------------------------------------------------------------------------------
 // Inputs of a draw (a full-screen quad, pixel (0, 0) at the top left)
@@ -337,7 +350,7 @@ enum class RunStatus : uint8_t {
 };
 
 /// "ok", "invalid-input", "no-device", "device-error", "failed".
-std::string_view RunStatusName(RunStatus status);
+std::string_view RunStatusName(RunStatus status) noexcept;
 
 /// One rendered image, row 0 at the top.
 struct Frame {
@@ -350,8 +363,8 @@ struct Frame {
   std::vector<uint8_t> discarded;  ///< W x H of 0/1 (may be empty when the shader never discards)
   std::vector<float> depth;        ///< W x H when the shader writes depth, else empty
 
-  std::array<uint8_t, 4> Rgba8At(int x, int y) const;
-  bool DiscardedAt(int x, int y) const;
+  std::array<uint8_t, 4> Rgba8At(int x, int y) const noexcept;
+  bool DiscardedAt(int x, int y) const noexcept;
 };
 
 struct Timing {
@@ -378,7 +391,7 @@ struct ReferenceOptions {
 
 /// Runs `shader` on the reference interpreter.
 RunResult RunReference(const Shader& shader, const DrawInputs& inputs,
-                       const ReferenceOptions& options = {});
+                       const ReferenceOptions& options = {}) noexcept;
 
 /// A Vulkan device ps1x draws on: created by ps1x (headless, no window-system extension) or
 /// wrapping the application's own handles (<ps1x/ps1x_vulkan.h>). Opaque.
@@ -386,7 +399,7 @@ class Device;
 
 /// Deletes a Device: destroys what ps1x created (a wrapped device is left alone).
 struct DeviceDeleter {
-  void operator()(Device* device) const;
+  void operator()(Device* device) const noexcept;
 };
 using DevicePtr = std::unique_ptr<Device, DeviceDeleter>;
 
@@ -402,7 +415,7 @@ struct DeviceResult {
 };
 
 /// Creates a Vulkan instance and device. Without a loader, driver or device: kNoDevice.
-DeviceResult CreateDevice(const DeviceOptions& options = {});
+DeviceResult CreateDevice(const DeviceOptions& options = {}) noexcept;
 
 struct DeviceDescription {
   std::string name;
@@ -412,7 +425,7 @@ struct DeviceDescription {
   uint32_t validation_errors = 0;  ///< messages counted so far (created devices only)
   uint32_t validation_warnings = 0;
 };
-DeviceDescription DescribeDevice(const Device& device);
+DeviceDescription DescribeDevice(const Device& device) noexcept;
 
 struct VulkanOptions {
   uint32_t repeat = 0;  ///< timed draws after the first; 0 = no timing
@@ -420,7 +433,7 @@ struct VulkanOptions {
 
 /// Runs `shader` (compiled with emit_spirv) on `device`.
 RunResult RunVulkan(Device& device, const Shader& shader, const DrawInputs& inputs,
-                    const VulkanOptions& options = {});
+                    const VulkanOptions& options = {}) noexcept;
 
 // ---------------------------------------------------------------------------------------------
 // Scene files (the `ps1x run` / `ps1x check` JSON format)
@@ -464,10 +477,10 @@ struct SceneResult {
 /// Loads the scene file at `path` and runs it. `device` is used for Backend::kVulkan; when
 /// null, ps1x creates one for the call.
 SceneResult RunScene(const std::string& path, const SceneOptions& options = {},
-                     Device* device = nullptr);
+                     Device* device = nullptr) noexcept;
 /// The same for scene text in memory; `name` resolves the scene's relative paths.
 SceneResult RunSceneText(const std::string& name, std::string text,
-                         const SceneOptions& options = {}, Device* device = nullptr);
+                         const SceneOptions& options = {}, Device* device = nullptr) noexcept;
 
 /// The GPU-versus-reference cross-check of one scene in one profile.
 struct CheckResult {
@@ -499,6 +512,6 @@ struct CheckOptions {
 /// Cross-checks the scene at `path` in each profile, on `device` (or one ps1x creates).
 /// A scene that cannot be loaded gives one result with its diagnostics.
 std::vector<CheckResult> CheckScene(const std::string& path, const CheckOptions& options = {},
-                                    Device* device = nullptr);
+                                    Device* device = nullptr) noexcept;
 
 }  // namespace ps1x

@@ -19,7 +19,7 @@ namespace ps1x {
 enum class TextureType : uint8_t { k1d, k2d, k3d, kCube };
 
 /// "1d", "2d", "3d", "cube".
-constexpr std::string_view TextureTypeName(TextureType type) {
+constexpr std::string_view TextureTypeName(TextureType type) noexcept {
   switch (type) {
     case TextureType::k1d:
       return "1d";
@@ -34,7 +34,7 @@ constexpr std::string_view TextureTypeName(TextureType type) {
 }
 
 /// Parses "1d", "2d", "3d" (also "volume"), "cube"; nullopt for anything else.
-constexpr std::optional<TextureType> ParseTextureType(std::string_view name) {
+constexpr std::optional<TextureType> ParseTextureType(std::string_view name) noexcept {
   if (name == "1d") return TextureType::k1d;
   if (name == "2d") return TextureType::k2d;
   if (name == "3d" || name == "volume") return TextureType::k3d;

@@ -1,14 +1,18 @@
 // RunReference() and RunVulkan(): explicit draw inputs to the reference interpreter and to a
 // Vulkan device, and the Device objects.
 #include <cmath>
+#include <memory>
+#include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "ps1x/ps1x.h"
 #include "ps1x/ps1x_vulkan.h"
 #include "runtime/api/internal.h"
 #include "runtime/scene/scene.h"
 #include "runtime/scene/scene_loader.h"
+#include "runtime/texture/texture.h"
 #include "runtime/vulkan/context.h"
 #include "runtime/vulkan/draw.h"
 #include "runtime/vulkan/reflection_request.h"
@@ -36,6 +40,28 @@ vulkan::InputGradient ToGradient(const Varying& v) {
 const Varying kDefaultColors[kNumColors] = {Varying::Constant({1, 1, 1, 1}),
                                             Varying::Constant({0, 0, 0, 0})};
 const Varying kDefaultTexcoord = Varying::Constant({0, 0, 0, 1});
+
+// A sampled stage the draw binds no texture to reads (0, 0, 0, 1) on the reference
+// (runtime/texture/sampler.cc SampleStage, whatever the coordinate and the sampler state).
+// The device gets the same from a 1x1 (per face) RGBA8 texture of that texel, point sampled
+// with clamp-to-edge, so that no coordinate, filter or border colour reaches another value.
+void BindUnboundStages(const backend::Reflection& reflection, tex::StageArray* stages) {
+  for (const backend::StageUse& s : reflection.stages) {
+    if (!s.sampled || s.stage < 0 || s.stage >= kNumStages) continue;
+    tex::StageState& st = (*stages)[size_t(s.stage)];
+    if (st.texture) continue;
+    const int texels = s.type == TextureType::kCube ? 6 : 1;
+    std::vector<double> codes;
+    for (int i = 0; i < texels; ++i) codes.insert(codes.end(), {0, 0, 0, 255});
+    std::optional<tex::Texture> t =
+        tex::MakeTexture(s.type, 1, 1, 1, tex::TexelFormat::kRgba8, std::move(codes));
+    if (!t) continue;  // not reached: a 1x1 texture of every type is valid
+    st.texture = std::make_shared<const tex::Texture>(std::move(*t));
+    st.sampler = {};
+    st.sampler.filter = tex::Filter::kPoint;
+    st.sampler.SetAddress(tex::AddressMode::kClamp);
+  }
+}
 
 bool CheckSize(const DrawInputs& in, std::string* error) {
   if (in.width < 1 || in.height < 1 || in.width > kMaxSide || in.height > kMaxSide ||
@@ -367,6 +393,7 @@ RunResult RunVulkanUnguarded(Device& device, const Shader& shader, const DrawInp
   bindings.constants = in.constants;
   if (!api::MakeStages(shader, in, &bindings.stages, &error))
     return Fail(RunStatus::kInvalidInput, error);
+  BindUnboundStages(*shader.reflection, &bindings.stages);
   auto request = vulkan::MakeDrawRequest(*shader.reflection, shader.spirv, bindings,
                                          uint32_t(in.width), uint32_t(in.height));
   if (!request) return Fail(api::RunStatusOf(request.error().kind), request.error().message);

@@ -329,4 +329,65 @@ TEST(ApiEdgesDeathTest, AllocationFailureBecomesAnError) {
 #endif
 }
 
+// A shader sampling stages the draw binds no texture to: the header says sampling reads
+// (0, 0, 0, 1), whatever the coordinate and the stage's sampler state.
+class ApiEdgesVulkan : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    created_ = ps1x::CreateDevice();
+    if (created_.status == ps1x::RunStatus::kNoDevice)
+      GTEST_SKIP() << "no Vulkan device: " << created_.error;
+    ASSERT_NE(created_.device, nullptr) << created_.error;
+  }
+  // Runs `source` on both backends and requires every pixel to be `expected` on each.
+  void ExpectBoth(const char* source, const ps1x::CompileOptions& options,
+                  const ps1x::DrawInputs& in, std::array<uint8_t, 4> expected) {
+    ps1x::CompileResult c = ps1x::Compile(source, "unbound.psh", options);
+    ASSERT_TRUE(c.ok()) << c.diagnostics;
+    ps1x::RunResult ref = ps1x::RunReference(*c.shader, in);
+    ASSERT_TRUE(ref.ok()) << ref.error;
+    ps1x::RunResult gpu = ps1x::RunVulkan(*created_.device, *c.shader, in);
+    ASSERT_TRUE(gpu.ok()) << gpu.error;
+    ASSERT_EQ(gpu.frame.rgba8.size(), ref.frame.rgba8.size());
+    for (int y = 0; y < in.height; ++y)
+      for (int x = 0; x < in.width; ++x) {
+        EXPECT_EQ(ref.frame.Rgba8At(x, y), expected) << "reference (" << x << ", " << y << ")";
+        EXPECT_EQ(gpu.frame.Rgba8At(x, y), expected) << "vulkan (" << x << ", " << y << ")";
+      }
+  }
+  ps1x::DeviceResult created_;
+};
+
+TEST_F(ApiEdgesVulkan, UnboundStageReadsOpaqueBlackOnBothBackends) {
+  // ps.1.4 (fixed12): texld reads (0, 0, 0, 1); adding c0 = (0.25, 0, 0.75, -0.25) gives
+  // (0.25, 0, 0.75, 0.75), all multiples of 1/4096, so UNORM8 stores
+  // roundEven(0.25 * 255 = 63.75) = 64, 0, roundEven(191.25) = 191, 191.
+  ps1x::DrawInputs in;
+  in.width = 3;
+  in.height = 2;
+  in.constants[0] = {0.25f, 0.0f, 0.75f, -0.25f};
+  // Coordinates far outside [0, 1] with a white border, linear filtering: all unused.
+  in.texcoords[0] = ps1x::Varying::Gradient({-2, -2, 0, 1}, {3, -2, 0, 1}, {-2, 3, 0, 1});
+  in.stages[0].address = {ps1x::AddressMode::kBorder, ps1x::AddressMode::kBorder,
+                          ps1x::AddressMode::kBorder};
+  in.stages[0].border = {1, 1, 1, 1};
+  in.stages[0].filter = ps1x::Filter::kLinear;
+  ExpectBoth("ps.1.4\ntexld r0, t0\nadd r0, r0, c0\n", {}, in, {64, 0, 191, 191});
+
+  // ps.1.1 (fixed8) with a cube map at stage 1 and a volume at stage 2, neither bound:
+  // v0 = (0.2, 0.4, 0.6, 0) quantizes to (51, 102, 153, 0) / 255; t1 + v0 + t2 =
+  // (51/255, 102/255, 153/255, 2), whose alpha the [-1, 1] range clamps to 1.
+  ps1x::CompileOptions types;
+  types.texture_types[1] = ps1x::TextureType::kCube;
+  types.texture_types[2] = ps1x::TextureType::k3d;
+  ps1x::DrawInputs in2;
+  in2.width = 2;
+  in2.height = 2;
+  in2.colors[0] = ps1x::Varying::Constant({0.2f, 0.4f, 0.6f, 0.0f});
+  in2.texcoords[1] = ps1x::Varying::Constant({1.0f, 0.5f, 0.25f, 1.0f});
+  in2.texcoords[2] = ps1x::Varying::Gradient({0, 0, 0, 1}, {1, 0, 0.5f, 1}, {0, 1, 1, 1});
+  ExpectBoth("ps.1.1\ntex t1\ntex t2\nadd r0, t1, v0\nadd r0, r0, t2\n", types, in2,
+             {51, 102, 153, 255});
+}
+
 }  // namespace

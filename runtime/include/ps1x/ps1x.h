@@ -314,7 +314,9 @@ enum class AddressMode : uint8_t { kWrap, kClamp, kMirror, kBorder };
 
 /// The state of one texture stage (D3DTSS_*).
 struct StageBinding {
-  std::shared_ptr<const TextureImage> texture;  ///< null: sampling reads (0, 0, 0, 1)
+  /// Null: sampling reads (0, 0, 0, 1) on both backends, whatever the coordinate, filter,
+  /// address modes and border (RunVulkan binds a 1x1 texture of that texel).
+  std::shared_ptr<const TextureImage> texture;
   Filter filter = Filter::kPoint;
   std::array<AddressMode, 3> address{AddressMode::kWrap, AddressMode::kWrap,
                                      AddressMode::kWrap};  ///< u, v, w

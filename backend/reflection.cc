@@ -199,18 +199,14 @@ std::string ReflectionToJson(const Reflection& r) {
   return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
-std::optional<Reflection> ReflectionFromJson(std::string_view text, std::string* error) {
-  std::string scratch;
-  if (!error) error = &scratch;
+Result<Reflection> ReflectionFromJson(std::string_view text) {
   Json j = Json::parse(text, nullptr, /*allow_exceptions=*/false);
-  if (j.is_discarded() || !j.is_object()) {
-    *error = "reflection is not a JSON object";
-    return std::nullopt;
-  }
+  if (j.is_discarded() || !j.is_object())
+    return Error{ErrorKind::kInvalidInput, "reflection is not a JSON object"};
   // Every access below is type-checked so that malformed input is an error, not a throw.
-  auto fail = [&](const std::string& what) {
-    *error = "reflection field '" + what + "' is missing or has the wrong type";
-    return std::nullopt;
+  auto fail = [](const std::string& what) {
+    return Error{ErrorKind::kInvalidInput,
+                 "reflection field '" + what + "' is missing or has the wrong type"};
   };
   auto get_uint = [](const Json& o, const char* key, uint32_t* out) {
     if (!o.is_object() || !o.contains(key) || !o[key].is_number_unsigned()) return false;

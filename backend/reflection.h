@@ -32,6 +32,7 @@
 #include <string_view>
 #include <vector>
 
+#include "frontend/support/result.h"
 #include "runtime/include/ps1x/texture_type.h"
 
 namespace ps1x {
@@ -198,7 +199,7 @@ Reflection Reflect(const ir::Program& program, const NumericModel& model,
 /// "x": X, "y": Y}.
 std::string ReflectionToJson(const Reflection& r);
 
-/// Parses the text ReflectionToJson writes. On failure returns nullopt and sets `error`.
-std::optional<Reflection> ReflectionFromJson(std::string_view text, std::string* error);
+/// Parses the text ReflectionToJson writes. On failure an ErrorKind::kInvalidInput error.
+Result<Reflection> ReflectionFromJson(std::string_view text);
 
 }  // namespace ps1x::backend

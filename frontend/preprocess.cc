@@ -214,15 +214,16 @@ struct Hooks : wave::context_policies::default_preprocessing_hooks {
         state->open.empty()
             ? std::string()
             : state->files[size_t(state->inclusions[size_t(state->open.back())].file)].file->name();
-    std::string path, text, error;
-    if (!state->include(file_path, is_system, includer, &path, &text, &error)) {
-      state->last_include_error = error;
+    Result<IncludedFile> included = state->include(file_path, is_system, includer);
+    if (!included) {
+      state->last_include_error = included.error().message;
       return false;
     }
+    std::string& path = included->path;
     auto known = state->file_by_path.find(path);
     int index = known != state->file_by_path.end() ? known->second : int(state->files.size());
     state->pending_path = path;
-    state->pending_text = std::move(text);
+    state->pending_text = std::move(included->text);
     native_name = FileKey(size_t(index), path);
     dir_path = path;
     return true;
@@ -419,8 +420,8 @@ bool NeedsPreprocessing(std::string_view text, const PreprocessOptions& options)
 }
 
 IncludeHandler FileSystemIncludeHandler(std::vector<std::string> dirs) {
-  return [dirs = std::move(dirs)](const std::string& name, bool system, const std::string& includer,
-                                  std::string* path, std::string* text, std::string* error) {
+  return [dirs = std::move(dirs)](const std::string& name, bool system,
+                                  const std::string& includer) -> Result<IncludedFile> {
     namespace fs = std::filesystem;
     std::vector<fs::path> candidates;
     fs::path requested(name);
@@ -433,23 +434,21 @@ IncludeHandler FileSystemIncludeHandler(std::vector<std::string> dirs) {
       }
       for (const std::string& d : dirs) candidates.push_back(fs::path(d) / requested);
     }
-    std::string last_error = "not found";
     for (const fs::path& c : candidates) {
       std::error_code ec;
       if (!fs::exists(c, ec) || fs::is_directory(c, ec)) continue;
-      if (!ReadInputFile(c.string(), text, &last_error)) {
-        *error = "cannot read '" + c.lexically_normal().string() + "': " + last_error;
-        return false;
+      Result<std::string> text = ReadInputFile(c.string());
+      if (!text) {
+        return Error{text.error().kind, "cannot read '" + c.lexically_normal().string() +
+                                            "': " + text.error().message};
       }
-      *path = c.lexically_normal().string();
-      return true;
+      return IncludedFile{c.lexically_normal().string(), std::move(*text)};
     }
     std::string where;
     for (const fs::path& c : candidates)
       where += (where.empty() ? "" : ", ") + c.parent_path().lexically_normal().string();
     if (where.empty()) where = "no folder (give one with -I)";
-    *error = "not found in " + where;
-    return false;
+    return Error{ErrorKind::kIo, "not found in " + where};
   };
 }
 

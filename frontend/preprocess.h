@@ -22,6 +22,7 @@
 
 #include "frontend/diagnostics.h"
 #include "frontend/source.h"
+#include "frontend/support/result.h"
 
 namespace ps1x {
 
@@ -31,13 +32,17 @@ struct MacroDefinition {
   std::string value = "1";
 };
 
+/// A file an `#include` reads: `path` is the name diagnostics show for it (unique per file).
+struct IncludedFile {
+  std::string path;
+  std::string text;
+};
+
 /// Reads the `#include` that `includer` (a file name as shown in diagnostics) asks for:
-/// `name` as written between the quotes or brackets, `system` for the <...> form. On success
-/// sets `path` (the name diagnostics show for the file, unique per file) and `text`; on failure
-/// returns false with the reason in `error` ("not found in ...").
-using IncludeHandler =
-    std::function<bool(const std::string& name, bool system, const std::string& includer,
-                       std::string* path, std::string* text, std::string* error)>;
+/// `name` as written between the quotes or brackets, `system` for the <...> form. On failure
+/// the error's message is the reason ("not found in ...").
+using IncludeHandler = std::function<Result<IncludedFile>(const std::string& name, bool system,
+                                                          const std::string& includer)>;
 
 struct PreprocessOptions {
   std::vector<MacroDefinition> defines;

@@ -34,38 +34,31 @@ std::string TooLarge() {
 
 }  // namespace
 
-bool ReadInputFile(const std::string& path, std::string* text, std::string* error) {
-  text->clear();
+Result<std::string> ReadInputFile(const std::string& path) {
+  std::string text;
   int fd = STDIN_FILENO;
   if (path != "-") {
-    if (path.find('\0') != std::string::npos) {
-      *error = "the path contains a NUL byte";
-      return false;
-    }
+    if (path.find('\0') != std::string::npos)
+      return Error{ErrorKind::kIo, "the path contains a NUL byte"};
     // Opened without blocking (a FIFO would wait for a writer) and checked before reading: only
     // regular files are read, and their size is known.
     fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-    if (fd < 0) {
-      *error = Reason(errno);
-      return false;
-    }
+    if (fd < 0) return Error{ErrorKind::kIo, Reason(errno)};
     struct stat st;
     if (::fstat(fd, &st) != 0) {
-      *error = Reason(errno);
+      Error error{ErrorKind::kIo, Reason(errno)};
       ::close(fd);
-      return false;
+      return error;
     }
     if (const char* why = NotRegular(st.st_mode)) {
-      *error = why;
       ::close(fd);
-      return false;
+      return Error{ErrorKind::kIo, why};
     }
     if (uint64_t(st.st_size) > kMaxInputBytes) {
-      *error = TooLarge();
       ::close(fd);
-      return false;
+      return Error{ErrorKind::kLimit, TooLarge()};
     }
-    text->reserve(size_t(st.st_size));
+    text.reserve(size_t(st.st_size));
   }
   char buf[65536];
   bool too_large = false;
@@ -78,22 +71,16 @@ bool ReadInputFile(const std::string& path, std::string* text, std::string* erro
       break;
     }
     if (n == 0) break;
-    if (text->size() + size_t(n) > kMaxInputBytes) {
+    if (text.size() + size_t(n) > kMaxInputBytes) {
       too_large = true;
       break;
     }
-    text->append(buf, size_t(n));
+    text.append(buf, size_t(n));
   }
   if (fd != STDIN_FILENO) ::close(fd);
-  if (too_large) {
-    *error = TooLarge();
-    return false;
-  }
-  if (failed != 0) {
-    *error = Reason(failed);
-    return false;
-  }
-  return true;
+  if (too_large) return Error{ErrorKind::kLimit, TooLarge()};
+  if (failed != 0) return Error{ErrorKind::kIo, Reason(failed)};
+  return text;
 }
 
 SourceFile::SourceFile(std::string name, std::string text)

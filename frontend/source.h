@@ -10,6 +10,8 @@
 #include <utility>
 #include <vector>
 
+#include "frontend/support/result.h"
+
 namespace ps1x {
 
 /// A half-open byte range [begin, end) into one SourceFile's text.
@@ -102,9 +104,9 @@ class SourceFile {
 /// device such as /dev/zero must not be read forever.
 inline constexpr size_t kMaxInputBytes = size_t(256) << 20;
 
-/// Reads the whole of `path` ("-" is standard input) into `text`. On failure returns false
-/// with the reason in `error` (the system's message, or that the input exceeds
-/// kMaxInputBytes).
-bool ReadInputFile(const std::string& path, std::string* text, std::string* error);
+/// Reads the whole of `path` ("-" is standard input). On failure the error's message is the
+/// reason: the system's message (ErrorKind::kIo), or that the input exceeds kMaxInputBytes
+/// (ErrorKind::kLimit).
+Result<std::string> ReadInputFile(const std::string& path);
 
 }  // namespace ps1x

@@ -61,8 +61,7 @@ int main(int argc, char** argv) {
     }
     if (!Write((out_dir / (name + ".ideal.png")).string(), w, h, ideal8)) status = 2;
     for (const char* profile : {"fixed8", "float"}) {
-      std::string error;
-      auto model = ps1x::ResolveNumericModel(profile, s.program.version.code(), &error);
+      auto model = ps1x::ResolveNumericModel(profile, s.program.version.code());
       ps1x::interp::Output out;
       std::string message = ps1x::scene::RenderReference(s, *model, &out);
       if (!message.empty()) {

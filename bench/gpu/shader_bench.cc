@@ -35,11 +35,9 @@ std::optional<TranslatedShader> Translate(std::string_view name, std::string_vie
   }
   TranslatedShader out;
   out.program = std::move(*r.program);
-  std::string model_error;
-  std::optional<NumericModel> model =
-      ResolveNumericModel(precision, out.program.version.code(), &model_error);
+  Result<NumericModel> model = ResolveNumericModel(precision, out.program.version.code());
   if (!model) {
-    *error = std::string(name) + ": " + model_error;
+    *error = std::string(name) + ": " + model.error().message;
     return std::nullopt;
   }
   out.model = *model;

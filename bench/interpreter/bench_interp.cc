@@ -72,8 +72,7 @@ void BM_Interpret(benchmark::State& state) {
     state.SkipWithError("the benchmark shader does not parse");
     return;
   }
-  std::string error;
-  NumericModel model = *ResolveNumericModel(fixed8 ? "fixed8" : "float", 11, &error);
+  NumericModel model = *ResolveNumericModel(fixed8 ? "fixed8" : "float", 11);
   interp::Options run_options;
   run_options.threads = static_cast<int>(state.range(2));
   interp::Output out;

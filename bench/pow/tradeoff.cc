@@ -179,8 +179,11 @@ vulkan::Float4 InputAt(InputKind kind, float x) {
 // Max |r0.r - (c/255)^n| over the 256 codes on the reference interpreter.
 double InterpreterError(const Row& row, const ir::Program& program, const char* profile,
                         std::string* error) {
-  std::optional<NumericModel> model = ResolveNumericModel(profile, program.version.code(), error);
-  if (!model) return kNaN;
+  Result<NumericModel> model = ResolveNumericModel(profile, program.version.code());
+  if (!model) {
+    *error = model.error().message;
+    return kNaN;
+  }
   std::vector<tex::Float4> values;
   for (int c = 0; c < kCodes; ++c) {
     // Exact values: c/255 as the nearest float; (c + 0.5)/256 is exact.

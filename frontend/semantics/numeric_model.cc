@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 #include <vector>
 
 namespace ps1x {
@@ -83,31 +84,31 @@ std::vector<std::string_view> Split(std::string_view s, char sep) {
   return parts;
 }
 
+Error Invalid(std::string message) {
+  return Error{ErrorKind::kInvalidInput, std::move(message)};
+}
+
 bool ParseBool(std::string_view v, bool* out) {
   if (v == "on" || v == "true" || v == "1") return *out = true, true;
   if (v == "off" || v == "false" || v == "0") return *out = false, true;
   return false;
 }
 
-std::optional<NumericModel> ParseCustom(std::string_view spec, int version_code,
-                                        std::string* error) {
+Result<NumericModel> ParseCustom(std::string_view spec, int version_code) {
   NumericModel m = Float();
   m.name = "custom";
   bool quantize_given = false;
   for (std::string_view item : Split(spec, ',')) {
     auto eq = item.find('=');
     if (eq == std::string_view::npos) {
-      *error = "precision item '" + std::string(item) + "' is not of the form key=value";
-      return std::nullopt;
+      return Invalid("precision item '" + std::string(item) + "' is not of the form key=value");
     }
     std::string_view key = item.substr(0, eq), value = item.substr(eq + 1);
     double num = 0;
     if (key == "base") {
-      auto base = ResolveNumericModel(value, version_code, error);
-      if (!base || value.find('=') != std::string_view::npos) {
-        if (error->empty()) *error = "base must be a profile name";
-        return std::nullopt;
-      }
+      auto base = ResolveNumericModel(value, version_code);
+      if (!base) return base.error();
+      if (value.find('=') != std::string_view::npos) return Invalid("base must be a profile name");
       m = *base;
       m.name = "custom";
     } else if (key == "range") {
@@ -120,13 +121,12 @@ std::optional<NumericModel> ParseCustom(std::string_view spec, int version_code,
         m.range_min = -float(num);
         m.range_max = float(num);
       } else {
-        *error = "range must be a positive number or 'inf', got '" + std::string(value) + "'";
-        return std::nullopt;
+        return Invalid("range must be a positive number or 'inf', got '" + std::string(value) +
+                       "'");
       }
     } else if (key == "max" || key == "min") {
       if (!ParseNumber(value, &num)) {
-        *error = std::string(key) + " must be a number, got '" + std::string(value) + "'";
-        return std::nullopt;
+        return Invalid(std::string(key) + " must be a number, got '" + std::string(value) + "'");
       }
       m.clamp_range = true;
       (key == "max" ? m.range_max : m.range_min) = float(num);
@@ -137,13 +137,12 @@ std::optional<NumericModel> ParseCustom(std::string_view spec, int version_code,
         double scale = 1.0 / num;
         // The scale must be an exactly representable float so both executors agree.
         if (std::fabs(scale - std::round(scale)) > 1e-9 || scale > (1 << 24)) {
-          *error = "step must be 1/N for an integer N up to 2^24, got '" + std::string(value) + "'";
-          return std::nullopt;
+          return Invalid("step must be 1/N for an integer N up to 2^24, got '" +
+                         std::string(value) + "'");
         }
         m.scale = float(std::round(scale));
       } else {
-        *error = "step must be 1/N (for example 1/255), got '" + std::string(value) + "'";
-        return std::nullopt;
+        return Invalid("step must be 1/N (for example 1/255), got '" + std::string(value) + "'");
       }
     } else if (key == "round") {
       if (value == "even")
@@ -155,8 +154,7 @@ std::optional<NumericModel> ParseCustom(std::string_view spec, int version_code,
       else if (value == "floor")
         m.rounding = Rounding::kFloor;
       else {
-        *error = "round must be even, up, zero or floor, got '" + std::string(value) + "'";
-        return std::nullopt;
+        return Invalid("round must be even, up, zero or floor, got '" + std::string(value) + "'");
       }
     } else if (key == "quantize") {
       quantize_given = true;
@@ -178,18 +176,16 @@ std::optional<NumericModel> ParseCustom(std::string_view spec, int version_code,
         else if (what == "texcoords")
           m.quantize_texcoords = true;
         else {
-          *error =
+          return Invalid(
               "quantize takes writes, constants, colors, fetches, texcoords, all or none "
               "joined by '+', got '" +
-              std::string(what) + "'";
-          return std::nullopt;
+              std::string(what) + "'");
         }
       }
     } else if (key == "cnd_quirk" || key == "texbeml_clamp") {
       bool b;
       if (!ParseBool(value, &b)) {
-        *error = std::string(key) + " must be on or off, got '" + std::string(value) + "'";
-        return std::nullopt;
+        return Invalid(std::string(key) + " must be on or off, got '" + std::string(value) + "'");
       }
       (key == "cnd_quirk" ? m.quirk_coissued_cnd_selects_src1 : m.quirk_texbeml_clamp_luminance) =
           b;
@@ -201,13 +197,12 @@ std::optional<NumericModel> ParseCustom(std::string_view spec, int version_code,
       else if (value == "fixed")
         m.filter.math = FilterMath::kFixed;
       else {
-        *error = "filter must be lavapipe, float or fixed, got '" + std::string(value) + "'";
-        return std::nullopt;
+        return Invalid("filter must be lavapipe, float or fixed, got '" + std::string(value) + "'");
       }
     } else if (key == "subtexel") {
       if (!ParseNumber(value, &num) || num != std::floor(num) || num < 1 || num > 16) {
-        *error = "subtexel must be a number of bits from 1 to 16, got '" + std::string(value) + "'";
-        return std::nullopt;
+        return Invalid("subtexel must be a number of bits from 1 to 16, got '" +
+                       std::string(value) + "'");
       }
       m.filter.subtexel_bits = int(num);
     } else if (key == "cube_ties") {
@@ -216,19 +211,16 @@ std::optional<NumericModel> ParseCustom(std::string_view spec, int version_code,
       else if (value == "xyz")
         m.filter.cube_ties = CubeTieRule::kXYZ;
       else {
-        *error = "cube_ties must be zyx or xyz, got '" + std::string(value) + "'";
-        return std::nullopt;
+        return Invalid("cube_ties must be zyx or xyz, got '" + std::string(value) + "'");
       }
     } else {
-      *error = "unknown precision key '" + std::string(key) +
-               "' (expected base, range, min, max, step, round, quantize, cnd_quirk, "
-               "texbeml_clamp, filter, subtexel or cube_ties)";
-      return std::nullopt;
+      return Invalid("unknown precision key '" + std::string(key) +
+                     "' (expected base, range, min, max, step, round, quantize, cnd_quirk, "
+                     "texbeml_clamp, filter, subtexel or cube_ties)");
     }
   }
   if (m.clamp_range && !(m.range_min < m.range_max)) {
-    *error = "the range minimum must be below its maximum";
-    return std::nullopt;
+    return Invalid("the range minimum must be below its maximum");
   }
   if (m.quantizes() && !quantize_given && !m.quantize_register_writes) QuantizeEverything(m);
   return m;
@@ -236,20 +228,15 @@ std::optional<NumericModel> ParseCustom(std::string_view spec, int version_code,
 
 }  // namespace
 
-std::optional<NumericModel> ResolveNumericModel(std::string_view spec, int version_code,
-                                                std::string* error) {
-  std::string scratch;
-  if (!error) error = &scratch;
-  error->clear();
+Result<NumericModel> ResolveNumericModel(std::string_view spec, int version_code) {
   if (spec == "float") return Float();
   if (spec == "clamp") return Clamp(version_code);
   if (spec == "fixed8") return Fixed8();
   if (spec == "fixed12") return Fixed12();
   if (spec == "default" || spec.empty()) return version_code >= 14 ? Fixed12() : Fixed8();
-  if (spec.find('=') != std::string_view::npos) return ParseCustom(spec, version_code, error);
-  *error = "unknown precision '" + std::string(spec) +
-           "' (expected float, clamp, fixed8, fixed12, default or key=value,...)";
-  return std::nullopt;
+  if (spec.find('=') != std::string_view::npos) return ParseCustom(spec, version_code);
+  return Invalid("unknown precision '" + std::string(spec) +
+                 "' (expected float, clamp, fixed8, fixed12, default or key=value,...)");
 }
 
 std::string Describe(const NumericModel& m) {

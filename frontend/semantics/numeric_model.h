@@ -18,6 +18,8 @@
 #include <string>
 #include <string_view>
 
+#include "frontend/support/result.h"
+
 namespace ps1x {
 
 enum class Rounding : uint8_t {
@@ -94,9 +96,8 @@ struct NumericModel {
 /// Resolves a `--precision` value for a shader of the given version (10..14):
 /// a profile name (`float`, `clamp`, `fixed8`, `fixed12`), `default` (the per-version
 /// hardware-like default), or a custom list such as `range=8,step=1/4096,round=even`.
-/// On failure returns nullopt and sets `error` to a one-sentence message.
-std::optional<NumericModel> ResolveNumericModel(std::string_view spec, int version_code,
-                                                std::string* error);
+/// On failure an ErrorKind::kInvalidInput error with a one-sentence message.
+Result<NumericModel> ResolveNumericModel(std::string_view spec, int version_code);
 
 /// Canonical text of a model (its profile name, or the custom key list).
 std::string Describe(const NumericModel& m);

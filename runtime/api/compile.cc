@@ -169,7 +169,16 @@ FrontendOptions ToFrontend(const CompileOptions& options) {
   for (const MacroDefine& d : options.defines)
     frontend.preprocess.defines.push_back({d.name, d.value});
   frontend.preprocess.include_dirs = options.include_dirs;
-  frontend.preprocess.include = options.include;
+  if (options.include)
+    frontend.preprocess.include = [include = options.include](
+                                      const std::string& name, bool system,
+                                      const std::string& includer) -> Result<IncludedFile> {
+      IncludedFile file;
+      std::string error;
+      if (!include(name, system, includer, &file.path, &file.text, &error))
+        return Error{ErrorKind::kIo, error};
+      return file;
+    };
   return frontend;
 }
 
@@ -209,12 +218,10 @@ CompileResult Finish(std::shared_ptr<const SourceFile> file, std::optional<ir::P
     }
     shader->model = *m;
   } else {
-    std::string why;
-    std::optional<NumericModel> m =
-        ResolveNumericModel(options.precision, result.version_code, &why);
+    Result<NumericModel> m = ResolveNumericModel(options.precision, result.version_code);
     if (!m) {
       diags.AddError(program.version_span, kInvalidPrecision,
-                     "invalid precision '" + options.precision + "': " + why);
+                     "invalid precision '" + options.precision + "': " + m.error().message);
       FillDiagnostics(*file, diags, &result);
       return result;
     }

@@ -71,11 +71,9 @@ std::optional<NumericProfile> ResolvePrecision(std::string_view precision, int v
                                                std::string* error) noexcept {
   return api::Guard([&] { return "resolving the precision '" + std::string(precision) + "'"; },
                     [&]() -> std::optional<NumericProfile> {
-                      std::string why;
-                      std::optional<NumericModel> m =
-                          ResolveNumericModel(precision, version_code, &why);
+                      Result<NumericModel> m = ResolveNumericModel(precision, version_code);
                       if (!m) {
-                        if (error) *error = why;
+                        if (error) *error = m.error().message;
                         return std::nullopt;
                       }
                       return api::ToPublic(*m);
@@ -139,7 +137,7 @@ std::optional<NumericModel> CheckedModel(const NumericProfile& p, int version_co
     m.range_max = INFINITY;
   }
   if (m.name != "custom") {
-    std::optional<NumericModel> named = ResolveNumericModel(m.name, version_code, nullptr);
+    Result<NumericModel> named = ResolveNumericModel(m.name, version_code);
     if (!named || !SameArithmetic(m, *named)) m.name = "custom";
   }
   return m;

@@ -45,10 +45,10 @@ SceneResult RunLoaded(scene::LoadResult loaded, const SceneOptions& options, Dev
   const std::string name =
       options.precision.empty() ? scene::ScenePrecisions(ls.scene).front() : options.precision;
   std::string error;
-  std::optional<NumericModel> model = ResolveNumericModel(name, ls.program.version.code(), &error);
+  Result<NumericModel> model = ResolveNumericModel(name, ls.program.version.code());
   if (!model) {
     r.status = RunStatus::kInvalidInput;
-    r.error = "invalid precision '" + name + "': " + error;
+    r.error = "invalid precision '" + name + "': " + model.error().message;
     return r;
   }
   r.precision = Describe(*model);
@@ -195,10 +195,10 @@ std::vector<CheckResult> CheckUnguarded(const std::string& path, const CheckOpti
       options.precisions.empty() ? scene::ScenePrecisions(ls.scene) : options.precisions;
   for (const std::string& name : names) {
     std::string error;
-    std::optional<NumericModel> model =
-        ResolveNumericModel(name, ls.program.version.code(), &error);
+    Result<NumericModel> model = ResolveNumericModel(name, ls.program.version.code());
     if (!model) {
-      fail(RunStatus::kInvalidInput, name, "invalid precision '" + name + "': " + error);
+      fail(RunStatus::kInvalidInput, name,
+           "invalid precision '" + name + "': " + model.error().message);
       continue;
     }
     compare::CheckResult r;

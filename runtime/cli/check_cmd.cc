@@ -82,8 +82,9 @@ struct SceneOutcome {
 SceneOutcome CheckScene(const std::string& path, const CheckOptions& o,
                         const compare::GpuRunner& runner) {
   SceneOutcome r;
-  std::string text, error;
-  if (!ReadInputFile(path, &text, &error)) {
+  Result<std::string> text = ReadInputFile(path);
+  if (!text) {
+    const std::string& error = text.error().message;
     r.err += "ps1x: error: cannot read '" + io::ShowPath(path) + "': " + error + "\n";
     r.Error(path, "", "cannot read the file: " + error);
     r.Raise(kExitUsage);
@@ -92,7 +93,7 @@ SceneOutcome CheckScene(const std::string& path, const CheckOptions& o,
   scene::LoadOptions load_options;
   load_options.read_image = BudgetedImageReader(o.max_image_pixels);
   load_options.max_frame_pixels = o.max_frame_pixels;
-  scene::LoadResult loaded = scene::LoadSceneText(path, std::move(text), load_options);
+  scene::LoadResult loaded = scene::LoadSceneText(path, std::move(*text), load_options);
   r.err += loaded.messages;
   if (!loaded.scene) {
     r.Error(path, "", "the scene or its shader is invalid");
@@ -107,14 +108,16 @@ SceneOutcome CheckScene(const std::string& path, const CheckOptions& o,
   else
     names = scene::ScenePrecisions(ls.scene);
   for (const std::string& name : names) {
-    std::optional<NumericModel> model = ResolveNumericModel(name, version, &error);
+    Result<NumericModel> model = ResolveNumericModel(name, version);
     if (!model) {
+      const std::string& error = model.error().message;
       r.err += path + ": error: precision '" + name + "': " + error + "\n";
       r.Error(path, name, error);
       r.Raise(o.precision.empty() ? kExitInvalidInput : kExitUsage);
       continue;
     }
     compare::CheckResult result;
+    std::string error;
     compare::GpuStatus status =
         compare::CrossCheck(ls, *model, runner, compare::CheckOptions{}, &result, &error);
     if (status == compare::GpuStatus::kNoDevice) {
@@ -177,10 +180,10 @@ class Progress {
 int CheckCommand(const CheckOptions& o) {
   // A --precision value must be valid for some version; it is resolved per scene below.
   if (!o.precision.empty()) {
-    std::string error;
-    if (!ResolveNumericModel(o.precision, 11, &error) &&
-        !ResolveNumericModel(o.precision, 14, &error))
-      return Fail(kExitUsage, "--precision: " + error);
+    if (!ResolveNumericModel(o.precision, 11)) {
+      Result<NumericModel> model = ResolveNumericModel(o.precision, 14);
+      if (!model) return Fail(kExitUsage, "--precision: " + model.error().message);
+    }
   }
   compare::ReportWriteOptions report_options;
   report_options.replace = o.replace;

@@ -70,12 +70,10 @@ bool ParseVariant(const CompileBackendRequest& request, backend::SamplerVariant*
 
 int EmitBackend(const ir::Program& program, const SourceFile& source,
                 const CompileBackendRequest& request) {
-  std::string why;
-  std::optional<NumericModel> model =
-      ResolveNumericModel(request.precision, program.version.code(), &why);
+  Result<NumericModel> model = ResolveNumericModel(request.precision, program.version.code());
   if (!model) {
     std::fprintf(stderr, "ps1x: error: invalid --precision '%s': %s\n", request.precision.c_str(),
-                 why.c_str());
+                 model.error().message.c_str());
     return kExitUsage;
   }
   glsl::Options options;

@@ -88,10 +88,10 @@ int RunCompile(const CompileOptions& o) {
   const SourceFile& source = *input.file;
 
   if (!o.precision.empty()) {
-    std::string why;
-    if (!ResolveNumericModel(o.precision, program.version.code(), &why)) {
+    if (Result<NumericModel> model = ResolveNumericModel(o.precision, program.version.code());
+        !model) {
       std::fprintf(stderr, "ps1x: error: invalid --precision '%s': %s\n", o.precision.c_str(),
-                   why.c_str());
+                   model.error().message.c_str());
       return kExitUsage;
     }
   }

@@ -57,10 +57,12 @@ int FuzzCommand(const FuzzOptions& o) {
   std::stringstream list(o.precision);
   for (std::string p; std::getline(list, p, ',');) {
     if (p.empty()) continue;
-    std::string error;
-    if (!ResolveNumericModel(p, 11, &error) && !ResolveNumericModel(p, 14, &error)) {
-      std::fprintf(stderr, "ps1x: error: --precision: '%s': %s\n", p.c_str(), error.c_str());
-      return kExitUsage;
+    if (!ResolveNumericModel(p, 11)) {
+      if (Result<NumericModel> model = ResolveNumericModel(p, 14); !model) {
+        std::fprintf(stderr, "ps1x: error: --precision: '%s': %s\n", p.c_str(),
+                     model.error().message.c_str());
+        return kExitUsage;
+      }
     }
     c.profiles.push_back(p);
   }

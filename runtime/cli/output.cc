@@ -20,11 +20,15 @@ bool WriteOutput(const std::string& path, std::string_view data) {
 }
 
 bool ReadCommandLineFile(const std::string& path, std::string* text) {
-  std::string error;
-  if (ReadInputFile(path, text, &error)) return true;
+  Result<std::string> read = ReadInputFile(path);
+  if (read) {
+    *text = std::move(*read);
+    return true;
+  }
+  text->clear();
   Fail(kExitUsage, (path == "-" ? std::string("cannot read standard input")
                                 : "cannot read '" + io::ShowPath(path) + "'") +
-                       ": " + error);
+                       ": " + read.error().message);
   return false;
 }
 

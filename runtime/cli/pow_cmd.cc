@@ -177,7 +177,6 @@ int RunEmit(const PowOptions& o, bool has_n) {
 }
 
 int RunOptimize(const PowOptions& o) {
-  std::string error;
   pow::OptimizeRequest req;
   req.n = o.n;
   req.m = o.m;
@@ -194,8 +193,8 @@ int RunOptimize(const PowOptions& o) {
       return UsageError("--modifiers: " + *why);
     req.table = *table;
   }
-  if (!ResolveNumericModel(o.precision, *version, &error))
-    return UsageError("invalid --precision '" + o.precision + "': " + error);
+  if (Result<NumericModel> model = ResolveNumericModel(o.precision, *version); !model)
+    return UsageError("invalid --precision '" + o.precision + "': " + model.error().message);
   if (Result<pow::PowerFit> fit = pow::FitPower(o.n, o.m); !fit)
     return UsageError(fit.error().message);
   Result<pow::OptimizeResult> r = pow::OptimizeConstants(req);

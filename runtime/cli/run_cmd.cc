@@ -144,19 +144,18 @@ int RunSceneCommand(const RunOptions& o) {
   // The profiles to run, resolved for the shader's version.
   std::vector<NumericModel> models;
   if (!o.precision.empty()) {
-    std::string error;
-    auto m = ResolveNumericModel(o.precision, version, &error);
+    auto m = ResolveNumericModel(o.precision, version);
     if (!m) {
-      std::fprintf(stderr, "ps1x: error: --precision: %s\n", error.c_str());
+      std::fprintf(stderr, "ps1x: error: --precision: %s\n", m.error().message.c_str());
       return kExitUsage;
     }
     models.push_back(*m);
   } else {
     for (const std::string& name : scene::ScenePrecisions(ls.scene)) {
-      std::string error;
-      auto m = ResolveNumericModel(name, version, &error);
+      auto m = ResolveNumericModel(name, version);
       if (!m) {
-        std::fprintf(stderr, "%s: error: precision: %s\n", o.scene.c_str(), error.c_str());
+        std::fprintf(stderr, "%s: error: precision: %s\n", o.scene.c_str(),
+                     m.error().message.c_str());
         return kExitInvalidInput;
       }
       models.push_back(*m);

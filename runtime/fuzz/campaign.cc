@@ -59,8 +59,7 @@ bool WriteFile(const std::filesystem::path& p, const std::string& text) {
 }  // namespace
 
 bool QuantizedProfile(const std::string& profile, int version_code) {
-  std::string error;
-  auto m = ResolveNumericModel(profile, version_code, &error);
+  auto m = ResolveNumericModel(profile, version_code);
   return m && (m->clamp_range || m->quantizes());
 }
 
@@ -72,8 +71,11 @@ Verdict CheckSceneText(const std::string& name, const Json& scene, const std::st
     *error = loaded.messages;
     return Verdict::kInvalid;
   }
-  auto model = ResolveNumericModel(profile, loaded.scene->program.version.code(), error);
-  if (!model) return Verdict::kInvalid;
+  auto model = ResolveNumericModel(profile, loaded.scene->program.version.code());
+  if (!model) {
+    *error = model.error().message;
+    return Verdict::kInvalid;
+  }
   compare::CheckOptions options;
   compare::GpuStatus st = compare::CrossCheck(*loaded.scene, *model, gpu, options, result, error);
   result->scene = name;

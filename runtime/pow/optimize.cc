@@ -61,10 +61,8 @@ struct Harness {
 
 Result<OptimizeResult> OptimizeConstants(const OptimizeRequest& req) {
   OptimizeResult res;
-  std::string message;
-  std::optional<NumericModel> model =
-      ResolveNumericModel(req.precision, req.version_code, &message);
-  if (!model) return Error{ErrorKind::kInvalidInput, message};
+  Result<NumericModel> model = ResolveNumericModel(req.precision, req.version_code);
+  if (!model) return model.error();
   res.model = *model;
   Result<PowerFit> fit = FitPower(req.n, req.m);
   if (!fit) return fit.error();

@@ -18,10 +18,12 @@
 namespace ps1x::scene {
 namespace {
 
-bool ReadFile(const std::string& path, std::string* text, std::string* error) {
-  if (ReadInputFile(path, text, error)) return true;
-  *error = "cannot read '" + io::ShowPath(path) + "': " + *error;
-  return false;
+Result<std::string> ReadFile(const std::string& path) {
+  Result<std::string> text = ReadInputFile(path);
+  if (!text)
+    return Error{text.error().kind,
+                 "cannot read '" + io::ShowPath(path) + "': " + text.error().message};
+  return text;
 }
 
 // Every profile the scene names must resolve for the shader's version; expect entries are
@@ -29,11 +31,10 @@ bool ReadFile(const std::string& path, std::string* text, std::string* error) {
 void CheckPrecisions(Scene& scene, int version, const SourceFile& file, Diagnostics& diags) {
   JsonLocator loc(file.text());
   auto check = [&](std::string& name, const std::string& path) {
-    std::string error;
-    auto m = ResolveNumericModel(name, version, &error);
+    auto m = ResolveNumericModel(name, version);
     if (!m) {
       uint32_t at = loc.Find(path);
-      diags.AddError({at, at + 1}, kBadValue, path + ": " + error);
+      diags.AddError({at, at + 1}, kBadValue, path + ": " + m.error().message);
       return;
     }
     name = Describe(*m);
@@ -191,19 +192,21 @@ LoadResult LoadSceneText(const std::string& name, std::string text, const LoadOp
   }
 
   // The shader.
-  std::string shader_text, error;
+  std::string shader_text;
   std::string shader_name;
   if (scene->has_shader_source) {
     shader_text = scene->shader_source;
     shader_name = name + ":shader_source";
   } else {
     shader_name = scene->shader_path;
-    if (!ReadFile(scene->shader_path, &shader_text, &error)) {
+    Result<std::string> read = ReadFile(scene->shader_path);
+    if (!read) {
       JsonLocator loc(scene_file->text());
       uint32_t at = loc.Find("shader");
-      scene_diags.AddError({at, at + 1}, kFileError, "shader: " + error);
+      scene_diags.AddError({at, at + 1}, kFileError, "shader: " + read.error().message);
       return finish(nullptr, nullptr);
     }
+    shader_text = std::move(*read);
   }
   // The shader may be text, a binary token stream (.pso) or a hex token list, recognised by
   // content as `ps1x compile` does; text is preprocessed with the scene's macros and folders.
@@ -229,6 +232,7 @@ LoadResult LoadSceneText(const std::string& name, std::string text, const LoadOp
   for (auto& [s, t] : scene->textures) {
     tex::StageState& st = loaded.stages[s];
     if (t.source != TextureSource::kNone && loaded.use.sampled[s]) {
+      std::string error;
       auto tex = BuildTexture(t, options.read_image, &error);
       if (!tex) {
         uint32_t at = loc.Find("textures." + std::to_string(s));
@@ -290,14 +294,15 @@ LoadResult LoadSceneText(const std::string& name, std::string text, const LoadOp
 }
 
 LoadResult LoadScene(const std::string& path, const LoadOptions& options) {
-  std::string text, error;
-  if (!ReadFile(path, &text, &error)) {
+  Result<std::string> text = ReadFile(path);
+  if (!text) {
     LoadResult r;
-    r.messages = path + ": error: " + error + " [E" + std::to_string(kFileError) + "]\n";
+    r.messages =
+        path + ": error: " + text.error().message + " [E" + std::to_string(kFileError) + "]\n";
     r.errors = 1;
     return r;
   }
-  return LoadSceneText(path, std::move(text), options);
+  return LoadSceneText(path, std::move(*text), options);
 }
 
 std::vector<std::string> ScenePrecisions(const Scene& scene) {

@@ -34,9 +34,8 @@ TEST_P(ArticleTest, ExpectationsHoldInEveryProfile) {
   EXPECT_NE(std::find(s.scene.precisions.begin(), s.scene.precisions.end(), "float"),
             s.scene.precisions.end());
   for (const std::string& name : scene::ScenePrecisions(s.scene)) {
-    std::string error;
-    auto model = ResolveNumericModel(name, s.program.version.code(), &error);
-    ASSERT_TRUE(model) << error;
+    auto model = ResolveNumericModel(name, s.program.version.code());
+    ASSERT_TRUE(model) << model.error().message;
     interp::Output out;
     ASSERT_EQ(scene::RenderReference(s, *model, &out), "");
     int applied = 0;
@@ -62,9 +61,8 @@ TEST_P(ArticleTest, WithinAllowanceOfTheIdealFunction) {
   ASSERT_TRUE(ideal);
   ASSERT_EQ(ideal->size(), size_t(s.scene.width) * s.scene.height);
   for (const char* name : {"fixed8", "float"}) {
-    std::string error;
-    auto model = ResolveNumericModel(name, s.program.version.code(), &error);
-    ASSERT_TRUE(model) << error;
+    auto model = ResolveNumericModel(name, s.program.version.code());
+    ASSERT_TRUE(model) << model.error().message;
     interp::Output out;
     ASSERT_EQ(scene::RenderReference(s, *model, &out), "");
     double worst = 0;

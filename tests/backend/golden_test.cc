@@ -112,9 +112,8 @@ TEST_P(GlslGolden, MatchesAndCompiles) {
   for (size_t i = 0; i < c.profiles.size(); ++i) {
     const Profile& p = c.profiles[i];
     SCOPED_TRACE("profile " + p.label);
-    std::string why;
-    auto model = ResolveNumericModel(p.spec, program->version.code(), &why);
-    ASSERT_TRUE(model) << why;
+    auto model = ResolveNumericModel(p.spec, program->version.code());
+    ASSERT_TRUE(model) << model.error().message;
     glsl::Options options{*model, c.variant};
     Diagnostics diags;
     auto out = glsl::Generate(*program, options, diags);
@@ -169,7 +168,7 @@ TEST(GlslCorpus, EveryValidShaderCompilesForEveryProfileAndVariant) {
            {TextureType::k2d, TextureType::kCube, TextureType::k3d, TextureType::k1d}) {
         SCOPED_TRACE(std::string(profile) + " " + std::string(ps1x::TextureTypeName(type)));
         glsl::Options options;
-        options.model = *ResolveNumericModel(profile, program->version.code(), nullptr);
+        options.model = *ResolveNumericModel(profile, program->version.code());
         options.variant.type.fill(type);
         options.variant.projected.fill(type == TextureType::k2d ? 4 : 0);
         Diagnostics diags;

@@ -14,10 +14,9 @@ namespace ps1x::glsl {
 namespace {
 
 NumericModel Model(const char* spec, int version = 11) {
-  std::string why;
-  auto m = ResolveNumericModel(spec, version, &why);
-  EXPECT_TRUE(m) << why;
-  return m.value_or(NumericModel{});
+  auto m = ResolveNumericModel(spec, version);
+  EXPECT_TRUE(m) << m.error().message;
+  return m ? *m : NumericModel{};
 }
 
 bool Has(const std::string& text, const std::string& part) {

@@ -52,7 +52,7 @@ TEST(RandomIr, NeverCrashesAndWhatItAcceptsCompiles) {
   for (int iter = 0; iter < 3000; ++iter) {
     ir::Program p = RandomProgram(rng);
     glsl::Options options;
-    options.model = *ResolveNumericModel(iter % 2 ? "fixed8" : "float", p.version.code(), nullptr);
+    options.model = *ResolveNumericModel(iter % 2 ? "fixed8" : "float", p.version.code());
     options.variant.type[iter % 6] = TextureType(iter % 4);
     options.variant.projected[(iter + 1) % 6] = uint8_t(iter % 3 == 0 ? 4 : 0);
     Diagnostics diags;

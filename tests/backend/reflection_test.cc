@@ -22,7 +22,7 @@ glsl::Output Translate(const std::string& text, const char* precision = "default
                        SamplerVariant variant = {}) {
   ir::Program p = ParseOk(text);
   glsl::Options options;
-  options.model = *ResolveNumericModel(precision, p.version.code(), nullptr);
+  options.model = *ResolveNumericModel(precision, p.version.code());
   options.variant = variant;
   Diagnostics diags;
   auto out = glsl::Generate(p, options, diags);
@@ -198,9 +198,8 @@ TEST(ReflectionJson, RoundTrips) {
         "mov r0, t3\n",
         "ps.1.4\ntexcrd r5.rgb, t0\ntexkill t1\ntexdepth r5\nmov r0, v0\n"}) {
     glsl::Output out = Translate(text, "default", v);
-    std::string error;
-    auto back = ReflectionFromJson(ReflectionToJson(out.reflection), &error);
-    ASSERT_TRUE(back) << error;
+    auto back = ReflectionFromJson(ReflectionToJson(out.reflection));
+    ASSERT_TRUE(back) << back.error().message;
     EXPECT_EQ(*back, out.reflection) << ReflectionToJson(out.reflection);
   }
 }
@@ -218,12 +217,13 @@ TEST(ReflectionJson, HasTheDocumentedFields) {
 TEST(ReflectionJson, RejectsMalformedInputWithoutThrowing) {
   glsl::Output out = Translate("ps.1.1\ntex t1\nmul r0, t1, c3\n");
   const std::string good = ReflectionToJson(out.reflection);
-  std::string error;
-  EXPECT_FALSE(ReflectionFromJson("", &error));
-  EXPECT_FALSE(error.empty());
-  EXPECT_FALSE(ReflectionFromJson("[1, 2]", &error));
-  EXPECT_FALSE(ReflectionFromJson("{\"version\": 3}", &error));
-  EXPECT_TRUE(Has(error, "version")) << error;
+  Result<Reflection> empty = ReflectionFromJson("");
+  ASSERT_FALSE(empty);
+  EXPECT_FALSE(empty.error().message.empty());
+  EXPECT_FALSE(ReflectionFromJson("[1, 2]"));
+  Result<Reflection> no_version = ReflectionFromJson("{\"version\": 3}");
+  ASSERT_FALSE(no_version);
+  EXPECT_TRUE(Has(no_version.error().message, "version")) << no_version.error().message;
   // Break one field at a time.
   for (auto [from, to] : std::initializer_list<std::pair<const char*, const char*>>{
            {"\"location\": 3", "\"location\": -3"},
@@ -235,9 +235,10 @@ TEST(ReflectionJson, RejectsMalformedInputWithoutThrowing) {
     auto pos = bad.find(from);
     ASSERT_NE(pos, std::string::npos) << from << "\n" << good;
     bad.replace(pos, std::string(from).size(), to);
-    EXPECT_FALSE(ReflectionFromJson(bad, &error)) << to;
+    EXPECT_FALSE(ReflectionFromJson(bad)) << to;
   }
-  EXPECT_TRUE(ReflectionFromJson(good, &error)) << error;
+  Result<Reflection> parsed = ReflectionFromJson(good);
+  EXPECT_TRUE(parsed) << (parsed ? "" : parsed.error().message);
 }
 
 }  // namespace

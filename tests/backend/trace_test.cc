@@ -35,8 +35,7 @@ std::optional<Generated> Translate(const std::string& text, const std::string& p
   SourceFile file("trace.psh", text);
   FrontendResult fe = CompileText(file);
   if (!fe.program) return std::nullopt;
-  std::string error;
-  auto model = ResolveNumericModel(profile, fe.program->version.code(), &error);
+  auto model = ResolveNumericModel(profile, fe.program->version.code());
   if (!model) return std::nullopt;
   glsl::Options options;
   options.model = *model;
@@ -114,9 +113,8 @@ TEST(GlslTraceTest, ReflectionNamesTheTraceBuffer) {
   EXPECT_EQ(t.size, 1840u);
   EXPECT_EQ(t.x, 1u);
   EXPECT_EQ(t.y, 2u);
-  std::string error;
-  auto back = backend::ReflectionFromJson(backend::ReflectionToJson(g->reflection), &error);
-  ASSERT_TRUE(back.has_value()) << error;
+  auto back = backend::ReflectionFromJson(backend::ReflectionToJson(g->reflection));
+  ASSERT_TRUE(back.ok()) << back.error().message;
   EXPECT_EQ(*back, g->reflection);
 
   // The untraced variant has no trace buffer and no "trace" key.
@@ -135,9 +133,9 @@ TEST(GlslTraceTest, MalformedTraceReflectionIsAnError) {
   const size_t at = json.find("\"binding\": 9");
   ASSERT_NE(at, std::string::npos);
   json.replace(at, 12, "\"binding\": \"9\"");
-  std::string error;
-  EXPECT_FALSE(backend::ReflectionFromJson(json, &error).has_value());
-  EXPECT_NE(error.find("trace"), std::string::npos);
+  auto back = backend::ReflectionFromJson(json);
+  ASSERT_FALSE(back.ok());
+  EXPECT_NE(back.error().message.find("trace"), std::string::npos);
 }
 
 // Over every valid shader of testdata/, in two profiles: removing the trace statements from

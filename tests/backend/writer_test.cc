@@ -22,7 +22,7 @@ ir::Program ParseOk(const std::string& text) {
 std::string Glsl(const std::string& text, const char* precision) {
   ir::Program p = ParseOk(text);
   Options options;
-  options.model = *ResolveNumericModel(precision, p.version.code(), nullptr);
+  options.model = *ResolveNumericModel(precision, p.version.code());
   Diagnostics diags;
   auto out = Generate(p, options, diags);
   EXPECT_TRUE(out) << diags.Format(SourceFile("test.psh", text));

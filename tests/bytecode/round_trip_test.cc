@@ -28,8 +28,7 @@ namespace fs = std::filesystem;
 
 std::optional<std::string> Glsl(const ir::Program& program) {
   glsl::Options options;
-  std::optional<NumericModel> model =
-      ResolveNumericModel("default", program.version.code(), nullptr);
+  Result<NumericModel> model = ResolveNumericModel("default", program.version.code());
   if (!model) return std::nullopt;
   options.model = *model;
   Diagnostics diags;

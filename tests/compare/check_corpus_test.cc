@@ -35,9 +35,9 @@ TEST_P(CheckCorpusTest, GpuAgreesWithTheReference) {
   const scene::LoadedScene& ls = *loaded.scene;
   const GpuRunner gpu = VulkanRunner();
   for (const std::string& name : scene::ScenePrecisions(ls.scene)) {
+    auto model = ResolveNumericModel(name, ls.program.version.code());
+    ASSERT_TRUE(model) << model.error().message;
     std::string error;
-    auto model = ResolveNumericModel(name, ls.program.version.code(), &error);
-    ASSERT_TRUE(model) << error;
     CheckResult r;
     GpuStatus status = CrossCheck(ls, *model, gpu, {}, &r, &error);
     if (status == GpuStatus::kNoDevice) GTEST_SKIP() << error;

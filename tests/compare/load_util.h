@@ -21,10 +21,9 @@ inline scene::LoadedScene Load(const std::string& text) {
 /// The numeric profile `name` for a version; the default model and a failure when it does not
 /// resolve.
 inline NumericModel Model(const std::string& name, int version = 11) {
-  std::string error;
-  auto m = ResolveNumericModel(name, version, &error);
-  EXPECT_TRUE(m) << error;
-  return m.value_or(NumericModel{});
+  auto m = ResolveNumericModel(name, version);
+  EXPECT_TRUE(m) << m.error().message;
+  return m ? *m : NumericModel{};
 }
 
 }  // namespace ps1x::compare::test_util

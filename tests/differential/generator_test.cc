@@ -105,9 +105,8 @@ TEST(GeneratorTest, ScenesLoadAndRenderInEveryProfile) {
     ASSERT_TRUE(r.scene) << c.scene.dump(2) << "\n" << r.messages;
     EXPECT_EQ(r.warnings, 0u) << r.messages;
     for (const char* profile : {"fixed8", "fixed12", "clamp", "float"}) {
-      std::string error;
-      auto m = ResolveNumericModel(profile, c.version, &error);
-      ASSERT_TRUE(m) << error;
+      auto m = ResolveNumericModel(profile, c.version);
+      ASSERT_TRUE(m) << m.error().message;
       interp::Output out;
       EXPECT_EQ(scene::RenderReference(*r.scene, *m, &out), "") << c.shader;
     }

@@ -19,8 +19,7 @@ std::vector<std::array<uint8_t, 4>> Render(const Json& scene, const char* profil
   scene::LoadResult r = scene::LoadSceneText("variant.json", scene.dump());
   EXPECT_TRUE(r.scene) << r.messages;
   if (!r.scene) return {};
-  std::string error;
-  auto m = ResolveNumericModel(profile, version, &error);
+  auto m = ResolveNumericModel(profile, version);
   interp::Output out;
   EXPECT_EQ(scene::RenderReference(*r.scene, *m, &out), "");
   for (size_t p = 0; p < out.rgba8.size(); ++p)

@@ -21,16 +21,11 @@ namespace pc = parse_codes;
 
 // In-memory include files by name.
 IncludeHandler Files(std::map<std::string, std::string> files) {
-  return [files = std::move(files)](const std::string& name, bool, const std::string&,
-                                    std::string* path, std::string* text, std::string* error) {
+  return [files = std::move(files)](const std::string& name, bool,
+                                    const std::string&) -> Result<IncludedFile> {
     auto it = files.find(name);
-    if (it == files.end()) {
-      *error = "not in the test's files";
-      return false;
-    }
-    *path = it->first;
-    *text = it->second;
-    return true;
+    if (it == files.end()) return Error{ErrorKind::kIo, "not in the test's files"};
+    return IncludedFile{it->first, it->second};
   };
 }
 

@@ -25,12 +25,10 @@ std::string CheckSceneInvariants(const std::string& name, const uint8_t* data, s
     return "a loaded scene has size " + std::to_string(w) + "x" + std::to_string(h);
   if (int64_t(w) * h > 4096) return "";
   for (const std::string& profile : scene::ScenePrecisions(ls.scene)) {
-    std::string error;
-    std::optional<NumericModel> model =
-        ResolveNumericModel(profile, ls.program.version.code(), &error);
+    Result<NumericModel> model = ResolveNumericModel(profile, ls.program.version.code());
     if (!model) return "a loaded scene lists a profile that does not resolve: " + profile;
     interp::Output out;
-    error = scene::RenderReference(ls, *model, &out);
+    std::string error = scene::RenderReference(ls, *model, &out);
     if (!error.empty()) return "the reference could not render a loaded scene: " + error;
     if (out.width != w || out.height != h || out.rgba8.size() != size_t(w) * size_t(h))
       return "the rendered image does not have the scene's size";

@@ -8,8 +8,7 @@ namespace ps1x::scene {
 namespace {
 
 NumericModel Fixed8() {
-  std::string error;
-  return *ResolveNumericModel("fixed8", 11, &error);
+  return *ResolveNumericModel("fixed8", 11);
 }
 
 std::string Scene(const std::string& geometry, const std::string& extra = "") {

@@ -22,10 +22,9 @@ ir::Program Compile(std::string_view text) {
 }
 
 NumericModel Model(std::string_view spec, const ir::Program& program) {
-  std::string error;
-  auto model = ResolveNumericModel(spec, program.version.code(), &error);
+  auto model = ResolveNumericModel(spec, program.version.code());
   if (!model) {
-    ADD_FAILURE() << "bad precision " << spec << ": " << error;
+    ADD_FAILURE() << "bad precision " << spec << ": " << model.error().message;
     return {};
   }
   return *model;

@@ -9,17 +9,15 @@ namespace ps1x {
 namespace {
 
 NumericModel Resolve(std::string_view spec, int version = 11) {
-  std::string error;
-  auto m = ResolveNumericModel(spec, version, &error);
-  EXPECT_TRUE(m.has_value()) << spec << ": " << error;
-  return m.value_or(NumericModel{});
+  auto m = ResolveNumericModel(spec, version);
+  EXPECT_TRUE(m.ok()) << spec << ": " << m.error().message;
+  return m ? *m : NumericModel{};
 }
 
 std::string ErrorOf(std::string_view spec) {
-  std::string error;
-  auto m = ResolveNumericModel(spec, 11, &error);
-  EXPECT_FALSE(m.has_value()) << spec;
-  return error;
+  auto m = ResolveNumericModel(spec, 11);
+  EXPECT_FALSE(m.ok()) << spec;
+  return m ? std::string() : m.error().message;
 }
 
 TEST(NumericModelTest, Profiles) {

@@ -15,10 +15,9 @@ namespace ps1x::sem {
 namespace {
 
 NumericModel Profile(const char* name, int version) {
-  std::string error;
-  auto m = ResolveNumericModel(name, version, &error);
-  EXPECT_TRUE(m.has_value()) << error;
-  return m.value_or(NumericModel{});
+  auto m = ResolveNumericModel(name, version);
+  EXPECT_TRUE(m.ok()) << m.error().message;
+  return m ? *m : NumericModel{};
 }
 
 // Every k in [lo, hi]: Dequantize(k) is exactly k / scale.

@@ -96,9 +96,8 @@ double Chain(const MultiplierTable& t, double a, double b, double x) {
 // Runs `text` over 256 pixels with v0 = c/255 (and v1 = `v1` everywhere) on the reference
 // interpreter in the float profile; returns r0.r per pixel.
 std::vector<float> RunOverCodes(const ir::Program& p, float v1) {
-  std::string error;
-  std::optional<NumericModel> model = ResolveNumericModel("float", p.version.code(), &error);
-  EXPECT_TRUE(model.has_value()) << error;
+  Result<NumericModel> model = ResolveNumericModel("float", p.version.code());
+  EXPECT_TRUE(model.ok()) << model.error().message;
   std::vector<tex::Float4> x(256);
   for (int c = 0; c < 256; ++c) x[c] = {c / 255.0f, c / 255.0f, c / 255.0f, c / 255.0f};
   interp::Inputs in;
@@ -107,7 +106,7 @@ std::vector<float> RunOverCodes(const ir::Program& p, float v1) {
   in.colors[0].pixels = x;
   in.colors[1].value = {v1, v1, v1, v1};
   interp::Output out;
-  error = interp::Run(p, *model, in, &out);
+  std::string error = interp::Run(p, *model, in, &out);
   EXPECT_EQ(error, "");
   std::vector<float> r(256);
   for (int c = 0; c < 256 && c < static_cast<int>(out.color.size()); ++c) r[c] = out.color[c][0];

@@ -81,7 +81,7 @@ TEST(ImageIoTest, SceneSamplesAnImageFile) {
                                    path + R"("}}})",
                                options);
   ASSERT_TRUE(r.scene) << r.messages;
-  auto model = ResolveNumericModel("fixed8", 11, &error);
+  auto model = ResolveNumericModel("fixed8", 11);
   interp::Output out;
   ASSERT_EQ(RenderReference(*r.scene, *model, &out), "");
   EXPECT_EQ(out.rgba8[0], (std::array<uint8_t, 4>{200, 0, 0, 255}));

@@ -42,9 +42,8 @@ void CheckScene(const std::string& path) {
   ASSERT_FALSE(s.scene.expect.empty()) << "a corpus scene must check something";
   ASSERT_FALSE(s.scene.precisions.empty()) << "a corpus scene lists its profiles";
   for (const std::string& name : ScenePrecisions(s.scene)) {
-    std::string error;
-    auto model = ResolveNumericModel(name, s.program.version.code(), &error);
-    ASSERT_TRUE(model) << error;
+    auto model = ResolveNumericModel(name, s.program.version.code());
+    ASSERT_TRUE(model) << model.error().message;
     interp::Output out;
     ASSERT_EQ(RenderReference(s, *model, &out), "");
     std::string profile = Describe(*model);

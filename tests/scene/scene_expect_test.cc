@@ -100,8 +100,7 @@ TEST(ExpectTest, EndToEndRenderAndCheck) {
     "inputs": {"v0": [0.25, 0.5, 0.75, 1]},
     "expect": [{"pixel": [1, 1], "rgba8": [64, 64, 191, 255]}]})");
   ASSERT_TRUE(r.scene) << r.messages;
-  std::string error;
-  auto model = ResolveNumericModel("float", 11, &error);
+  auto model = ResolveNumericModel("float", 11);
   interp::Output out;
   ASSERT_EQ(RenderReference(*r.scene, *model, &out), "");
   auto probes = CheckExpectations(r.scene->scene, out, "float");

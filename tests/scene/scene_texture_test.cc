@@ -14,9 +14,8 @@ interp::Output Render(const std::string& json) {
   EXPECT_TRUE(r.scene) << r.messages;
   interp::Output out;
   if (!r.scene) return out;
-  std::string error;
-  auto model = ResolveNumericModel("float", r.scene->program.version.code(), &error);
-  EXPECT_TRUE(model) << error;
+  auto model = ResolveNumericModel("float", r.scene->program.version.code());
+  EXPECT_TRUE(model) << model.error().message;
   EXPECT_EQ(RenderReference(*r.scene, *model, &out), "");
   return out;
 }

@@ -38,8 +38,7 @@ Translated Translate(const std::string& text, std::optional<glsl::TraceOptions> 
   FrontendResult fe = CompileText(file);
   EXPECT_TRUE(fe.program.has_value()) << fe.diagnostics.Format(file);
   if (!fe.program) return t;
-  std::string error;
-  t.model = *ResolveNumericModel("fixed8", fe.program->version.code(), &error);
+  t.model = *ResolveNumericModel("fixed8", fe.program->version.code());
   glsl::Options options;
   options.model = t.model;
   options.trace = trace;

@@ -26,9 +26,8 @@ Translated Translate(const std::string& text) {
   FrontendResult fe = CompileText(file);
   EXPECT_TRUE(fe.program.has_value()) << fe.diagnostics.Format(file);
   if (!fe.program) return {};
-  std::string error;
   glsl::Options options;
-  options.model = *ResolveNumericModel("fixed8", fe.program->version.code(), &error);
+  options.model = *ResolveNumericModel("fixed8", fe.program->version.code());
   Diagnostics diags;
   auto out = glsl::Generate(*fe.program, options, diags);
   EXPECT_TRUE(out.has_value()) << diags.Format(file);

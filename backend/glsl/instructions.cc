@@ -69,7 +69,14 @@ struct Printer {
     if (inst.shift != 0)
       Line(r + " = " + r + " * " + FloatLiteral(sem::ShiftFactor(inst.shift)) + ";");
     if (inst.saturate) Line(r + " = " + num.Saturate(r) + ";");
+    const size_t i = size_t(&inst - program.instructions.data());
     std::string stored = num.Store(r);
+    if (i < lowered.stores.size()) {
+      const sem::StorePlan plan = lowered.stores[i];
+      stored = num.StoreSteps(r, plan.clamp, plan.quantize);
+      if (std::string why = num.OmittedSteps(plan.clamp, plan.quantize); !why.empty())
+        Line("// " + why);
+    }
     if (stored != r) Line(r + " = " + stored + ";");
   }
 

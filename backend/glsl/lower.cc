@@ -5,7 +5,7 @@
 
 namespace ps1x::glsl {
 
-LoweredProgram Lower(const ir::Program& program, const NumericModel& model) {
+LoweredProgram Lower(const ir::Program& program, const NumericModel& model, bool optimize) {
   LoweredProgram l;
   const int v = program.version.code();
   for (const ir::Constant& c : program.defs) {
@@ -28,6 +28,7 @@ LoweredProgram Lower(const ir::Program& program, const NumericModel& model) {
   l.colors = access.registers[size_t(ir::RegFile::kInput)];
   l.constants = access.registers[size_t(ir::RegFile::kConst)];
   if (v < 14) l.textures = access.registers[size_t(ir::RegFile::kTexture)];
+  if (optimize) l.stores = sem::PlanStores(program, model);
   return l;
 }
 

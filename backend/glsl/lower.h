@@ -3,7 +3,9 @@
 //  - issue groups: a co-issued pair is one group (both halves read before either writes);
 //  - `def` constants folded to their loaded value (semantics.h LoadConstant: clamped to
 //    [-1, 1], quantized when the model quantizes constants), the last definition winning;
-//  - the register variables the body touches, so only those are declared.
+//  - the register variables the body touches, so only those are declared;
+//  - with `optimize`, the steps of each register write's Store that can change its value
+//    (semantics/value_analysis.h); without, every write keeps the model's whole Store.
 #pragma once
 
 #include <array>
@@ -13,6 +15,7 @@
 
 #include "frontend/ir/program.h"
 #include "frontend/semantics/numeric_model.h"
+#include "frontend/semantics/value_analysis.h"
 
 namespace ps1x::glsl {
 
@@ -30,8 +33,10 @@ struct LoweredProgram {
   uint8_t textures = 0;   ///< T# (ps.1.0-1.3 texture registers)
   uint8_t colors = 0;     ///< V#
   uint8_t constants = 0;  ///< C#
+  /// Per instruction, what its Store needs (empty: every write keeps the whole Store).
+  std::vector<sem::StorePlan> stores;
 };
 
-LoweredProgram Lower(const ir::Program& program, const NumericModel& model);
+LoweredProgram Lower(const ir::Program& program, const NumericModel& model, bool optimize);
 
 }  // namespace ps1x::glsl

@@ -94,6 +94,27 @@ std::string NumericEmitter::Store(std::string_view x) {
   return Call(&use_store_, "ps1x_store", x);
 }
 
+std::string NumericEmitter::StoreSteps(std::string_view x, bool clamp, bool quantize) {
+  clamp = clamp && model_.clamp_range;
+  quantize = quantize && QuantizeFor(model_.quantize_register_writes);
+  if (clamp == model_.clamp_range && quantize == QuantizeFor(model_.quantize_register_writes))
+    return Store(x);
+  if (clamp) return Call(&use_range_, "ps1x_range", x);
+  if (quantize) return Call(&use_quantize_, "ps1x_quantize", x);
+  return std::string(x);
+}
+
+std::string NumericEmitter::OmittedSteps(bool clamp, bool quantize) const {
+  const bool no_clamp = model_.clamp_range && !clamp;
+  const bool no_quantize = QuantizeFor(model_.quantize_register_writes) && !quantize;
+  const std::string range =
+      "[" + FloatLiteral(model_.range_min) + ", " + FloatLiteral(model_.range_max) + "]";
+  if (no_clamp && no_quantize) return "stored as it is: within " + range + " and on the grid";
+  if (no_clamp) return "no range clamp: within " + range;
+  if (no_quantize) return "no quantization: on the grid";
+  return "";
+}
+
 std::string NumericEmitter::LoadConstant(std::string_view x) {
   if (QuantizeFor(model_.quantize_constants)) use_quantize_ = true;
   return Call(&use_constant_, "ps1x_constant", x);
@@ -157,6 +178,11 @@ std::string NumericEmitter::Helpers() const {
         ";\n"
         "  return q;\n"
         "}\n";
+  }
+  if (use_range_) {
+    out += "// RangeClamp(x): a register write whose value is on the grid\n";
+    out += "vec4 ps1x_range(vec4 x) {\n  precise vec4 c = min(max(x, " + Vec4(model_.range_min) +
+           "), " + Vec4(model_.range_max) + ");\n  return c;\n}\n";
   }
   if (use_store_) {
     const bool quantize = QuantizeFor(model_.quantize_register_writes);

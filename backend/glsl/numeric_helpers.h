@@ -29,6 +29,11 @@ class NumericEmitter {
 
   /// Register write: Quantize(RangeClamp(x)) as far as the model enables each part.
   std::string Store(std::string_view vec4_expr);
+  /// A register write with only the steps that can change the value (sem::StorePlan).
+  std::string StoreSteps(std::string_view vec4_expr, bool clamp, bool quantize);
+  /// Why StoreSteps leaves out a step the model enables, as a one-line comment text; empty
+  /// when it leaves out none.
+  std::string OmittedSteps(bool clamp, bool quantize) const;
   /// c#: Clamp(c, -1, 1), then Quantize when the model quantizes constants.
   std::string LoadConstant(std::string_view vec4_expr);
   /// v#: Saturate(v), then Quantize when the model quantizes colour inputs.
@@ -51,6 +56,7 @@ class NumericEmitter {
  private:
   bool QuantizeFor(bool which) const { return which && model_.quantizes(); }
   std::string Call(bool* used, std::string_view name, std::string_view arg);
+  bool use_range_ = false;
 
   NumericModel model_;
   bool use_store_ = false;

@@ -45,7 +45,7 @@ bool CanGenerate(const ir::Program& program, const backend::SamplerVariant& vari
 std::optional<Output> Generate(const ir::Program& program, const Options& options,
                                Diagnostics& diags) {
   if (!CanGenerate(program, options.variant, diags)) return std::nullopt;
-  const LoweredProgram lowered = Lower(program, options.model);
+  const LoweredProgram lowered = Lower(program, options.model, options.optimize);
 
   Output result;
   result.reflection = backend::Reflect(program, options.model, options.variant);

@@ -34,6 +34,10 @@ struct Options {
   NumericModel model;
   backend::SamplerVariant variant;
   std::optional<TraceOptions> trace = std::nullopt;
+  /// Drop the steps of a register write's Store (range clamp, quantization) that provably
+  /// cannot change the value (frontend/semantics/value_analysis.h). Off: every write is
+  /// the model's whole Store, the literal form of semantics.h.
+  bool optimize = true;
 };
 
 struct Output {

@@ -78,6 +78,7 @@ int EmitBackend(const ir::Program& program, const SourceFile& source,
   }
   glsl::Options options;
   options.model = *model;
+  options.optimize = request.optimize;
   if (!ParseVariant(request, &options.variant)) return kExitUsage;
 
   Diagnostics diags;

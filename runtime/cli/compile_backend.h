@@ -26,6 +26,8 @@ struct CompileBackendRequest {
   std::vector<std::string> samplers;
   /// `--projected STAGE=COUNT` values as given (COUNT 0, 2, 3 or 4; default 0).
   std::vector<std::string> projected;
+  /// `--no-optimize` turns this off: every register write keeps the model's whole Store.
+  bool optimize = true;
 };
 
 /// Lowers `program` (valid, from `source`) and writes what `request` asks for. Prints any

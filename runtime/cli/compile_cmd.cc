@@ -1,6 +1,7 @@
 // `ps1x compile SHADER [-o OUT] [--emit ir|glsl|spirv|spirv-asm|bytecode|bytecode-hex]
 //                      [--input-format text|bytecode|hex] [--skip-validation] [--precision P]
-//                      [--reflect FILE] [--sampler STAGE=TYPE]... [--projected STAGE=N]...
+//                      [--no-optimize] [--reflect FILE] [--sampler STAGE=TYPE]...
+//                      [--projected STAGE=N]...
 //                      [-D NAME[=VALUE]]... [-I DIR]...`
 //
 // SHADER is a path or `-` for standard input: ps.1.x text, a binary token stream or a hex
@@ -42,6 +43,7 @@ struct CompileOptions {
   std::vector<std::string> projected;
   bytecode::InputFormat input_format = bytecode::InputFormat::kAuto;
   bool skip_validation = false;
+  bool no_optimize = false;
   std::vector<std::string> defines;       // -D NAME[=VALUE]
   std::vector<std::string> include_dirs;  // -I DIR
 };
@@ -116,6 +118,7 @@ int RunCompile(const CompileOptions& o) {
   request.reflect_path = o.reflect;
   request.samplers = o.samplers;
   request.projected = o.projected;
+  request.optimize = !o.no_optimize;
   return EmitBackend(program, source, request);
 }
 
@@ -154,6 +157,9 @@ Action AddCompileCommand(CLI::App& root) {
   cmd->add_option("--precision", options->precision,
                   "numeric model: float, clamp, fixed8, fixed12, default, or a custom list "
                   "such as range=8,step=1/4096");
+  cmd->add_flag("--no-optimize", options->no_optimize,
+                "keep every register write's whole range clamp and quantization, also where "
+                "the value analysis proves that they cannot change the value");
   cmd->add_option("--reflect", options->reflect,
                   "also write the shader's reflection (JSON) to this file");
   cmd->add_option("--sampler", options->samplers,

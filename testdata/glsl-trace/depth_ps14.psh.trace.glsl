@@ -101,9 +101,10 @@ void main() {
   // +mov r0.a, c1
   {
     precise vec4 ra = (R0 * C1);
-    ra = ps1x_store(ra);
+    // no range clamp: within [-1.0, 1.0]
+    ra = ps1x_quantize(ra);
     precise vec4 rb = C1;
-    rb = ps1x_store(rb);
+    // stored as it is: within [-1.0, 1.0] and on the grid
     R0.xyz = ra.xyz;
     R0.w = rb.w;
   }

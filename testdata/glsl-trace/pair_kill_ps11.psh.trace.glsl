@@ -83,7 +83,8 @@ void main() {
   // mul r0, t0, c0
   {
     precise vec4 ra = (T0 * C0);
-    ra = ps1x_store(ra);
+    // no range clamp: within [-1.0, 1.0]
+    ra = ps1x_quantize(ra);
     R0 = ra;
   }
   if (ps1x_trace_here) {
@@ -99,7 +100,7 @@ void main() {
     precise vec4 ra = (R0 + V0);
     ra = ps1x_store(ra);
     precise vec4 rb = V0.wwww;
-    rb = ps1x_store(rb);
+    // stored as it is: within [-1.0, 1.0] and on the grid
     R1.xyz = ra.xyz;
     R1.w = rb.w;
   }

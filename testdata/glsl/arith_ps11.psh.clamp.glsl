@@ -52,7 +52,7 @@ void main() {
   // mov r1, c0
   {
     precise vec4 ra = C0;
-    ra = ps1x_store(ra);
+    // no range clamp: within [-1.0, 1.0]
     R1 = ra;
   }
   // add_x2 r1, r1, t0
@@ -66,7 +66,7 @@ void main() {
   {
     precise vec4 ra = (T0 - C1);
     ra = ra * 0.5;
-    ra = ps1x_store(ra);
+    // no range clamp: within [-1.0, 1.0]
     R0 = ra;
   }
   // mul_x4 r0, r0, v0
@@ -80,7 +80,7 @@ void main() {
   {
     precise vec4 ra = ((R1 * V1) + C2);
     ra = ps1x_saturate(ra);
-    ra = ps1x_store(ra);
+    // no range clamp: within [-1.0, 1.0]
     R1 = ra;
   }
   // lrp r0, v0, r0, r1
@@ -100,7 +100,7 @@ void main() {
   // cnd r0, r0.a, r1, t0
   {
     precise vec4 ra = mix(T0, R1, greaterThan(R0.wwww, vec4(0.5)));
-    ra = ps1x_store(ra);
+    // no range clamp: within [-1.0, 1.0]
     R0 = ra;
   }
   // output: r0 to RGBA8 UNORM

@@ -63,7 +63,7 @@ void main() {
   // mov r1, c0
   {
     precise vec4 ra = C0;
-    ra = ps1x_store(ra);
+    // stored as it is: within [-8.0, 7.999756] and on the grid
     R1 = ra;
   }
   // add_x2 r1, r1, t0
@@ -77,7 +77,8 @@ void main() {
   {
     precise vec4 ra = (T0 - C1);
     ra = ra * 0.5;
-    ra = ps1x_store(ra);
+    // no range clamp: within [-8.0, 7.999756]
+    ra = ps1x_quantize(ra);
     R0 = ra;
   }
   // mul_x4 r0, r0, v0
@@ -91,7 +92,8 @@ void main() {
   {
     precise vec4 ra = ((R1 * V1) + C2);
     ra = ps1x_saturate(ra);
-    ra = ps1x_store(ra);
+    // no range clamp: within [-8.0, 7.999756]
+    ra = ps1x_quantize(ra);
     R1 = ra;
   }
   // lrp r0, v0, r0, r1
@@ -111,7 +113,7 @@ void main() {
   // cnd r0, r0.a, r1, t0
   {
     precise vec4 ra = mix(T0, R1, greaterThan(R0.wwww, vec4(0.5)));
-    ra = ps1x_store(ra);
+    // stored as it is: within [-8.0, 7.999756] and on the grid
     R0 = ra;
   }
   // output: r0 to RGBA8 UNORM

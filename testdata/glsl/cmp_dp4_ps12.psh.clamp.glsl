@@ -55,7 +55,7 @@ void main() {
   // cmp r1, r0, t0, v0
   {
     precise vec4 ra = mix(V0, T0, greaterThan(R0, vec4(-1.1754944e-38)));
-    ra = ps1x_store(ra);
+    // no range clamp: within [-1.0, 1.0]
     R1 = ra;
   }
   // dp4 r0, r1, c1

@@ -51,7 +51,7 @@ void main() {
   // mov r0, t0
   {
     precise vec4 ra = T0;
-    ra = ps1x_store(ra);
+    // stored as it is: within [-1.0, 1.0] and on the grid
     R0 = ra;
   }
   // dp3 r1.rgb, r0_bx2, v0_bx2
@@ -62,7 +62,8 @@ void main() {
     precise vec4 ra = vec4(((a0.x * a1.x) + (a0.y * a1.y)) + (a0.z * a1.z));
     ra = ps1x_store(ra);
     precise vec4 rb = (R0.wwww * V0.wwww);
-    rb = ps1x_store(rb);
+    // no range clamp: within [-1.0, 1.0]
+    rb = ps1x_quantize(rb);
     R1.xyz = ra.xyz;
     R1.w = rb.w;
   }
@@ -70,9 +71,9 @@ void main() {
   // +mov r0.a, r0.b
   {
     precise vec4 ra = R1.wwww;
-    ra = ps1x_store(ra);
+    // stored as it is: within [-1.0, 1.0] and on the grid
     precise vec4 rb = R0.zzzz;
-    rb = ps1x_store(rb);
+    // stored as it is: within [-1.0, 1.0] and on the grid
     R0.xyz = ra.xyz;
     R0.w = rb.w;
   }
@@ -80,17 +81,18 @@ void main() {
   // +cnd r1.rgb, r0.a, t0, v1
   {
     precise vec4 ra = R0.wwww;
-    ra = ps1x_store(ra);
+    // stored as it is: within [-1.0, 1.0] and on the grid
     // co-issued cnd without alpha: selects src1 (quirk)
     precise vec4 rb = T0;
-    rb = ps1x_store(rb);
+    // stored as it is: within [-1.0, 1.0] and on the grid
     R1.w = ra.w;
     R1.xyz = rb.xyz;
   }
   // mul r0, r0, r1
   {
     precise vec4 ra = (R0 * R1);
-    ra = ps1x_store(ra);
+    // no range clamp: within [-1.0, 1.0]
+    ra = ps1x_quantize(ra);
     R0 = ra;
   }
   // output: r0 to RGBA8 UNORM

@@ -80,9 +80,10 @@ void main() {
   // +mov r0.a, c1
   {
     precise vec4 ra = (T1 * V0);
-    ra = ps1x_store(ra);
+    // no range clamp: within [-1.0, 1.0]
+    ra = ps1x_quantize(ra);
     precise vec4 rb = C1;
-    rb = ps1x_store(rb);
+    // stored as it is: within [-1.0, 1.0] and on the grid
     R0.xyz = ra.xyz;
     R0.w = rb.w;
   }
@@ -90,9 +91,9 @@ void main() {
   // +cnd r1.rgb, r0.a, t0, v1
   {
     precise vec4 ra = R0.wwww;
-    ra = ps1x_store(ra);
+    // stored as it is: within [-1.0, 1.0] and on the grid
     precise vec4 rb = mix(V1, T0, greaterThan(R0.wwww, vec4(0.5)));
-    rb = ps1x_store(rb);
+    // stored as it is: within [-1.0, 1.0] and on the grid
     R1.w = ra.w;
     R1.xyz = rb.xyz;
   }

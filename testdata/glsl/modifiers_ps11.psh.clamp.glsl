@@ -58,7 +58,7 @@ void main() {
   // mov r0, -t0
   {
     precise vec4 ra = (-T0);
-    ra = ps1x_store(ra);
+    // no range clamp: within [-1.0, 1.0]
     R0 = ra;
   }
   // add r1, t0_bias, -t1_bias
@@ -89,9 +89,9 @@ void main() {
   // +mov r0.a, t1.b
   {
     precise vec4 ra = (R1 * T0.wwww);
-    ra = ps1x_store(ra);
+    // no range clamp: within [-1.0, 1.0]
     precise vec4 rb = T1.zzzz;
-    rb = ps1x_store(rb);
+    // no range clamp: within [-1.0, 1.0]
     R0.xyz = ra.xyz;
     R0.w = rb.w;
   }

@@ -26,6 +26,11 @@ vec4 ps1x_quantize(vec4 x) {
   precise vec4 q = r * 0.00024414062;
   return q;
 }
+// RangeClamp(x): a register write whose value is on the grid
+vec4 ps1x_range(vec4 x) {
+  precise vec4 c = min(max(x, vec4(-8.0)), vec4(7.999756));
+  return c;
+}
 // Store(x): every register write, clamped to [-8.0, 7.999756], then quantized
 vec4 ps1x_store(vec4 x) {
   precise vec4 c = min(max(x, vec4(-8.0)), vec4(7.999756));
@@ -69,7 +74,8 @@ void main() {
   // mov r0, -t0
   {
     precise vec4 ra = (-T0);
-    ra = ps1x_store(ra);
+    // no quantization: on the grid
+    ra = ps1x_range(ra);
     R0 = ra;
   }
   // add r1, t0_bias, -t1_bias
@@ -102,7 +108,7 @@ void main() {
     precise vec4 ra = (R1 * T0.wwww);
     ra = ps1x_store(ra);
     precise vec4 rb = T1.zzzz;
-    rb = ps1x_store(rb);
+    // stored as it is: within [-8.0, 7.999756] and on the grid
     R0.xyz = ra.xyz;
     R0.w = rb.w;
   }

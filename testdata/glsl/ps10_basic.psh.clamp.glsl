@@ -49,14 +49,14 @@ void main() {
   // mov r1, t1
   {
     precise vec4 ra = T1;
-    ra = ps1x_store(ra);
+    // no range clamp: within [-1.0, 1.0]
     R1 = ra;
   }
   // mul r0.rgb, t0, r1
   // +add r0.a, t0, r1
   {
     precise vec4 ra = (T0 * R1);
-    ra = ps1x_store(ra);
+    // no range clamp: within [-1.0, 1.0]
     precise vec4 rb = (T0 + R1);
     rb = ps1x_store(rb);
     R0.xyz = ra.xyz;

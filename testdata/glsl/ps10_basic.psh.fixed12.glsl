@@ -59,7 +59,7 @@ void main() {
   // mov r1, t1
   {
     precise vec4 ra = T1;
-    ra = ps1x_store(ra);
+    // stored as it is: within [-8.0, 7.999756] and on the grid
     R1 = ra;
   }
   // mul r0.rgb, t0, r1

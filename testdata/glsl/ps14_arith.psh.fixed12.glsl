@@ -60,7 +60,7 @@ void main() {
   // cnd r2, c0, r0, v0
   {
     precise vec4 ra = mix(V0, R0, greaterThan(C0, vec4(0.5)));
-    ra = ps1x_store(ra);
+    // stored as it is: within [-8.0, 7.999756] and on the grid
     R2 = ra;
   }
   // cmp r3, c0.b, r2, -r0_x2
@@ -82,7 +82,8 @@ void main() {
     precise vec4 ra = ((R1 * R4.xxxx) + R2);
     ra = ra * 4.0;
     ra = ps1x_saturate(ra);
-    ra = ps1x_store(ra);
+    // no range clamp: within [-8.0, 7.999756]
+    ra = ps1x_quantize(ra);
     precise vec4 rb = (R2.yyyy - C0);
     rb = ps1x_store(rb);
     R0.xyz = ra.xyz;

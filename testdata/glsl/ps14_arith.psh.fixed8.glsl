@@ -60,7 +60,7 @@ void main() {
   // cnd r2, c0, r0, v0
   {
     precise vec4 ra = mix(V0, R0, greaterThan(C0, vec4(0.5)));
-    ra = ps1x_store(ra);
+    // stored as it is: within [-1.0, 1.0] and on the grid
     R2 = ra;
   }
   // cmp r3, c0.b, r2, -r0_x2
@@ -73,7 +73,8 @@ void main() {
   {
     precise vec4 ra = vec4((((R2.x * R3.x) + (R2.y * R3.y)) + (R2.z * R3.z)) + (R2.w * R3.w));
     ra = ra * 0.25;
-    ra = ps1x_store(ra);
+    // no range clamp: within [-1.0, 1.0]
+    ra = ps1x_quantize(ra);
     R4.xy = ra.xy;
   }
   // mad_x4_sat r0.rgb, r1, r4.r, r2
@@ -82,7 +83,8 @@ void main() {
     precise vec4 ra = ((R1 * R4.xxxx) + R2);
     ra = ra * 4.0;
     ra = ps1x_saturate(ra);
-    ra = ps1x_store(ra);
+    // no range clamp: within [-1.0, 1.0]
+    ra = ps1x_quantize(ra);
     precise vec4 rb = (R2.yyyy - C0);
     rb = ps1x_store(rb);
     R0.xyz = ra.xyz;

@@ -65,7 +65,7 @@ void main() {
   // mov r0, v0
   {
     precise vec4 ra = V0;
-    ra = ps1x_store(ra);
+    // no range clamp: within [-8.0, 8.0]
     R0 = ra;
   }
   if (ps1x_killed) discard;

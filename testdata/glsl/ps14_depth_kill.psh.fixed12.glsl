@@ -75,7 +75,7 @@ void main() {
   // mov r0, v0
   {
     precise vec4 ra = V0;
-    ra = ps1x_store(ra);
+    // stored as it is: within [-8.0, 7.999756] and on the grid
     R0 = ra;
   }
   if (ps1x_killed) discard;

@@ -128,7 +128,7 @@ void main() {
     precise vec4 ra = ((a0 * R0) + ((1.0 - a0) * (2.0 * R4)));
     ra = ps1x_store(ra);
     precise vec4 rb = C0;
-    rb = ps1x_store(rb);
+    // stored as it is: within [-8.0, 7.999756] and on the grid
     R0.xyz = ra.xyz;
     R0.w = rb.w;
   }

@@ -118,7 +118,8 @@ void main() {
   {
     precise vec4 ra = (R0 * R3.yyyy);
     ra = ra * 0.125;
-    ra = ps1x_store(ra);
+    // no range clamp: within [-1.0, 1.0]
+    ra = ps1x_quantize(ra);
     R0.xyz = ra.xyz;
   }
   // lrp r0.rgb, v0.r, r0, r4_x2
@@ -128,7 +129,7 @@ void main() {
     precise vec4 ra = ((a0 * R0) + ((1.0 - a0) * (2.0 * R4)));
     ra = ps1x_store(ra);
     precise vec4 rb = C0;
-    rb = ps1x_store(rb);
+    // stored as it is: within [-1.0, 1.0] and on the grid
     R0.xyz = ra.xyz;
     R0.w = rb.w;
   }

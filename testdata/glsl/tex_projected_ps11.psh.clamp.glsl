@@ -67,7 +67,7 @@ void main() {
   // mul r0, t0, t1
   {
     precise vec4 ra = (T0 * T1);
-    ra = ps1x_store(ra);
+    // no range clamp: within [-1.0, 1.0]
     R0 = ra;
   }
   // mad r0, t2, t3, r0

@@ -62,7 +62,8 @@ void main() {
   // mul r0, t1, t2
   {
     precise vec4 ra = (T1 * T2);
-    ra = ps1x_store(ra);
+    // no range clamp: within [-1.0, 1.0]
+    ra = ps1x_quantize(ra);
     R0 = ra;
   }
   // output: r0 to RGBA8 UNORM

@@ -35,7 +35,7 @@ void main() {
   // mov r0, t1
   {
     precise vec4 ra = T1;
-    ra = ps1x_store(ra);
+    // no range clamp: within [-1.0, 1.0]
     R0 = ra;
   }
   if (ps1x_killed) discard;

@@ -45,7 +45,7 @@ void main() {
   // mov r0, t1
   {
     precise vec4 ra = T1;
-    ra = ps1x_store(ra);
+    // stored as it is: within [-1.0, 1.0] and on the grid
     R0 = ra;
   }
   if (ps1x_killed) discard;

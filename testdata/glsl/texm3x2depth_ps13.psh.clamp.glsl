@@ -50,7 +50,7 @@ void main() {
   // mov r0, t0
   {
     precise vec4 ra = T0;
-    ra = ps1x_store(ra);
+    // no range clamp: within [-1.0, 1.0]
     R0 = ra;
   }
   // output: r0 to RGBA8 UNORM

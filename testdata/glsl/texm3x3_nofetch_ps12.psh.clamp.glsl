@@ -55,7 +55,7 @@ void main() {
   // mov r0, t3
   {
     precise vec4 ra = T3;
-    ra = ps1x_store(ra);
+    // no range clamp: within [-1.0, 1.0]
     R0 = ra;
   }
   // output: r0 to RGBA8 UNORM

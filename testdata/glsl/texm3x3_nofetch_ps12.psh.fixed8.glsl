@@ -64,7 +64,7 @@ void main() {
   // mov r0, t3
   {
     precise vec4 ra = T3;
-    ra = ps1x_store(ra);
+    // stored as it is: within [-1.0, 1.0] and on the grid
     R0 = ra;
   }
   // output: r0 to RGBA8 UNORM

@@ -71,7 +71,7 @@ void main() {
   // mul r0, t3, c0
   {
     precise vec4 ra = (T3 * C0);
-    ra = ps1x_store(ra);
+    // no range clamp: within [-1.0, 1.0]
     R0 = ra;
   }
   // output: r0 to RGBA8 UNORM

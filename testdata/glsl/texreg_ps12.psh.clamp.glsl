@@ -61,13 +61,13 @@ void main() {
   // mul r0, t1, t2
   {
     precise vec4 ra = (T1 * T2);
-    ra = ps1x_store(ra);
+    // no range clamp: within [-1.0, 1.0]
     R0 = ra;
   }
   // mul r0, r0, t3
   {
     precise vec4 ra = (R0 * T3);
-    ra = ps1x_store(ra);
+    // no range clamp: within [-1.0, 1.0]
     R0 = ra;
   }
   // output: r0 to RGBA8 UNORM

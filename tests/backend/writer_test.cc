@@ -19,10 +19,11 @@ ir::Program ParseOk(const std::string& text) {
   return r.program.value_or(ir::Program{});
 }
 
-std::string Glsl(const std::string& text, const char* precision) {
+std::string Glsl(const std::string& text, const char* precision, bool optimize = true) {
   ir::Program p = ParseOk(text);
   Options options;
   options.model = *ResolveNumericModel(precision, p.version.code());
+  options.optimize = optimize;
   Diagnostics diags;
   auto out = Generate(p, options, diags);
   EXPECT_TRUE(out) << diags.Format(SourceFile("test.psh", text));
@@ -78,7 +79,7 @@ TEST(Writer, ArithmeticFollowsTheSemanticsOrder) {
 }
 
 TEST(Writer, ShiftThenSaturateThenStore) {
-  const std::string g = Glsl("ps.1.1\nadd_x4_sat r0, v0, v1\n", "fixed8");
+  const std::string g = Glsl("ps.1.1\nadd_x4_sat r0, v0, v1\n", "fixed8", /*optimize=*/false);
   const size_t shift = g.find("ra = ra * 4.0;");
   const size_t sat = g.find("ra = ps1x_saturate(ra);");
   const size_t store = g.find("ra = ps1x_store(ra);");
@@ -88,6 +89,28 @@ TEST(Writer, ShiftThenSaturateThenStore) {
   EXPECT_LT(shift, sat);
   EXPECT_LT(sat, store);
   EXPECT_TRUE(Has(Glsl("ps.1.4\nmul_d8 r0, v0, v1\n", "float"), "ra = ra * 0.125;"));
+}
+
+// The value analysis leaves out the steps that cannot change a value (mov of a stored
+// register: both; mul of two values in [-1, 1]: the clamp; add: neither); --no-optimize keeps
+// the whole Store everywhere.
+TEST(Writer, StoresKeepOnlyTheStepsThatCanChangeTheValue) {
+  const std::string shader = "ps.1.1\nmov r1, v0\nmov r0, r1\nmul r1, r0, v1\nadd r0, r1, r0\n";
+  const std::string optimized = Glsl(shader, "fixed8");
+  EXPECT_TRUE(Has(optimized,
+                  "// mov r0, r1\n  {\n    precise vec4 ra = R1;\n"
+                  "    // stored as it is: within [-1.0, 1.0] and on the grid\n"
+                  "    R0 = ra;\n"));
+  EXPECT_TRUE(
+      Has(optimized, "    // no range clamp: within [-1.0, 1.0]\n    ra = ps1x_quantize(ra);\n"));
+  EXPECT_TRUE(Has(optimized, "    precise vec4 ra = (R1 + R0);\n    ra = ps1x_store(ra);\n"));
+  const std::string literal = Glsl(shader, "fixed8", false);
+  size_t stores = 0;
+  for (size_t at = literal.find("ra = ps1x_store(ra);"); at != std::string::npos;
+       at = literal.find("ra = ps1x_store(ra);", at + 1))
+    ++stores;
+  EXPECT_EQ(stores, 4u);
+  EXPECT_FALSE(Has(literal, "stored as it is") || Has(literal, "no range clamp"));
 }
 
 TEST(Writer, CoissuedHalvesReadBeforeEitherWrites) {

@@ -1,0 +1,305 @@
+#include "frontend/semantics/value_analysis.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "frontend/ir/opcodes.h"
+#include "frontend/semantics/semantics.h"
+
+namespace ps1x::sem {
+namespace {
+
+using ir::Opcode;
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+bool Bounded(const ValueFacts& a) {
+  return !a.maybe_nan && std::isfinite(a.lo) && std::isfinite(a.hi);
+}
+
+// A result computed from bounds: unknown when a bound overflowed or is NaN.
+ValueFacts Range(float lo, float hi, bool on_grid) {
+  if (!std::isfinite(lo) || !std::isfinite(hi) || lo > hi) return ValueFacts::Unknown();
+  return ValueFacts::Within(lo, hi, on_grid);
+}
+
+// The float operations of semantics.h at the interval ends: each is monotone in each
+// argument, so its round-to-nearest results at the ends bound its results inside.
+ValueFacts Add(const ValueFacts& a, const ValueFacts& b) {
+  if (!Bounded(a) || !Bounded(b)) return ValueFacts::Unknown();
+  return Range(a.lo + b.lo, a.hi + b.hi, false);
+}
+
+ValueFacts Sub(const ValueFacts& a, const ValueFacts& b) {
+  if (!Bounded(a) || !Bounded(b)) return ValueFacts::Unknown();
+  return Range(a.lo - b.hi, a.hi - b.lo, false);
+}
+
+ValueFacts Mul(const ValueFacts& a, const ValueFacts& b) {
+  if (!Bounded(a) || !Bounded(b)) return ValueFacts::Unknown();
+  const float c[4] = {a.lo * b.lo, a.lo * b.hi, a.hi * b.lo, a.hi * b.hi};
+  return Range(*std::min_element(c, c + 4), *std::max_element(c, c + 4), false);
+}
+
+bool InRange(const ValueFacts& a, const NumericModel& m) {
+  return Bounded(a) && a.lo >= m.range_min && a.hi <= m.range_max;
+}
+
+// x * 2^shift (the result shift): exact, so a grid value stays on the grid for the positive
+// shifts when GridFacts::doubling holds (a product beyond the range clamps to its bound).
+ValueFacts Scale(const ValueFacts& a, float factor, const GridFacts& g) {
+  if (!Bounded(a)) return ValueFacts::Unknown();
+  const float lo = a.lo * factor, hi = a.hi * factor;
+  ValueFacts r = Range(std::min(lo, hi), std::max(lo, hi), false);
+  r.on_grid = a.on_grid && factor > 1.0f && g.doubling && !r.maybe_nan;
+  return r;
+}
+
+ValueFacts Union(const ValueFacts& a, const ValueFacts& b) {
+  if (!Bounded(a) || !Bounded(b)) return ValueFacts::Unknown();
+  return ValueFacts::Within(std::min(a.lo, b.lo), std::max(a.hi, b.hi), a.on_grid && b.on_grid);
+}
+
+// Saturate: monotone; NaN becomes 0. Keeps the grid (0 and 1 are grid values).
+ValueFacts Saturated(const ValueFacts& a, const GridFacts& g) {
+  if (a.maybe_nan || !std::isfinite(a.lo) || !std::isfinite(a.hi))
+    return ValueFacts::Within(0.0f, 1.0f, false);
+  return ValueFacts::Within(Saturate(a.lo), Saturate(a.hi), a.on_grid && g.fixed_point);
+}
+
+// ValueFacts::Exactly with the model's GridFacts already at hand.
+ValueFacts ExactlyOn(float x, const NumericModel& m, const GridFacts& g) {
+  if (std::isnan(x)) return ValueFacts::Unknown();
+  const bool on_grid = g.fixed_point && x >= m.range_min && x <= m.range_max && Quantize(x, m) == x;
+  return ValueFacts{x, x, false, on_grid};
+}
+
+// What a register holds after Store(x) under the model.
+ValueFacts Stored(const ValueFacts& x, const NumericModel& m, const GridFacts& g) {
+  ValueFacts r = x;
+  if (m.clamp_range) {
+    const float lo = Bounded(x) ? Clamp(x.lo, m.range_min, m.range_max) : m.range_min;
+    const float hi = Bounded(x) ? Clamp(x.hi, m.range_min, m.range_max) : m.range_max;
+    r = ValueFacts::Within(lo, hi, x.on_grid);
+  }
+  if (m.quantize_register_writes && m.quantizes()) {
+    if (Bounded(r)) r = ValueFacts::Within(Quantize(r.lo, m), Quantize(r.hi, m), g.fixed_point);
+  }
+  return r;
+}
+
+class Analysis {
+ public:
+  Analysis(const ir::Program& p, const NumericModel& m)
+      : p_(p), m_(m), grid_(CheckGrid(m)), v14_(p.version.code() >= 14) {
+    const ValueFacts zero = ExactlyOn(0.0f, m_, grid_);
+    for (auto& reg : temps_) reg.fill(zero);
+    for (auto& reg : textures_) reg.fill(zero);
+    const bool qc = m_.quantize_constants && m_.quantizes() && grid_.fixed_point;
+    for (auto& reg : constants_) reg.fill(ValueFacts::Within(-1.0f, 1.0f, qc));
+    for (const ir::Constant& c : p_.defs)
+      for (int i = 0; i < 4; ++i)
+        constants_[c.index][size_t(i)] = ExactlyOn(LoadConstant(c.value[i], m_), m_, grid_);
+    const bool qv = m_.quantize_color_inputs && m_.quantizes() && grid_.fixed_point;
+    for (auto& reg : colors_) reg.fill(ValueFacts::Within(0.0f, 1.0f, qv));
+  }
+
+  using Reg = std::array<ValueFacts, 4>;
+
+  std::vector<StorePlan> Run() {
+    std::vector<StorePlan> plans(p_.instructions.size(), StorePlan{false, false});
+    size_t i = 0;
+    while (i < p_.instructions.size()) {
+      const size_t count = i + 1 < p_.instructions.size() && p_.instructions[i + 1].coissue ? 2 : 1;
+      // A co-issued pair reads the registers before either half writes.
+      std::array<Reg, 2> results{};
+      for (size_t k = 0; k < count; ++k) plans[i + k] = Plan(p_.instructions[i + k], &results[k]);
+      for (size_t k = 0; k < count; ++k) Write(p_.instructions[i + k], results[k]);
+      i += count;
+    }
+    return plans;
+  }
+
+ private:
+  const ir::Program& p_;
+  const NumericModel& m_;
+  const GridFacts grid_;
+  const bool v14_;
+  std::array<Reg, 6> temps_{};
+  std::array<Reg, 6> textures_{};
+  std::array<Reg, 8> constants_{};
+  std::array<Reg, 2> colors_{};
+
+  Reg* File(ir::Register r) {
+    switch (r.file) {
+      case ir::RegFile::kTemp:
+        return r.index < temps_.size() ? &temps_[r.index] : nullptr;
+      case ir::RegFile::kTexture:
+        return !v14_ && r.index < textures_.size() ? &textures_[r.index] : nullptr;
+      case ir::RegFile::kConst:
+        return r.index < constants_.size() ? &constants_[r.index] : nullptr;
+      case ir::RegFile::kInput:
+        return r.index < colors_.size() ? &colors_[r.index] : nullptr;
+    }
+    return nullptr;
+  }
+
+  ValueFacts Source(const ir::SrcOperand& s, int channel) {
+    const Reg* reg = File(s.reg);
+    if (!reg) return ValueFacts::Unknown();
+    const ValueFacts x = (*reg)[size_t(ir::SwizzleComponent(s.swizzle, channel))];
+    return ModifiedFacts(x, s.mod, m_, grid_);
+  }
+
+  StorePlan Plan(const ir::Instruction& inst, Reg* result) {
+    const bool quantize = m_.quantize_register_writes && m_.quantizes();
+    const StorePlan full{m_.clamp_range, quantize};
+    result->fill(ValueFacts::Unknown());
+    if (!inst.has_dst || inst.op == Opcode::kNop) return StorePlan{false, false};
+    if (ir::IsTexture(inst.op)) return full;
+    ValueFacts src[3][4];
+    for (int s = 0; s < inst.num_src && s < 3; ++s)
+      for (int c = 0; c < 4; ++c) src[s][c] = Source(inst.src[size_t(s)], c);
+    StorePlan plan{false, false};
+    for (int c = 0; c < 4; ++c) {
+      const ValueFacts x = ResultFacts(inst, src, c, grid_);
+      (*result)[size_t(c)] = x;
+      if (!(inst.dst.mask & (1u << c))) continue;
+      if (m_.clamp_range && (!Bounded(x) || x.lo < m_.range_min || x.hi > m_.range_max))
+        plan.clamp = true;
+      if (quantize && !x.on_grid) plan.quantize = true;
+    }
+    return plan;
+  }
+
+  void Write(const ir::Instruction& inst, const Reg& result) {
+    if (!inst.has_dst || inst.op == Opcode::kNop) return;
+    Reg* reg = File(inst.dst.reg);
+    if (!reg || inst.dst.reg.file == ir::RegFile::kConst ||
+        inst.dst.reg.file == ir::RegFile::kInput)
+      return;
+    // Texture instructions: every register value is 0 or a Store result, so the stored facts
+    // of an unknown value hold whatever they write (or leave).
+    const bool texture = ir::IsTexture(inst.op);
+    for (int c = 0; c < 4; ++c) {
+      if (!(inst.dst.mask & (1u << c))) continue;
+      (*reg)[size_t(c)] = Stored(texture ? ValueFacts::Unknown() : result[size_t(c)], m_, grid_);
+    }
+  }
+};
+
+}  // namespace
+
+ValueFacts ValueFacts::Unknown() {
+  return ValueFacts{-kInf, kInf, true, false};
+}
+
+ValueFacts ValueFacts::Exactly(float x, const NumericModel& m) {
+  return ExactlyOn(x, m, CheckGrid(m));
+}
+
+ValueFacts ValueFacts::Within(float lo, float hi, bool on_grid) {
+  return ValueFacts{lo, hi, false, on_grid};
+}
+
+GridFacts CheckGrid(const NumericModel& m) {
+  GridFacts g;
+  if (!m.quantizes() || !m.clamp_range || !std::isfinite(m.range_min) ||
+      !std::isfinite(m.range_max) || !(m.range_min < m.range_max))
+    return g;
+  const double kmin = std::ceil(double(m.range_min) * m.scale);
+  const double kmax = std::floor(double(m.range_max) * m.scale);
+  if (!(kmax - kmin < double(1 << 18))) return g;
+  const QuantizeStep step = QuantizeStepOf(m.scale);
+  auto on_grid = [&](float x) {
+    const double k = double(x) * m.scale;
+    return k == std::round(k) && Dequantize(float(k), step) == x;
+  };
+  bool fixed = on_grid(m.range_min) && on_grid(m.range_max) && on_grid(0.0f) && on_grid(1.0f);
+  bool neg = true, dbl = true;
+  for (double k = kmin; k <= kmax && fixed; ++k) {
+    const float d = Dequantize(float(k), step);
+    if (Quantize(d, m) != d) fixed = false;
+    if (-k >= kmin && -k <= kmax && Dequantize(float(-k), step) != -d) neg = false;
+    for (double f = 2; f <= 8; f *= 2)
+      if (k * f >= kmin && k * f <= kmax && Dequantize(float(k * f), step) != d * float(f))
+        dbl = false;
+  }
+  g.fixed_point = fixed;
+  g.negation = fixed && neg;
+  g.doubling = fixed && dbl;
+  return g;
+}
+
+ValueFacts ModifiedFacts(ValueFacts x, ir::SrcMod mod, const NumericModel& m,
+                         const GridFacts& grid) {
+  if (!Bounded(x)) return ValueFacts::Unknown();
+  const float a = ApplySrcMod(x.lo, mod), b = ApplySrcMod(x.hi, mod);
+  ValueFacts r = Range(std::min(a, b), std::max(a, b), false);
+  switch (mod) {
+    case ir::SrcMod::kNone:
+    case ir::SrcMod::kDz:
+    case ir::SrcMod::kDw:
+      r.on_grid = x.on_grid;
+      break;
+    case ir::SrcMod::kNeg:
+      // -x of a value beyond an asymmetric range may land inside it, off the grid.
+      r.on_grid = x.on_grid && grid.negation && InRange(x, m);
+      break;
+    default:
+      // bias, bx2, comp, x2: their constants (0.5, 1) or results need not be grid values
+      // bit for bit; _x2 may leave the range.
+      break;
+  }
+  return r;
+}
+
+ValueFacts ResultFacts(const ir::Instruction& inst, const ValueFacts (&src)[3][4], int channel,
+                       const GridFacts& grid) {
+  const int c = channel;
+  ValueFacts x;
+  switch (inst.op) {
+    case Opcode::kMov:
+      x = src[0][c];
+      break;
+    case Opcode::kAdd:
+      x = Add(src[0][c], src[1][c]);
+      break;
+    case Opcode::kSub:
+      x = Sub(src[0][c], src[1][c]);
+      break;
+    case Opcode::kMul:
+      x = Mul(src[0][c], src[1][c]);
+      break;
+    case Opcode::kMad:
+      x = Add(Mul(src[0][c], src[1][c]), src[2][c]);
+      break;
+    case Opcode::kLrp: {
+      const ValueFacts one = ValueFacts::Within(1.0f, 1.0f, false);
+      x = Add(Mul(src[0][c], src[1][c]), Mul(Sub(one, src[0][c]), src[2][c]));
+      break;
+    }
+    case Opcode::kDp3:
+    case Opcode::kDp4:
+      x = Add(Add(Mul(src[0][0], src[1][0]), Mul(src[0][1], src[1][1])), Mul(src[0][2], src[1][2]));
+      if (inst.op == Opcode::kDp4) x = Add(x, Mul(src[0][3], src[1][3]));
+      break;
+    case Opcode::kCnd:
+    case Opcode::kCmp:
+      x = Union(src[1][c], src[2][c]);
+      break;
+    default:
+      return ValueFacts::Unknown();
+  }
+  if (inst.shift != 0) x = Scale(x, ShiftFactor(inst.shift), grid);
+  if (inst.saturate) x = Saturated(x, grid);
+  return x;
+}
+
+std::vector<StorePlan> PlanStores(const ir::Program& program, const NumericModel& model) {
+  return Analysis(program, model).Run();
+}
+
+}  // namespace ps1x::sem

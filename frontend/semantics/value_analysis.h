@@ -1,0 +1,76 @@
+// Value analysis: what is known, before it runs, about every value a program computes under a
+// NumericModel, and which steps of each register write (semantics.h Store: range clamp, then
+// quantization) provably cannot change the value.
+//
+// Per register component the analysis tracks an interval [lo, hi], whether the value may be
+// NaN, and whether it is known to lie on the quantization grid once clamped to the model's
+// range, i.e. to be exactly Dequantize(k) for an integer code k (the form Quantize returns). It
+// follows the float32 operations of semantics.h in their order: evaluated at the ends of the
+// intervals with the same round-to-nearest operations, each monotone in each argument, the bounds
+// enclose every result the executors can compute (the analysis is built with -ffp-contract=off, as
+// they are).
+//
+// A write's clamp is dropped when the value's interval lies inside the range and it cannot be
+// NaN (the clamp returns such a value unchanged); its quantization is dropped when the
+// clamped value is on the grid (Quantize returns a grid value unchanged, GridFacts). Only -0 and +0
+// may then differ, which no output shows (semantics.h: -0 is never visible). What the analysis
+// cannot bound stays unknown and keeps the whole Store; texture instructions always keep it.
+#pragma once
+
+#include <vector>
+
+#include "frontend/ir/program.h"
+#include "frontend/semantics/numeric_model.h"
+
+namespace ps1x::sem {
+
+/// What is known of one float value.
+struct ValueFacts {
+  float lo = 0;  ///< every value is in [lo, hi] ...
+  float hi = 0;
+  bool maybe_nan = true;  ///< ... or NaN, when this is set
+  bool on_grid = false;   ///< the value clamped to the model's range is Dequantize(k)
+
+  /// Nothing is known.
+  static ValueFacts Unknown();
+  /// Exactly `x` (on the grid when Quantize returns it unchanged under `m`).
+  static ValueFacts Exactly(float x, const NumericModel& m);
+  /// Any value in [lo, hi], never NaN.
+  static ValueFacts Within(float lo, float hi, bool on_grid);
+  bool operator==(const ValueFacts&) const = default;
+};
+
+/// The exhaustive facts about the grid of a model that the rules rely on, checked for every
+/// code k in the model's range: Quantize(Dequantize(k)) == Dequantize(k) (the grid is a fixed
+/// point of Quantize), Dequantize(-k) == -Dequantize(k) (negation stays on the grid),
+/// Dequantize(k * 2^s) == Dequantize(k) * 2^s for s = 1..3 (so do _x2/_x4/_x8), and the bounds
+/// of the clamps (the range, 0 and 1) are grid values. A model whose range holds more than
+/// 2^18 codes, or that does not quantize, gets all false.
+struct GridFacts {
+  bool fixed_point = false;
+  bool negation = false;
+  bool doubling = false;
+};
+GridFacts CheckGrid(const NumericModel& model);
+
+/// What each register write needs of its Store.
+struct StorePlan {
+  bool clamp = true;     ///< the range clamp can change the value
+  bool quantize = true;  ///< the quantization can change the value
+};
+
+/// One StorePlan per instruction of `program` (index = instruction index), for a program that
+/// ir::Verify accepts at kExecutable. Instructions that write nothing, and every step the
+/// model does not enable, get false. Texture instructions keep every enabled step.
+std::vector<StorePlan> PlanStores(const ir::Program& program, const NumericModel& model);
+
+/// The facts of one arithmetic result component before its Store, for tests: instruction
+/// `inst` with source facts `src[s][c]` (after swizzle and modifier, per channel c).
+ValueFacts ResultFacts(const ir::Instruction& inst, const ValueFacts (&src)[3][4], int channel,
+                       const GridFacts& grid);
+
+/// The facts of a source component after its modifier (for tests).
+ValueFacts ModifiedFacts(ValueFacts x, ir::SrcMod mod, const NumericModel& model,
+                         const GridFacts& grid);
+
+}  // namespace ps1x::sem

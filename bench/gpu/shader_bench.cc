@@ -26,7 +26,7 @@ std::optional<ir::Program> Parse(std::string_view name, std::string_view text, s
 std::optional<TranslatedShader> Translate(std::string_view name, std::string_view text,
                                           std::string_view precision,
                                           const backend::SamplerVariant& variant,
-                                          std::string* error) {
+                                          std::string* error, bool optimize) {
   SourceFile file{std::string(name), std::string(text)};
   FrontendResult r = CompileText(file);
   if (!r.program) {
@@ -44,6 +44,7 @@ std::optional<TranslatedShader> Translate(std::string_view name, std::string_vie
   glsl::Options options;
   options.model = out.model;
   options.variant = variant;
+  options.optimize = optimize;
   Diagnostics diags;
   std::optional<glsl::Output> generated = glsl::Generate(out.program, options, diags);
   std::optional<std::vector<uint32_t>> words;

@@ -26,13 +26,13 @@ struct TranslatedShader {
   std::vector<uint32_t> spirv;
 };
 
-/// Parses and validates `text`, resolves `precision` for its version, writes the GLSL and
-/// compiles it to validated SPIR-V. On failure returns nullopt and sets `error` to the
-/// formatted diagnostics.
+/// Parses and validates `text`, resolves `precision` for its version, writes the GLSL (with
+/// the value analysis unless `optimize` is off) and compiles it to validated SPIR-V. On
+/// failure returns nullopt and sets `error` to the formatted diagnostics.
 std::optional<TranslatedShader> Translate(std::string_view name, std::string_view text,
                                           std::string_view precision,
                                           const backend::SamplerVariant& variant,
-                                          std::string* error);
+                                          std::string* error, bool optimize = true);
 
 /// Parses and validates `text` only (for the reference interpreter).
 std::optional<ir::Program> Parse(std::string_view name, std::string_view text, std::string* error);

@@ -4,6 +4,9 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <mutex>
+#include <tuple>
 
 #include "frontend/ir/opcodes.h"
 #include "frontend/semantics/semantics.h"
@@ -204,7 +207,9 @@ ValueFacts ValueFacts::Within(float lo, float hi, bool on_grid) {
   return ValueFacts{lo, hi, false, on_grid};
 }
 
-GridFacts CheckGrid(const NumericModel& m) {
+namespace {
+
+GridFacts ComputeGrid(const NumericModel& m) {
   GridFacts g;
   if (!m.quantizes() || !m.clamp_range || !std::isfinite(m.range_min) ||
       !std::isfinite(m.range_max) || !(m.range_min < m.range_max))
@@ -230,6 +235,27 @@ GridFacts CheckGrid(const NumericModel& m) {
   g.fixed_point = fixed;
   g.negation = fixed && neg;
   g.doubling = fixed && dbl;
+  return g;
+}
+
+}  // namespace
+
+GridFacts CheckGrid(const NumericModel& m) {
+  // The exhaustive check takes up to a millisecond (fixed12: 65,536 codes); a process sees few
+  // distinct grids, so each is checked once.
+  if (std::isnan(m.scale) || std::isnan(m.range_min) || std::isnan(m.range_max))
+    return ComputeGrid(m);  // no order for the key; such a model has no grid facts anyway
+  using Key = std::tuple<float, float, float, Rounding, bool>;
+  static std::mutex mutex;
+  static std::map<Key, GridFacts> known;
+  const Key key{m.scale, m.range_min, m.range_max, m.rounding, m.clamp_range};
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (auto it = known.find(key); it != known.end()) return it->second;
+  }
+  const GridFacts g = ComputeGrid(m);
+  std::lock_guard<std::mutex> lock(mutex);
+  if (known.size() < 64) known.emplace(key, g);
   return g;
 }
 

@@ -26,9 +26,8 @@ using ps1x::article::IdealImage;
 
 bool Write(const std::string& path, int w, int h, std::vector<uint8_t> rgba) {
   for (size_t i = 3; i < rgba.size(); i += 4) rgba[i] = 255;
-  std::string error;
-  if (!ps1x::scene::WriteRgba8Image(path, w, h, rgba.data(), &error)) {
-    std::fprintf(stderr, "%s: %s\n", path.c_str(), error.c_str());
+  if (ps1x::Status written = ps1x::scene::WriteRgba8Image(path, w, h, rgba.data()); !written) {
+    std::fprintf(stderr, "%s: %s\n", path.c_str(), written.error().message.c_str());
     return false;
   }
   return true;
@@ -63,9 +62,9 @@ int main(int argc, char** argv) {
     for (const char* profile : {"fixed8", "float"}) {
       auto model = ps1x::ResolveNumericModel(profile, s.program.version.code());
       ps1x::interp::Output out;
-      std::string message = ps1x::scene::RenderReference(s, *model, &out);
-      if (!message.empty()) {
-        std::fprintf(stderr, "%s: %s\n", path.c_str(), message.c_str());
+      ps1x::Status rendered = ps1x::scene::RenderReference(s, *model, &out);
+      if (!rendered) {
+        std::fprintf(stderr, "%s: %s\n", path.c_str(), rendered.error().message.c_str());
         status = 1;
         continue;
       }

@@ -44,7 +44,6 @@ SceneResult RunLoaded(scene::LoadResult loaded, const SceneOptions& options, Dev
   const scene::LoadedScene& ls = *loaded.scene;
   const std::string name =
       options.precision.empty() ? scene::ScenePrecisions(ls.scene).front() : options.precision;
-  std::string error;
   Result<NumericModel> model = ResolveNumericModel(name, ls.program.version.code());
   if (!model) {
     r.status = RunStatus::kInvalidInput;
@@ -56,10 +55,9 @@ SceneResult RunLoaded(scene::LoadResult loaded, const SceneOptions& options, Dev
   std::vector<uint8_t> covered;
   if (options.backend == Backend::kReference) {
     r.device = "reference";
-    error = scene::RenderReference(ls, *model, &out);
-    if (!error.empty()) {
+    if (Status rendered = scene::RenderReference(ls, *model, &out); !rendered) {
       r.status = RunStatus::kInvalidInput;
-      r.error = error;
+      r.error = rendered.error().message;
       return r;
     }
     covered = ls.covered;
@@ -194,7 +192,6 @@ std::vector<CheckResult> CheckUnguarded(const std::string& path, const CheckOpti
   std::vector<std::string> names =
       options.precisions.empty() ? scene::ScenePrecisions(ls.scene) : options.precisions;
   for (const std::string& name : names) {
-    std::string error;
     Result<NumericModel> model = ResolveNumericModel(name, ls.program.version.code());
     if (!model) {
       fail(RunStatus::kInvalidInput, name,
@@ -202,11 +199,10 @@ std::vector<CheckResult> CheckUnguarded(const std::string& path, const CheckOpti
       continue;
     }
     compare::CheckResult r;
-    compare::GpuStatus s =
-        compare::CrossCheck(ls, *model, runner, compare::CheckOptions{}, &r, &error);
-    if (s != compare::GpuStatus::kOk) {
-      fail(s == compare::GpuStatus::kNoDevice ? RunStatus::kNoDevice : RunStatus::kInvalidInput,
-           Describe(*model), error);
+    Status s = compare::CrossCheck(ls, *model, runner, compare::CheckOptions{}, &r);
+    if (!s) {
+      fail(s.error().kind == ErrorKind::kNoDevice ? RunStatus::kNoDevice : RunStatus::kInvalidInput,
+           Describe(*model), s.error().message);
       continue;
     }
     CheckResult c;

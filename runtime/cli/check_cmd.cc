@@ -117,15 +117,14 @@ SceneOutcome CheckScene(const std::string& path, const CheckOptions& o,
       continue;
     }
     compare::CheckResult result;
-    std::string error;
-    compare::GpuStatus status =
-        compare::CrossCheck(ls, *model, runner, compare::CheckOptions{}, &result, &error);
-    if (status == compare::GpuStatus::kNoDevice) {
+    Status checked = compare::CrossCheck(ls, *model, runner, compare::CheckOptions{}, &result);
+    if (!checked && checked.error().kind == ErrorKind::kNoDevice) {
       r.no_device = true;
-      r.no_device_message = error;
+      r.no_device_message = checked.error().message;
       return r;
     }
-    if (status != compare::GpuStatus::kOk) {
+    if (!checked) {
+      const std::string& error = checked.error().message;
       r.err += path + ": " + Describe(*model) + ": error: " + error + "\n";
       r.Error(path, Describe(*model), error);
       r.Raise(kExitInvalidInput);
@@ -189,19 +188,17 @@ int CheckCommand(const CheckOptions& o) {
   report_options.replace = o.replace;
   if (!o.report.empty()) {
     // Refused before any work is done; checked again when the report is moved into place.
-    std::string error;
-    if (!compare::CheckReportFolder(o.report, report_options, &error))
-      return Fail(kExitUsage, error);
+    if (Status usable = compare::CheckReportFolder(o.report, report_options); !usable)
+      return Fail(kExitUsage, usable.error().message);
   }
 
   // Scenes are checked in parallel; the draws share the one device and are serialized, while
   // loading, the reference interpreter and the comparison run on every core.
   const compare::GpuRunner device_runner = compare::VulkanRunner();
   std::mutex device_mutex;
-  const compare::GpuRunner runner = [&](const compare::GpuRequest& req, compare::GpuRun* run,
-                                        std::string* error) {
+  const compare::GpuRunner runner = [&](const compare::GpuRequest& req) {
     std::lock_guard<std::mutex> lock(device_mutex);
-    return device_runner(req, run, error);
+    return device_runner(req);
   };
 
   const size_t total = o.scenes.size();
@@ -254,9 +251,8 @@ int CheckCommand(const CheckOptions& o) {
   }
   if (!o.json && !results.empty()) std::printf("device: %s\n", results.front().device.c_str());
   if (!o.report.empty()) {
-    std::string error;
-    if (!compare::WriteReport(o.report, results, report_options, &error)) {
-      Fail(kExitUsage, error);
+    if (Status written = compare::WriteReport(o.report, results, report_options); !written) {
+      Fail(kExitUsage, written.error().message);
       rc = kExitUsage;
     }
   }

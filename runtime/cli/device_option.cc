@@ -15,21 +15,19 @@ void AddDeviceOption(CLI::App* sub, std::string* selection) {
                   "(default: $PS1X_DEVICE, else the first usable device)");
 }
 
-bool ApplyDeviceOption(const std::string& selection, std::string* error) {
+Status ApplyDeviceOption(const std::string& selection) {
   if (!selection.empty()) {
     vulkan::ContextOptions options;
-    if (!vulkan::ParseDeviceSelection(selection, &options, error)) {
-      *error = "--device: " + *error;
-      return false;
-    }
+    if (Status parsed = vulkan::ParseDeviceSelection(selection, &options); !parsed)
+      return Error{parsed.error().kind, "--device: " + parsed.error().message};
   }
   vulkan::SelectProcessDevice(selection);
-  return true;
+  return {};
 }
 
 int ApplyDeviceOptionOrFail(const std::string& selection) {
-  std::string error;
-  if (!ApplyDeviceOption(selection, &error)) return Fail(kExitUsage, error);
+  if (Status applied = ApplyDeviceOption(selection); !applied)
+    return Fail(kExitUsage, applied.error().message);
   return kExitOk;
 }
 

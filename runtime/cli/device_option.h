@@ -6,6 +6,8 @@
 
 #include <string>
 
+#include "frontend/support/result.h"
+
 namespace CLI {
 class App;
 }
@@ -16,8 +18,8 @@ namespace ps1x::cli {
 void AddDeviceOption(CLI::App* sub, std::string* selection);
 
 /// Makes `selection` (or PS1X_DEVICE when it is empty) the device of this process's draws.
-/// Returns false with a one-sentence `error` for a selection that cannot name a device.
-bool ApplyDeviceOption(const std::string& selection, std::string* error);
+/// Fails with a one-sentence message for a selection that cannot name a device.
+Status ApplyDeviceOption(const std::string& selection);
 
 /// ApplyDeviceOption for a command: returns kExitOk, or prints "ps1x: error: ..." for a
 /// selection that cannot name a device and returns kExitUsage.

@@ -71,9 +71,7 @@ std::string ImagePathFor(const std::string& path, const std::string& name, bool 
 }  // namespace
 
 scene::ImageReader BudgetedImageReader(int64_t max_pixels) {
-  return [max_pixels](const std::string& path, scene::Image* image, std::string* error) {
-    return scene::ReadImageWithin(path, max_pixels, image, error);
-  };
+  return [max_pixels](const std::string& path) { return scene::ReadImageWithin(path, max_pixels); };
 }
 
 void AddBudgetOptions(CLI::App* sub, int64_t* max_frame_pixels, int64_t* max_image_pixels) {
@@ -167,19 +165,19 @@ int RunSceneCommand(const RunOptions& o) {
     RunRecord r;
     r.profile = Describe(model);
     if (o.backend == "vulkan") {
-      std::string error;
-      int rc = RunSceneOnVulkan(ls, model, o.repeat, &r.frame, &r.times_ms, &error, &r.covered);
-      if (rc != kExitOk) {
-        std::fprintf(stderr, "ps1x: error: %s\n", error.c_str());
-        return rc;
+      Status drawn = RunSceneOnVulkan(ls, model, o.repeat, &r.frame, &r.times_ms, &r.covered);
+      if (!drawn) {
+        std::fprintf(stderr, "ps1x: error: %s\n", drawn.error().message.c_str());
+        return drawn.error().kind == ErrorKind::kNoDevice ? kExitNoDevice : kExitInvalidInput;
       }
     } else {
       for (int i = 0; i < o.repeat; ++i) {
         auto t0 = std::chrono::steady_clock::now();
-        std::string error = scene::RenderReference(ls, model, &r.frame);
+        Status rendered = scene::RenderReference(ls, model, &r.frame);
         auto t1 = std::chrono::steady_clock::now();
-        if (!error.empty()) {
-          std::fprintf(stderr, "%s: error: %s\n", o.scene.c_str(), error.c_str());
+        if (!rendered) {
+          std::fprintf(stderr, "%s: error: %s\n", o.scene.c_str(),
+                       rendered.error().message.c_str());
           return kExitInvalidInput;
         }
         r.times_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
@@ -203,20 +201,21 @@ int RunSceneCommand(const RunOptions& o) {
       std::vector<uint8_t> pixels;
       pixels.reserve(r.frame.rgba8.size() * 4);
       for (const auto& px : r.frame.rgba8) pixels.insert(pixels.end(), px.begin(), px.end());
-      std::string error;
       const int w = r.frame.width, h = r.frame.height;
       if (o.alpha == "keep") {
-        if (!scene::WriteRgba8Image(path, w, h, pixels.data(), &error))
-          return Fail(kExitUsage, error);
+        if (Status written = scene::WriteRgba8Image(path, w, h, pixels.data()); !written)
+          return Fail(kExitUsage, written.error().message);
         continue;
       }
       // Colour as an opaque image and alpha as a grey one: shaders often write data (an
       // exponent, a mask) to alpha, which would otherwise show as a washed-out picture.
       std::vector<uint8_t> rgb, alpha;
       scene::SplitAlpha(pixels.data(), r.frame.rgba8.size(), &rgb, &alpha);
-      if (!scene::WriteImage8(path, w, h, 3, rgb.data(), &error) ||
-          !scene::WriteImage8(scene::AlphaImagePath(path), w, h, 1, alpha.data(), &error))
-        return Fail(kExitUsage, error);
+      if (Status written = scene::WriteImage8(path, w, h, 3, rgb.data()); !written)
+        return Fail(kExitUsage, written.error().message);
+      if (Status written = scene::WriteImage8(scene::AlphaImagePath(path), w, h, 1, alpha.data());
+          !written)
+        return Fail(kExitUsage, written.error().message);
     }
   }
 

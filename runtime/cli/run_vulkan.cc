@@ -15,25 +15,19 @@ std::string VulkanDeviceDescription() {
   return vulkan::DescribeDevice(vulkan::ListingOf(context->info()));
 }
 
-int RunSceneOnVulkan(const scene::LoadedScene& ls, const NumericModel& model, int repeat,
-                     interp::Output* out, std::vector<double>* times_ms, std::string* error,
-                     std::vector<uint8_t>* covered) {
+Status RunSceneOnVulkan(const scene::LoadedScene& ls, const NumericModel& model, int repeat,
+                        interp::Output* out, std::vector<double>* times_ms,
+                        std::vector<uint8_t>* covered) {
   auto ctx = vulkan::ProcessContext();
-  if (!ctx) {
-    *error = ctx.error().message;
-    return ctx.error().kind == vulkan::ErrorKind::kNoDevice ? kExitNoDevice : kExitInvalidInput;
-  }
+  if (!ctx) return ctx.error();
   vulkan::SceneDrawOptions options;
   options.repeat = uint32_t(repeat < 1 ? 1 : repeat);
   auto drawn = vulkan::DrawScene(**ctx, ls, model, options);
-  if (!drawn) {
-    *error = drawn.error().message;
-    return drawn.error().kind == vulkan::ErrorKind::kNoDevice ? kExitNoDevice : kExitInvalidInput;
-  }
+  if (!drawn) return drawn.error();
   *out = compare::InterpreterFrame(std::move(drawn->frame));
   if (times_ms != nullptr && drawn->timing) *times_ms = drawn->timing->samples_ms;
   if (covered != nullptr) *covered = std::move(drawn->covered);
-  return kExitOk;
+  return {};
 }
 
 }  // namespace ps1x::cli

@@ -111,13 +111,13 @@ interp::Inputs InputsFromCapture(const scene::LoadedScene& scene,
   return in;
 }
 
-std::vector<TraceLine> ReferenceTrace(const scene::LoadedScene& scene, const NumericModel& model,
-                                      const interp::Inputs& inputs, int x, int y,
-                                      std::string* error) {
+Result<std::vector<TraceLine>> ReferenceTrace(const scene::LoadedScene& scene,
+                                              const NumericModel& model,
+                                              const interp::Inputs& inputs, int x, int y) {
   std::vector<TraceLine> lines;
   interp::Trace trace;
-  *error = interp::TracePixel(scene.program, model, inputs, x, y, &trace);
-  if (!error->empty()) return lines;
+  std::string error = interp::TracePixel(scene.program, model, inputs, x, y, &trace);
+  if (!error.empty()) return Error{ErrorKind::kInvalidInput, error};
   for (const interp::TraceStep& step : trace.steps) {
     if (step.index >= scene.program.instructions.size()) continue;
     const ir::Instruction& inst = scene.program.instructions[step.index];
@@ -135,8 +135,8 @@ std::vector<TraceLine> ReferenceTrace(const scene::LoadedScene& scene, const Num
   return lines;
 }
 
-GpuStatus CrossCheck(const scene::LoadedScene& ls, const NumericModel& model, const GpuRunner& gpu,
-                     const CheckOptions& options, CheckResult* result, std::string* error) {
+Status CrossCheck(const scene::LoadedScene& ls, const NumericModel& model, const GpuRunner& gpu,
+                  const CheckOptions& options, CheckResult* result) {
   CheckResult& r = *result;
   r = CheckResult{};
   r.scene = ls.scene.path;
@@ -155,9 +155,9 @@ GpuStatus CrossCheck(const scene::LoadedScene& ls, const NumericModel& model, co
   request.model = &model;
   request.stages = ls.stages;
   request.capture_inputs = true;
-  GpuRun run;
-  GpuStatus status = gpu(request, &run, error);
-  if (status != GpuStatus::kOk) return status;
+  Result<GpuRun> ran = gpu(request);
+  if (!ran) return ran.error();
+  GpuRun& run = *ran;
   r.device = run.device;
   r.notes = run.notes;
   r.inputs_captured = !run.inputs.empty();
@@ -166,15 +166,15 @@ GpuStatus CrossCheck(const scene::LoadedScene& ls, const NumericModel& model, co
   const interp::Inputs captured = InputsFromCapture(ls, run.inputs);
   std::string message = interp::Run(ls.program, model, captured, &r.reference);
   if (!message.empty()) {
-    *error = "the reference interpreter cannot run the shader: " + message;
-    return GpuStatus::kInvalidInput;
+    return Error{ErrorKind::kInvalidInput,
+                 "the reference interpreter cannot run the shader: " + message};
   }
   const size_t n = size_t(r.width) * size_t(r.height);
   const bool mesh = ls.mesh.has_value();
   if (mesh) {
     if (run.covered.size() != n) {
-      *error = "the GPU draw of the scene's mesh returned no coverage mask";
-      return GpuStatus::kInvalidInput;
+      return Error{ErrorKind::kInvalidInput,
+                   "the GPU draw of the scene's mesh returned no coverage mask"};
     }
     r.has_geometry = true;
     // Pixels the GPU's mesh leaves uncovered show the clear colour on both sides.
@@ -187,8 +187,9 @@ GpuStatus CrossCheck(const scene::LoadedScene& ls, const NumericModel& model, co
   }
   r.gpu = std::move(run.frame);
   DiffOptions diff_options{r.tolerance_8bit, r.depth_tolerance};
-  r.diff = DiffFrames(r.reference, r.gpu, diff_options, error);
-  if (!error->empty()) return GpuStatus::kInvalidInput;
+  Result<DiffResult> diffed = DiffFrames(r.reference, r.gpu, diff_options);
+  if (!diffed) return Error{ErrorKind::kInvalidInput, diffed.error().message};
+  r.diff = std::move(*diffed);
 
   // 3. Rasterization: captured inputs against the analytic gradient, and the reference's
   //    output on the analytic inputs against its output on the captured ones.
@@ -219,11 +220,10 @@ GpuStatus CrossCheck(const scene::LoadedScene& ls, const NumericModel& model, co
     // With geometry the analytic side is the reference rasterizer: its inputs and coverage.
     if (message.empty() && mesh) scene::ApplyCoverage(ls.covered, ls.scene.clear, &analytic_out);
     if (message.empty()) {
-      std::string e;
-      DiffResult rd = DiffFrames(r.reference, analytic_out, DiffOptions{0, 0.0f}, &e);
-      if (e.empty()) {
-        r.rasterization_pixels = rd.mismatched;
-        r.rasterization_max_diff_8bit = rd.max_abs_diff_8bit;
+      Result<DiffResult> rd = DiffFrames(r.reference, analytic_out, DiffOptions{0, 0.0f});
+      if (rd) {
+        r.rasterization_pixels = rd->mismatched;
+        r.rasterization_max_diff_8bit = rd->max_abs_diff_8bit;
       }
     }
   }
@@ -267,10 +267,11 @@ GpuStatus CrossCheck(const scene::LoadedScene& ls, const NumericModel& model, co
     GpuRequest point_request = request;
     point_request.stages = WithLinearAsPoint(ls.stages);
     GpuRun point_run;
-    std::string point_error;
     interp::Output ref_point;
-    bool have_point = gpu(point_request, &point_run, &point_error) == GpuStatus::kOk;
+    Result<GpuRun> point_ran = gpu(point_request);
+    bool have_point = point_ran.ok();
     if (have_point) {
+      point_run = std::move(*point_ran);
       interp::Inputs point_inputs = InputsFromCapture(ls, point_run.inputs);
       point_inputs.stages = point_request.stages;
       have_point = interp::Run(ls.program, model, point_inputs, &ref_point).empty();
@@ -313,7 +314,7 @@ GpuStatus CrossCheck(const scene::LoadedScene& ls, const NumericModel& model, co
     ExplainFirstMismatch(ls, model, gpu, request, captured, r.gpu.rgba8[i], r.shader, &fm);
     r.first_mismatch = std::move(fm);
   }
-  return GpuStatus::kOk;
+  return {};
 }
 
 }  // namespace ps1x::compare

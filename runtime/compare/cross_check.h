@@ -40,6 +40,7 @@
 #include <vector>
 
 #include "frontend/semantics/numeric_model.h"
+#include "frontend/support/result.h"
 #include "runtime/compare/diff.h"
 #include "runtime/compare/divergence.h"
 #include "runtime/compare/gpu_trace.h"
@@ -81,14 +82,10 @@ struct GpuRun {
   std::string trace_error;
 };
 
-enum class GpuStatus {
-  kOk,
-  kNoDevice,      ///< no usable device (CLI exit code 4)
-  kInvalidInput,  ///< the scene cannot be drawn (CLI exit code 1)
-};
-
-/// Draws a request; on failure sets `error` to a one-sentence message.
-using GpuRunner = std::function<GpuStatus(const GpuRequest&, GpuRun*, std::string* error)>;
+/// Draws a request. On failure an error with a one-sentence message: ErrorKind::kNoDevice when
+/// there is no usable device (CLI exit code 4), another kind when the scene cannot be drawn
+/// (CLI exit code 1).
+using GpuRunner = std::function<Result<GpuRun>(const GpuRequest&)>;
 
 /// Per-channel 8-bit tolerance of a profile: 0 when it clamps or quantizes, else 1.
 int ToleranceFor(const NumericModel& model);
@@ -171,11 +168,11 @@ struct CheckOptions {
   bool classify_filtering = true;
 };
 
-/// Runs the cross-check. Returns GpuStatus::kOk with `result` filled (passed or not), or the
-/// GPU's failure (kInvalidInput also for a reference that cannot run) with `error` set.
-GpuStatus CrossCheck(const scene::LoadedScene& scene, const NumericModel& model,
-                     const GpuRunner& gpu, const CheckOptions& options, CheckResult* result,
-                     std::string* error);
+/// Runs the cross-check. Succeeds with `result` filled (passed or not), or fails with the GPU
+/// runner's error (ErrorKind::kNoDevice when there is no device) or an
+/// ErrorKind::kInvalidInput error (also for a reference that cannot run).
+Status CrossCheck(const scene::LoadedScene& scene, const NumericModel& model, const GpuRunner& gpu,
+                  const CheckOptions& options, CheckResult* result);
 
 /// Builds the interpreter's inputs for `scene` with the captured arrays in place of the
 /// scene's own (inputs not captured keep the scene's values). The result points into
@@ -184,8 +181,8 @@ interp::Inputs InputsFromCapture(const scene::LoadedScene& scene,
                                  const std::vector<CapturedInput>& captured);
 
 /// The reference trace of pixel (x, y), one line per instruction.
-std::vector<TraceLine> ReferenceTrace(const scene::LoadedScene& scene, const NumericModel& model,
-                                      const interp::Inputs& inputs, int x, int y,
-                                      std::string* error);
+Result<std::vector<TraceLine>> ReferenceTrace(const scene::LoadedScene& scene,
+                                              const NumericModel& model,
+                                              const interp::Inputs& inputs, int x, int y);
 
 }  // namespace ps1x::compare

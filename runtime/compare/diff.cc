@@ -38,16 +38,16 @@ PixelPair PairAt(const interp::Output& reference, const interp::Output& gpu, int
   return p;
 }
 
-DiffResult DiffFrames(const interp::Output& reference, const interp::Output& gpu,
-                      const DiffOptions& options, std::string* error) {
+Result<DiffResult> DiffFrames(const interp::Output& reference, const interp::Output& gpu,
+                              const DiffOptions& options) {
   DiffResult d;
   const size_t n = size_t(reference.width) * size_t(reference.height);
   if (reference.width != gpu.width || reference.height != gpu.height ||
       reference.rgba8.size() != n || gpu.rgba8.size() != n) {
-    *error = "the frames differ in size (reference " + std::to_string(reference.width) + "x" +
-             std::to_string(reference.height) + ", gpu " + std::to_string(gpu.width) + "x" +
-             std::to_string(gpu.height) + ")";
-    return {};
+    return Error{ErrorKind::kInvalidRequest,
+                 "the frames differ in size (reference " + std::to_string(reference.width) + "x" +
+                     std::to_string(reference.height) + ", gpu " + std::to_string(gpu.width) + "x" +
+                     std::to_string(gpu.height) + ")"};
   }
   d.width = reference.width;
   d.height = reference.height;

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "frontend/support/result.h"
 #include "runtime/interpreter/interpreter.h"
 #include "runtime/scene/scene.h"
 
@@ -61,10 +62,10 @@ struct DiffResult {
   std::optional<PixelPair> first_mismatch;  ///< the first in row-major order
 };
 
-/// Compares `gpu` against `reference`. The frames must have the same size (else `error` is
-/// set and an empty result is returned). A frame without a discard mask keeps every pixel.
-DiffResult DiffFrames(const interp::Output& reference, const interp::Output& gpu,
-                      const DiffOptions& options, std::string* error);
+/// Compares `gpu` against `reference`. The frames must have the same size (else an
+/// ErrorKind::kInvalidRequest error). A frame without a discard mask keeps every pixel.
+Result<DiffResult> DiffFrames(const interp::Output& reference, const interp::Output& gpu,
+                              const DiffOptions& options);
 
 /// Both frames' values at pixel (x, y) (inside both frames).
 PixelPair PairAt(const interp::Output& reference, const interp::Output& gpu, int x, int y);

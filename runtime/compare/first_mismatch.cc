@@ -37,14 +37,14 @@ void ExplainFirstMismatch(const scene::LoadedScene& scene, const NumericModel& m
                           const interp::Inputs& captured, const std::array<uint8_t, 4>& gpu_rgba8,
                           const std::string& shader, FirstMismatch* fm) {
   const int x = fm->pixel.x, y = fm->pixel.y;
-  std::string error;
-  fm->reference_trace = ReferenceTrace(scene, model, captured, x, y, &error);
-  if (!error.empty()) {
-    fm->divergence = "the reference trace failed: " + error;
+  Result<std::vector<TraceLine>> reference_trace = ReferenceTrace(scene, model, captured, x, y);
+  if (!reference_trace) {
+    fm->divergence = "the reference trace failed: " + reference_trace.error().message;
     return;
   }
+  fm->reference_trace = std::move(*reference_trace);
   interp::Trace reference;
-  error = interp::TracePixel(scene.program, model, captured, x, y, &reference);
+  std::string error = interp::TracePixel(scene.program, model, captured, x, y, &reference);
   if (!error.empty()) {
     fm->divergence = "the reference trace failed: " + error;
     return;
@@ -62,11 +62,12 @@ void ExplainFirstMismatch(const scene::LoadedScene& scene, const NumericModel& m
   traced.trace = true;
   traced.trace_x = x;
   traced.trace_y = y;
-  GpuRun run;
-  if (gpu(traced, &run, &error) != GpuStatus::kOk) {
-    fm->divergence = "the traced GPU draw failed (" + error + ")" + filtering + shown;
+  Result<GpuRun> ran = gpu(traced);
+  if (!ran) {
+    fm->divergence = "the traced GPU draw failed (" + ran.error().message + ")" + filtering + shown;
     return;
   }
+  const GpuRun& run = *ran;
   if (!run.trace) {
     fm->divergence =
         "the GPU's registers could not be traced (" +

@@ -32,23 +32,21 @@ GpuTraceRecord RecordAt(std::span<const uint8_t> bytes, uint32_t k) {
 
 }  // namespace
 
-std::optional<GpuTrace> DecodeGpuTrace(std::span<const uint8_t> bytes, size_t instructions,
-                                       std::string* error) {
+Result<GpuTrace> DecodeGpuTrace(std::span<const uint8_t> bytes, size_t instructions) {
   const size_t vec4s = backend::TraceVec4Count(uint32_t(instructions));
   if (instructions > 4096 || bytes.size() < vec4s * 16) {
-    *error = "the trace buffer holds " + std::to_string(bytes.size()) + " bytes, a trace of " +
-             std::to_string(instructions) + " instructions needs " + std::to_string(vec4s * 16);
-    return std::nullopt;
+    return Error{ErrorKind::kInvalidRequest,
+                 "the trace buffer holds " + std::to_string(bytes.size()) + " bytes, a trace of " +
+                     std::to_string(instructions) + " instructions needs " +
+                     std::to_string(vec4s * 16)};
   }
   const tex::Float4 header = Vec4At(bytes, 0);
-  if (header[0] != 1.0f) {
-    *error = "the traced fragment did not run (the pixel was not drawn)";
-    return std::nullopt;
-  }
-  if (header[1] != float(instructions)) {
-    *error = "the trace buffer is for a program of a different length";
-    return std::nullopt;
-  }
+  if (header[0] != 1.0f)
+    return Error{ErrorKind::kInvalidRequest,
+                 "the traced fragment did not run (the pixel was not drawn)"};
+  if (header[1] != float(instructions))
+    return Error{ErrorKind::kInvalidRequest,
+                 "the trace buffer is for a program of a different length"};
   GpuTrace t;
   t.initial = RecordAt(bytes, 0);
   for (uint32_t k = 1; k <= instructions; ++k) t.steps.push_back(RecordAt(bytes, k));

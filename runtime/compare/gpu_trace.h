@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "frontend/support/result.h"
 #include "runtime/interpreter/interpreter.h"
 
 namespace ps1x::compare {
@@ -32,9 +33,8 @@ struct GpuTrace {
 };
 
 /// Decodes the bytes of a trace buffer of a program with `instructions` instructions.
-/// Returns nullopt with `error` set when the buffer is too short, or when the traced
+/// Fails (ErrorKind::kInvalidRequest) when the buffer is too short, or when the traced
 /// fragment never ran (the header is still zero: the pixel was not drawn).
-std::optional<GpuTrace> DecodeGpuTrace(std::span<const uint8_t> bytes, size_t instructions,
-                                       std::string* error);
+Result<GpuTrace> DecodeGpuTrace(std::span<const uint8_t> bytes, size_t instructions);
 
 }  // namespace ps1x::compare

@@ -482,97 +482,93 @@ bool HoldsReport(const fs::path& dir) {
 }
 
 // Writes one check's images into `root`.
-bool WriteCheckImages(const fs::path& root, const CheckResult& r, size_t index,
-                      std::string* error) {
+Status WriteCheckImages(const fs::path& root, const CheckResult& r, size_t index) {
   ReportImages im = ReportImageNames(r, index);
   auto write_frame = [&](const interp::Output& o, const std::string& colour,
-                         const std::string& alpha) {
+                         const std::string& alpha) -> Status {
     if (o.width <= 0 || o.height <= 0 || o.rgba8.size() != size_t(o.width) * size_t(o.height))
-      return true;
+      return {};
     std::vector<uint8_t> px;
     px.reserve(o.rgba8.size() * 4);
     for (const auto& p : o.rgba8) px.insert(px.end(), p.begin(), p.end());
     std::vector<uint8_t> rgb, a;
     scene::SplitAlpha(px.data(), o.rgba8.size(), &rgb, &a);
-    return scene::WriteImage8((root / colour).string(), o.width, o.height, 3, rgb.data(), error) &&
-           scene::WriteImage8((root / alpha).string(), o.width, o.height, 1, a.data(), error);
+    if (Status written =
+            scene::WriteImage8((root / colour).string(), o.width, o.height, 3, rgb.data());
+        !written)
+      return written;
+    return scene::WriteImage8((root / alpha).string(), o.width, o.height, 1, a.data());
   };
-  if (!write_frame(r.reference, im.reference, im.reference_alpha)) return false;
-  if (!write_frame(r.gpu, im.gpu, im.gpu_alpha)) return false;
+  if (Status written = write_frame(r.reference, im.reference, im.reference_alpha); !written)
+    return written;
+  if (Status written = write_frame(r.gpu, im.gpu, im.gpu_alpha); !written) return written;
   const std::vector<uint8_t> heat = HeatMap(r.diff);
   if (r.diff.width > 0 && r.diff.height > 0 &&
       heat.size() == size_t(r.diff.width) * size_t(r.diff.height) * 4) {
     std::vector<uint8_t> rgb, a;
     scene::SplitAlpha(heat.data(), heat.size() / 4, &rgb, &a);
-    if (!scene::WriteImage8((root / im.diff).string(), r.diff.width, r.diff.height, 3, rgb.data(),
-                            error))
-      return false;
+    return scene::WriteImage8((root / im.diff).string(), r.diff.width, r.diff.height, 3,
+                              rgb.data());
   }
-  return true;
+  return {};
 }
 
 }  // namespace
 
-bool CheckReportFolder(const std::string& dir, const ReportWriteOptions& options,
-                       std::string* error) {
+Status CheckReportFolder(const std::string& dir, const ReportWriteOptions& options) {
   const std::string shown = io::ShowPath(dir);
-  if (dir.empty() || dir.find('\0') != std::string::npos) {
-    *error = "cannot write the report folder '" + shown + "': invalid path";
-    return false;
-  }
+  if (dir.empty() || dir.find('\0') != std::string::npos)
+    return Error{ErrorKind::kIo, "cannot write the report folder '" + shown + "': invalid path"};
   std::error_code ec;
   fs::file_status st = fs::status(dir, ec);
-  if (!fs::exists(st)) return true;
+  if (!fs::exists(st)) return {};
   if (!fs::is_directory(st)) {
-    *error = "cannot write the report folder '" + shown + "': a file of that name exists";
-    return false;
+    return Error{ErrorKind::kIo,
+                 "cannot write the report folder '" + shown + "': a file of that name exists"};
   }
-  if (fs::is_empty(dir, ec) && !ec) return true;
+  if (fs::is_empty(dir, ec) && !ec) return {};
   if (HoldsReport(dir)) {
-    if (options.replace) return true;
-    *error = "the report folder '" + shown +
-             "' holds an earlier report; pass --replace to replace it, or choose another folder";
-    return false;
+    if (options.replace) return {};
+    return Error{ErrorKind::kInvalidInput,
+                 "the report folder '" + shown +
+                     "' holds an earlier report; pass --replace to replace it, or choose "
+                     "another folder"};
   }
-  *error = "the report folder '" + shown +
-           "' is not empty and holds no ps1x report; choose a new or empty folder";
-  return false;
+  return Error{ErrorKind::kInvalidInput,
+               "the report folder '" + shown +
+                   "' is not empty and holds no ps1x report; choose a new or empty folder"};
 }
 
-bool WriteReport(const std::string& dir, const std::vector<CheckResult>& results,
-                 std::string* error) {
-  return WriteReport(dir, results, ReportWriteOptions{}, error);
+Status WriteReport(const std::string& dir, const std::vector<CheckResult>& results) {
+  return WriteReport(dir, results, ReportWriteOptions{});
 }
 
-bool WriteReport(const std::string& dir, const std::vector<CheckResult>& results,
-                 const ReportWriteOptions& options, std::string* error) {
-  if (!CheckReportFolder(dir, options, error)) return false;
+Status WriteReport(const std::string& dir, const std::vector<CheckResult>& results,
+                   const ReportWriteOptions& options) {
+  if (Status usable = CheckReportFolder(dir, options); !usable) return usable;
   const std::string shown = io::ShowPath(dir);
   fs::path target = fs::path(dir).lexically_normal();
   if (target.filename().empty()) target = target.parent_path();  // "out/" -> "out"
   const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  if (Status created = io::CreateFolder(parent.string()); !created) {
-    *error = created.error().message;
-    return false;
-  }
+  if (Status created = io::CreateFolder(parent.string()); !created) return created;
 
   // The report is built in a folder of its own beside the target...
   std::string tmpl = (parent / ("." + target.filename().string() + ".tmpXXXXXX")).string();
   std::vector<char> buf(tmpl.begin(), tmpl.end());
   buf.push_back('\0');
   if (!::mkdtemp(buf.data())) {
-    *error = "cannot write the report folder '" + shown + "': " + std::strerror(errno);
-    return false;
+    return Error{ErrorKind::kIo,
+                 "cannot write the report folder '" + shown + "': " + std::strerror(errno)};
   }
   const fs::path work(buf.data());
-  auto abandon = [&] {
+  auto abandon = [&](Error error) {
     std::error_code ignored;
     fs::remove_all(work, ignored);
     // A message about a file being built names it where it was meant to go.
     const std::string prefix = work.string() + "/";
-    for (size_t at; (at = error->find(prefix)) != std::string::npos;)
-      error->replace(at, prefix.size(), io::ShowPath(target.string()) + "/");
-    return false;
+    for (size_t at; (at = error.message.find(prefix)) != std::string::npos;)
+      error.message.replace(at, prefix.size(), io::ShowPath(target.string()) + "/");
+    return error;
   };
   ::chmod(
       work.c_str(), 0777 & ~[] {
@@ -581,22 +577,21 @@ bool WriteReport(const std::string& dir, const std::vector<CheckResult>& results
         return m;
       }());
   for (size_t i = 0; i < results.size(); ++i)
-    if (!WriteCheckImages(work, results[i], i, error)) return abandon();
+    if (Status written = WriteCheckImages(work, results[i], i); !written)
+      return abandon(written.error());
   if (Status written = io::WriteFileAtomic((work / "index.html").string(), ReportHtml(results));
-      !written) {
-    *error = written.error().message;
-    return abandon();
-  }
+      !written)
+    return abandon(written.error());
 
   // ...and moved into place whole: onto a missing or empty folder by rename, over an earlier
   // report by exchanging the two folders and removing the old one.
-  if (::rename(work.c_str(), target.c_str()) == 0) return true;
+  if (::rename(work.c_str(), target.c_str()) == 0) return {};
   int err = errno;
   if ((err == ENOTEMPTY || err == EEXIST) && options.replace && HoldsReport(target)) {
     if (::renameat2(AT_FDCWD, work.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE) == 0) {
       std::error_code ignored;
       fs::remove_all(work, ignored);  // now the earlier report
-      return true;
+      return {};
     }
     err = errno;
     if (err == EINVAL || err == ENOSYS) {
@@ -608,7 +603,7 @@ bool WriteReport(const std::string& dir, const std::vector<CheckResult>& results
         if (::rename(work.c_str(), target.c_str()) == 0) {
           std::error_code ignored;
           fs::remove_all(old.data(), ignored);
-          return true;
+          return {};
         }
         err = errno;
         ::rename(old.data(), target.c_str());  // put the earlier report back
@@ -618,14 +613,12 @@ bool WriteReport(const std::string& dir, const std::vector<CheckResult>& results
       ::rmdir(old.data());
     }
   }
-  abandon();
   if (err == ENOTEMPTY || err == EEXIST)
-    *error = "the report folder '" + shown +
-             "' was filled by another program while this report was written; nothing was "
-             "replaced";
-  else
-    *error = "cannot write the report folder '" + shown + "': " + std::strerror(err);
-  return false;
+    return abandon(Error{ErrorKind::kIo, "the report folder '" + shown +
+                                             "' was filled by another program while this "
+                                             "report was written; nothing was replaced"});
+  return abandon(Error{ErrorKind::kIo,
+                       "cannot write the report folder '" + shown + "': " + std::strerror(err)});
 }
 
 }  // namespace ps1x::compare

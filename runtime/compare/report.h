@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "frontend/support/result.h"
 #include "runtime/compare/cross_check.h"
 
 namespace ps1x::compare {
@@ -58,17 +59,15 @@ struct ReportWriteOptions {
 };
 
 /// Whether `dir` can receive a report (missing, empty, or an earlier report with
-/// options.replace). On refusal returns false and sets `error`.
-bool CheckReportFolder(const std::string& dir, const ReportWriteOptions& options,
-                       std::string* error);
+/// options.replace). On refusal an error saying why.
+Status CheckReportFolder(const std::string& dir, const ReportWriteOptions& options);
 
 /// Writes every check's PNG files (colour, alpha, diff) and index.html into `dir`. The report
 /// is built in a fresh folder beside `dir` and moved into place when complete, so `dir` always
-/// holds one whole report: never a mix of two runs, never a half-written one. On failure
-/// returns false and sets `error` (nothing is left behind).
-bool WriteReport(const std::string& dir, const std::vector<CheckResult>& results,
-                 std::string* error);
-bool WriteReport(const std::string& dir, const std::vector<CheckResult>& results,
-                 const ReportWriteOptions& options, std::string* error);
+/// holds one whole report: never a mix of two runs, never a half-written one. On failure an
+/// error (nothing is left behind).
+Status WriteReport(const std::string& dir, const std::vector<CheckResult>& results);
+Status WriteReport(const std::string& dir, const std::vector<CheckResult>& results,
+                   const ReportWriteOptions& options);
 
 }  // namespace ps1x::compare

@@ -9,16 +9,11 @@
 namespace ps1x::compare {
 namespace {
 
-GpuStatus Fail(const vulkan::Error& e, std::string* error) {
-  *error = e.message;
-  return e.kind == vulkan::ErrorKind::kNoDevice ? GpuStatus::kNoDevice : GpuStatus::kInvalidInput;
-}
-
-GpuStatus Run(vulkan::Context* given, const GpuRequest& req, GpuRun* out, std::string* error) {
+Result<GpuRun> Run(vulkan::Context* given, const GpuRequest& req) {
   vulkan::Context* context = given;
   if (context == nullptr) {
     auto ctx = vulkan::ProcessContext();
-    if (!ctx) return Fail({ctx.error().kind, "vulkan: " + ctx.error().message}, error);
+    if (!ctx) return Error{ctx.error().kind, "vulkan: " + ctx.error().message};
     context = *ctx;
   }
   const scene::LoadedScene& ls = *req.scene;
@@ -27,20 +22,26 @@ GpuStatus Run(vulkan::Context* given, const GpuRequest& req, GpuRun* out, std::s
   if (req.trace) options.trace = glsl::TraceOptions{uint32_t(req.trace_x), uint32_t(req.trace_y)};
   options.capture_inputs = req.capture_inputs;
   auto drawn = vulkan::DrawScene(*context, ls, *req.model, options);
-  if (!drawn) return Fail(drawn.error(), error);
+  if (!drawn) return drawn.error();
   vulkan::SceneDrawn& r = *drawn;
 
-  out->frame = InterpreterFrame(std::move(r.frame));
-  out->inputs.clear();
-  for (vulkan::CapturedInput& c : r.inputs) out->inputs.push_back({c.name, std::move(c.values)});
-  out->device = vulkan::DescribeDevice(vulkan::ListingOf(context->info()));
-  out->notes = std::move(r.notes);
-  out->trace.reset();
-  out->trace_error.clear();
-  if (req.trace)
-    out->trace = DecodeGpuTrace(r.storage, ls.program.instructions.size(), &out->trace_error);
-  out->covered = std::move(r.covered);
-  return GpuStatus::kOk;
+  GpuRun run;
+  run.frame = InterpreterFrame(std::move(r.frame));
+  run.inputs.clear();
+  for (vulkan::CapturedInput& c : r.inputs) run.inputs.push_back({c.name, std::move(c.values)});
+  run.device = vulkan::DescribeDevice(vulkan::ListingOf(context->info()));
+  run.notes = std::move(r.notes);
+  run.trace.reset();
+  run.trace_error.clear();
+  if (req.trace) {
+    Result<GpuTrace> trace = DecodeGpuTrace(r.storage, ls.program.instructions.size());
+    if (trace)
+      run.trace = std::move(*trace);
+    else
+      run.trace_error = trace.error().message;
+  }
+  run.covered = std::move(r.covered);
+  return run;
 }
 
 }  // namespace
@@ -66,9 +67,7 @@ interp::Output InterpreterFrame(vulkan::DrawnFrame frame) {
 }
 
 GpuRunner VulkanRunner(vulkan::Context* context) {
-  return [context](const GpuRequest& req, GpuRun* out, std::string* error) {
-    return Run(context, req, out, error);
-  };
+  return [context](const GpuRequest& req) { return Run(context, req); };
 }
 
 }  // namespace ps1x::compare

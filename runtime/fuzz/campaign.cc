@@ -63,25 +63,23 @@ bool QuantizedProfile(const std::string& profile, int version_code) {
   return m && (m->clamp_range || m->quantizes());
 }
 
-Verdict CheckSceneText(const std::string& name, const Json& scene, const std::string& profile,
-                       const compare::GpuRunner& gpu, compare::CheckResult* result,
-                       std::string* error) {
+Result<Verdict> CheckSceneText(const std::string& name, const Json& scene,
+                               const std::string& profile, const compare::GpuRunner& gpu,
+                               compare::CheckResult* result) {
   scene::LoadResult loaded = scene::LoadSceneText(name, scene.dump(2));
-  if (!loaded.scene) {
-    *error = loaded.messages;
-    return Verdict::kInvalid;
-  }
+  if (!loaded.scene) return Error{ErrorKind::kInvalidInput, loaded.messages};
   auto model = ResolveNumericModel(profile, loaded.scene->program.version.code());
-  if (!model) {
-    *error = model.error().message;
-    return Verdict::kInvalid;
-  }
+  if (!model) return model.error();
   compare::CheckOptions options;
-  compare::GpuStatus st = compare::CrossCheck(*loaded.scene, *model, gpu, options, result, error);
+  Status checked = compare::CrossCheck(*loaded.scene, *model, gpu, options, result);
   result->scene = name;
-  if (st == compare::GpuStatus::kNoDevice) return Verdict::kNoDevice;
-  if (st != compare::GpuStatus::kOk) return Verdict::kInvalid;
+  if (!checked) return checked.error();
   return result->passed() ? Verdict::kPass : Verdict::kFail;
+}
+
+Verdict VerdictOf(const Result<Verdict>& checked) {
+  if (checked) return *checked;
+  return checked.error().kind == ErrorKind::kNoDevice ? Verdict::kNoDevice : Verdict::kInvalid;
 }
 
 Json RunCampaign(const CampaignOptions& o, const compare::GpuRunner& device_runner,
@@ -92,10 +90,9 @@ Json RunCampaign(const CampaignOptions& o, const compare::GpuRunner& device_runn
   };
   // Device calls one at a time; everything else runs in parallel.
   std::mutex gpu_mutex;
-  compare::GpuRunner gpu = [&](const compare::GpuRequest& req, compare::GpuRun* run,
-                               std::string* error) {
+  compare::GpuRunner gpu = [&](const compare::GpuRequest& req) {
     std::lock_guard<std::mutex> lock(gpu_mutex);
-    return device_runner(req, run, error);
+    return device_runner(req);
   };
   if (!o.out_dir.empty()) {
     std::error_code ec;
@@ -129,8 +126,7 @@ Json RunCampaign(const CampaignOptions& o, const compare::GpuRunner& device_runn
       const std::string name = "fuzz-" + std::to_string(c.seed) + "-" + std::to_string(c.index);
       FailPredicate fails = [&](const std::string&, const Json& s) {
         compare::CheckResult r;
-        std::string error;
-        return CheckSceneText(name + ".json", s, profile, gpu, &r, &error) == Verdict::kFail;
+        return VerdictOf(CheckSceneText(name + ".json", s, profile, gpu, &r)) == Verdict::kFail;
       };
       Reduction red = Reduce(shader, scene, fails, o.reduce_budget);
       final_shader = red.shader;
@@ -154,10 +150,10 @@ Json RunCampaign(const CampaignOptions& o, const compare::GpuRunner& device_runn
     WriteFile(dir / (stem + ".json"), ordered.dump(2) + "\n");
     // The explanation `check` gives, on the reduced case.
     compare::CheckResult r;
-    std::string error;
-    const Verdict v =
-        CheckSceneText((dir / (stem + ".json")).string(), final_scene, profile, gpu, &r, &error);
-    std::string text = v == Verdict::kFail
+    const Result<Verdict> v =
+        CheckSceneText((dir / (stem + ".json")).string(), final_scene, profile, gpu, &r);
+    const std::string error = v ? std::string() : v.error().message;
+    std::string text = VerdictOf(v) == Verdict::kFail
                            ? compare::SummaryLine(r) + "\n" + compare::FailureText(r)
                            : "the reduced case no longer fails: " + error + "\n";
     WriteFile(dir / (stem + ".txt"), text);
@@ -202,8 +198,9 @@ Json RunCampaign(const CampaignOptions& o, const compare::GpuRunner& device_runn
         ProfileResult pr;
         pr.profile = profile;
         compare::CheckResult r;
-        std::string error;
-        pr.verdict = CheckSceneText(name, c.scene, profile, gpu, &r, &error);
+        const Result<Verdict> checked = CheckSceneText(name, c.scene, profile, gpu, &r);
+        const std::string error = checked ? std::string() : checked.error().message;
+        pr.verdict = VerdictOf(checked);
         if (pr.verdict == Verdict::kNoDevice) {
           cr.message = error;
           no_device = true;
@@ -234,8 +231,7 @@ Json RunCampaign(const CampaignOptions& o, const compare::GpuRunner& device_runn
             Json vs = c.scene;
             vs["shader_source"] = v.shader;
             compare::CheckResult vr;
-            std::string verror;
-            const Verdict vv = CheckSceneText(name, vs, profile, gpu, &vr, &verror);
+            const Verdict vv = VerdictOf(CheckSceneText(name, vs, profile, gpu, &vr));
             const bool same_reference = vv != Verdict::kInvalid &&
                                         vr.reference.rgba8 == r.reference.rgba8 &&
                                         vr.reference.discarded == r.reference.discarded;

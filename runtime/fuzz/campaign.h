@@ -32,9 +32,13 @@ struct CampaignOptions {
 
 /// One profile's cross-check of a scene text.
 enum class Verdict { kPass, kFail, kInvalid, kNoDevice };
-Verdict CheckSceneText(const std::string& name, const nlohmann::ordered_json& scene,
-                       const std::string& profile, const compare::GpuRunner& gpu,
-                       compare::CheckResult* result, std::string* error);
+/// kPass or kFail with `result` filled; an error (ErrorKind::kNoDevice when there is no
+/// device) when the scene cannot be checked.
+Result<Verdict> CheckSceneText(const std::string& name, const nlohmann::ordered_json& scene,
+                               const std::string& profile, const compare::GpuRunner& gpu,
+                               compare::CheckResult* result);
+/// The verdict a CheckSceneText result stands for: kNoDevice or kInvalid for its error.
+Verdict VerdictOf(const Result<Verdict>& checked);
 
 /// Whether a profile is held to bit-exact agreement (it clamps or quantizes), as the
 /// cross-check's tolerance rule says; `float` allows one 8-bit unit.

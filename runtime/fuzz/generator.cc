@@ -69,14 +69,11 @@ float BiasedValue(Rng& rng, std::span<const ValueKind> kinds, float rounded_boun
   PS1X_UNREACHABLE("unknown value kind");
 }
 
-std::optional<ir::Program> CompileShader(const std::string& text, std::string* error) {
+Result<ir::Program> CompileShader(const std::string& text) {
   SourceFile file("(generated).psh", text);
   FrontendResult r = CompileText(file);
-  if (!r.program) {
-    if (error != nullptr) *error = r.diagnostics.Format(file);
-    return std::nullopt;
-  }
-  return r.program;
+  if (!r.program) return Error{ErrorKind::kInvalidInput, r.diagnostics.Format(file)};
+  return std::move(*r.program);
 }
 
 Case GenerateCase(uint64_t seed, uint64_t index, const GeneratorOptions& o) {
@@ -87,7 +84,10 @@ Case GenerateCase(uint64_t seed, uint64_t index, const GeneratorOptions& o) {
   const int lo = std::clamp(o.min_version, 10, 14), hi = std::clamp(o.max_version, lo, 14);
   c.version = lo + int(rng.Below(uint32_t(hi - lo + 1)));
   c.shader = gen::BuildProgram(rng, c.version);
-  c.program = CompileShader(c.shader, &c.rejection);
+  if (Result<ir::Program> compiled = CompileShader(c.shader); compiled)
+    c.program = std::move(*compiled);
+  else
+    c.rejection = compiled.error().message;
   if (c.program) c.scene = MakeScene(*c.program, c.shader, rng, o);
   return c;
 }

@@ -21,6 +21,7 @@
 #include <string>
 
 #include "frontend/ir/program.h"
+#include "frontend/support/result.h"
 
 namespace ps1x::fuzz {
 
@@ -68,8 +69,8 @@ Case GenerateCase(uint64_t seed, uint64_t index, const GeneratorOptions& options
 nlohmann::ordered_json MakeScene(const ir::Program& program, const std::string& shader, Rng& rng,
                                  const GeneratorOptions& options);
 
-/// Compiles `text` (parse + validate); the program, or nullopt with the diagnostics in
-/// `error`.
-std::optional<ir::Program> CompileShader(const std::string& text, std::string* error);
+/// Compiles `text` (parse + validate); the program, or an ErrorKind::kInvalidInput error whose
+/// message is the diagnostics.
+Result<ir::Program> CompileShader(const std::string& text);
 
 }  // namespace ps1x::fuzz

@@ -147,8 +147,7 @@ std::vector<Variant> MetamorphicVariants(const ir::Program& program, Rng& rng, i
     if (!q) continue;
     ir::CheckValid(*q, ir::VerifyLevel::kStructure, "a metamorphic rewrite");
     const std::string text = ir::Print(*q);
-    std::string error;
-    auto compiled = CompileShader(text, &error);
+    auto compiled = CompileShader(text);
     if (!compiled) continue;  // the rules forbid this rewrite here
     bool duplicate = false;
     for (const Variant& v : out) duplicate |= v.shader == text;

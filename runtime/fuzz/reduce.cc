@@ -47,8 +47,7 @@ class Reducer {
 
   Reduction Run(const std::string& shader, const Json& scene) {
     Reduction r;
-    std::string error;
-    auto program = CompileShader(shader, &error);
+    auto program = CompileShader(shader);
     scene_ = scene;
     if (!program) {
       r.shader = shader;
@@ -84,8 +83,7 @@ class Reducer {
     if (Exhausted()) return false;
     ir::CheckValid(candidate, ir::VerifyLevel::kStructure, "the reducer");
     const std::string text = ir::Print(candidate);
-    std::string error;
-    auto compiled = CompileShader(text, &error);
+    auto compiled = CompileShader(text);
     if (!compiled) return false;
     Json s = scene ? *scene : scene_;
     s["shader_source"] = text;

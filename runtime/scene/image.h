@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "frontend/support/result.h"
+
 namespace ps1x::scene {
 
 /// An image as four channels per pixel, row 0 (the top row) first.
@@ -20,6 +22,6 @@ struct Image {
 };
 
 /// Reads an image file; ReadImage (image_io.h, library ps1x_image) is the implementation.
-using ImageReader = std::function<bool(const std::string& path, Image* image, std::string* error)>;
+using ImageReader = std::function<Result<Image>(const std::string& path)>;
 
 }  // namespace ps1x::scene

@@ -65,12 +65,11 @@ std::string LastError() {
 
 }  // namespace
 
-bool ReadImage(const std::string& path, Image* image, std::string* error) {
-  return ReadImageWithin(path, kDefaultMaxImagePixels, image, error);
+Result<Image> ReadImage(const std::string& path) {
+  return ReadImageWithin(path, kDefaultMaxImagePixels);
 }
 
-bool ReadImageWithin(const std::string& path, int64_t max_pixels, Image* image,
-                     std::string* error) {
+Result<Image> ReadImageWithin(const std::string& path, int64_t max_pixels) {
   // Texels are data, not pictures: keep the stored (unassociated) alpha instead of letting
   // the PNG and TGA readers premultiply colour by alpha.
   OIIO::ImageSpec config;
@@ -79,16 +78,17 @@ bool ReadImageWithin(const std::string& path, int64_t max_pixels, Image* image,
   const std::string shown = io::ShowPath(path);
   {
     if (path.find('\0') != std::string::npos) {
-      *error = "cannot read image '" + shown + "': the path contains a NUL byte";
-      return false;
+      return Error{ErrorKind::kIo,
+                   "cannot read image '" + shown + "': the path contains a NUL byte"};
     }
     struct stat st;
     if (::stat(path.c_str(), &st) != 0) {
       int err = errno;
-      *error = "cannot read image '" + shown + "': " +
-               (err == ELOOP ? "a loop of symbolic links (too many levels of symbolic links)"
-                             : std::strerror(err));
-      return false;
+      return Error{
+          ErrorKind::kIo,
+          "cannot read image '" + shown + "': " +
+              (err == ELOOP ? "a loop of symbolic links (too many levels of symbolic links)"
+                            : std::strerror(err))};
     }
     if (!S_ISREG(st.st_mode)) {
       const char* why = S_ISDIR(st.st_mode)    ? "it is a directory"
@@ -96,30 +96,28 @@ bool ReadImageWithin(const std::string& path, int64_t max_pixels, Image* image,
                         : S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode)
                             ? "it is a device, not a regular file"
                             : "it is not a regular file";
-      *error = "cannot read image '" + shown + "': " + why;
-      return false;
+      return Error{ErrorKind::kIo, "cannot read image '" + shown + "': " + why};
     }
   }
   QuietStderr quiet;
   auto in = OIIO::ImageInput::open(path, &config);
   if (!in) {
     std::string why = LastError();
-    *error = "cannot read image '" + shown + "'" + (why.empty() ? "" : ": " + why);
-    return false;
+    return Error{ErrorKind::kIo,
+                 "cannot read image '" + shown + "'" + (why.empty() ? "" : ": " + why)};
   }
   // The declared size is checked before anything is decoded.
   const OIIO::ImageSpec& spec = in->spec();
   int w = spec.width, h = spec.height, n = spec.nchannels;
   if (w <= 0 || h <= 0 || n <= 0 || spec.depth > 1) {
-    *error = "image '" + shown + "' has an unsupported size " + std::to_string(w) + "x" +
-             std::to_string(h);
-    return false;
+    return Error{ErrorKind::kInvalidInput, "image '" + shown + "' has an unsupported size " +
+                                               std::to_string(w) + "x" + std::to_string(h)};
   }
   if (int64_t(w) * h > max_pixels) {
-    *error = "image '" + shown + "' declares " + std::to_string(w) + "x" + std::to_string(h) +
-             " pixels, more than the budget of " + std::to_string(max_pixels) +
-             " pixels (--max-image-pixels raises it)";
-    return false;
+    return Error{ErrorKind::kLimit, "image '" + shown + "' declares " + std::to_string(w) + "x" +
+                                        std::to_string(h) + " pixels, more than the budget of " +
+                                        std::to_string(max_pixels) +
+                                        " pixels (--max-image-pixels raises it)"};
   }
   if (n > 4) n = 4;  // extra channels are not read
   bool is_8bit = spec.format == OIIO::TypeDesc::UINT8;
@@ -141,16 +139,17 @@ bool ReadImageWithin(const std::string& path, int64_t max_pixels, Image* image,
   in->close();
   if (!ok) {
     why = why.empty() ? LastError() : OneLine(why);
-    *error = "cannot decode image '" + shown + "'" + (why.empty() ? "" : ": " + why);
-    return false;
+    return Error{ErrorKind::kIo,
+                 "cannot decode image '" + shown + "'" + (why.empty() ? "" : ": " + why)};
   }
 
-  image->width = w;
-  image->height = h;
-  image->is_8bit = is_8bit;
+  Image image;
+  image.width = w;
+  image.height = h;
+  image.is_8bit = is_8bit;
   size_t pixels = size_t(w) * size_t(h);
-  image->rgba.assign(pixels * 4, 0.0f);
-  image->rgba8.assign(pixels * 4, 0);
+  image.rgba.assign(pixels * 4, 0.0f);
+  image.rgba8.assign(pixels * 4, 0);
   for (size_t p = 0; p < pixels; ++p) {
     // Value of channel c of pixel p in the file, as float and (when 8-bit) as a code.
     auto code = [&](int c) -> int { return raw8[p * n + c]; };
@@ -166,33 +165,30 @@ bool ReadImageWithin(const std::string& path, int64_t max_pixels, Image* image,
       map[0] = 0, map[1] = 1, map[2] = 2, map[3] = 3;
     for (int c = 0; c < 4; ++c) {
       float v = map[c] < 0 ? 1.0f : value(map[c]);
-      image->rgba[p * 4 + c] = v;
+      image.rgba[p * 4 + c] = v;
       if (is_8bit) {
-        image->rgba8[p * 4 + c] = map[c] < 0 ? 255 : uint8_t(code(map[c]));
+        image.rgba8[p * 4 + c] = map[c] < 0 ? 255 : uint8_t(code(map[c]));
       } else {
         float clamped = std::isnan(v) ? 0.0f : std::clamp(v, 0.0f, 1.0f);
-        image->rgba8[p * 4 + c] = uint8_t(std::lround(clamped * 255.0f));
+        image.rgba8[p * 4 + c] = uint8_t(std::lround(clamped * 255.0f));
       }
     }
   }
-  return true;
+  return image;
 }
 
-bool WriteRgba8Image(const std::string& path, int width, int height, const uint8_t* rgba,
-                     std::string* error) {
-  return WriteImage8(path, width, height, 4, rgba, error);
+Status WriteRgba8Image(const std::string& path, int width, int height, const uint8_t* rgba) {
+  return WriteImage8(path, width, height, 4, rgba);
 }
 
-bool WriteImage8(const std::string& path, int width, int height, int channels,
-                 const uint8_t* pixels, std::string* error) {
+Status WriteImage8(const std::string& path, int width, int height, int channels,
+                   const uint8_t* pixels) {
   const std::string shown = io::ShowPath(path);
   if (width <= 0 || height <= 0) {
-    *error = "cannot write an empty image to '" + shown + "'";
-    return false;
+    return Error{ErrorKind::kInvalidRequest, "cannot write an empty image to '" + shown + "'"};
   }
   if (path.find('\0') != std::string::npos) {
-    *error = "cannot write '" + shown + "': the path contains a NUL byte";
-    return false;
+    return Error{ErrorKind::kIo, "cannot write '" + shown + "': the path contains a NUL byte"};
   }
   OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
   if (channels == 4) {
@@ -219,30 +215,26 @@ bool WriteImage8(const std::string& path, int width, int height, int channels,
   auto probe = OIIO::ImageOutput::create(path);
   if (!probe) {
     std::string why = LastError();
-    *error = "cannot write image '" + shown + "'" + (why.empty() ? "" : ": " + why) +
-             " (the file extension selects the format, for example .png, .tga or .exr)";
-    return false;
+    return Error{ErrorKind::kIo,
+                 "cannot write image '" + shown + "'" + (why.empty() ? "" : ": " + why) +
+                     " (the file extension selects the format, for example .png, .tga or .exr)"};
   }
   if (probe->supports("ioproxy")) {
     std::vector<unsigned char> bytes;
     OIIO::Filesystem::IOVecOutput proxy(bytes);
     std::string why;
     if (!encode(path, &proxy, &why)) {
-      *error = "cannot encode image '" + shown + "'" + (why.empty() ? "" : ": " + why);
-      return false;
+      return Error{ErrorKind::kIo,
+                   "cannot encode image '" + shown + "'" + (why.empty() ? "" : ": " + why)};
     }
-    Status written = io::WriteFileAtomic(
+    return io::WriteFileAtomic(
         path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
-    if (!written) *error = written.error().message;
-    return written.ok();
   }
-  Status written = io::WriteFileAtomicWith(path, [&](const std::string& temp) -> Status {
+  return io::WriteFileAtomicWith(path, [&](const std::string& temp) -> Status {
     std::string why;
     if (encode(temp, nullptr, &why)) return {};
     return Error{ErrorKind::kIo, why};
   });
-  if (!written) *error = written.error().message;
-  return written.ok();
 }
 
 void SplitAlpha(const uint8_t* rgba, size_t pixels, std::vector<uint8_t>* rgb,

@@ -20,21 +20,20 @@ inline constexpr int64_t kDefaultMaxImagePixels = int64_t(2048) * 2048;
 /// as a grey image is displayed: one channel is replicated to RGB with alpha 1, two channels
 /// are grey and alpha, three channels get alpha 1. Only regular files are read; an image whose
 /// header declares more than kDefaultMaxImagePixels pixels is refused before decoding. The
-/// decoder's own messages (libpng's warnings) are not printed. On failure returns false and
-/// sets `error` to a one-sentence message.
-bool ReadImage(const std::string& path, Image* image, std::string* error);
+/// decoder's own messages (libpng's warnings) are not printed. On failure an error with a
+/// one-sentence message (ErrorKind::kLimit when the image exceeds the budget).
+Result<Image> ReadImage(const std::string& path);
 /// The same with the pixel budget `max_pixels`.
-bool ReadImageWithin(const std::string& path, int64_t max_pixels, Image* image, std::string* error);
+Result<Image> ReadImageWithin(const std::string& path, int64_t max_pixels);
 
 /// Writes `width` x `height` RGBA8 pixels (row 0 first) to `path`; the format follows the
 /// file extension (.png, .tga, .bmp, .exr, ...). Formats without alpha drop it. The file is
-/// written completely or not at all (io::WriteFileAtomic); `error` names the file and the
+/// written completely or not at all (io::WriteFileAtomic); the error names the file and the
 /// system's reason.
-bool WriteRgba8Image(const std::string& path, int width, int height, const uint8_t* rgba,
-                     std::string* error);
+Status WriteRgba8Image(const std::string& path, int width, int height, const uint8_t* rgba);
 /// The same for 1 (grey), 3 (RGB) or 4 (RGBA) channels of 8 bits per pixel.
-bool WriteImage8(const std::string& path, int width, int height, int channels,
-                 const uint8_t* pixels, std::string* error);
+Status WriteImage8(const std::string& path, int width, int height, int channels,
+                   const uint8_t* pixels);
 
 /// Splits RGBA8 pixels into opaque RGB and the alpha channel as a grey image.
 void SplitAlpha(const uint8_t* rgba, size_t pixels, std::vector<uint8_t>* rgb,

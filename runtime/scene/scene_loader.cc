@@ -232,13 +232,12 @@ LoadResult LoadSceneText(const std::string& name, std::string text, const LoadOp
   for (auto& [s, t] : scene->textures) {
     tex::StageState& st = loaded.stages[s];
     if (t.source != TextureSource::kNone && loaded.use.sampled[s]) {
-      std::string error;
-      auto tex = BuildTexture(t, options.read_image, &error);
+      auto tex = BuildTexture(t, options.read_image);
       if (!tex) {
         uint32_t at = loc.Find("textures." + std::to_string(s));
         scene_diags.AddError({at, at + 1},
                              t.source == TextureSource::kImage ? kFileError : kTextureData,
-                             "textures." + std::to_string(s) + ": " + error);
+                             "textures." + std::to_string(s) + ": " + tex.error().message);
         continue;
       }
       st.texture = std::make_shared<const tex::Texture>(std::move(*tex));

@@ -43,9 +43,8 @@ void CheckResources(const Scene& scene, const ShaderUse& use, const SourceFile& 
                     Diagnostics& diags);
 
 /// Builds the interpreter's texture for one scene texture (image files through `read_image`,
-/// which may be empty when the scene has none). On failure returns nullopt and sets `error`.
-std::optional<tex::Texture> BuildTexture(const Texture& t, const ImageReader& read_image,
-                                         std::string* error);
+/// which may be empty when the scene has none).
+Result<tex::Texture> BuildTexture(const Texture& t, const ImageReader& read_image);
 
 /// The procedural textures, exposed for tests.
 tex::Texture GenerateNormalizeCube(int size, TexelFormat format);
@@ -101,9 +100,9 @@ LoadResult LoadSceneText(const std::string& name, std::string text,
 /// `default` when it gives none.
 std::vector<std::string> ScenePrecisions(const Scene& scene);
 
-/// Renders the scene with the reference interpreter.
-std::string RenderReference(const LoadedScene& scene, const NumericModel& model,
-                            interp::Output* out);
+/// Renders the scene with the reference interpreter. On failure an ErrorKind::kInvalidInput
+/// error with the interpreter's message.
+Status RenderReference(const LoadedScene& scene, const NumericModel& model, interp::Output* out);
 
 /// One probe result: the pixel's values and whether each applicable expectation held.
 struct ProbeResult {

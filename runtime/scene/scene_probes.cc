@@ -11,12 +11,12 @@
 
 namespace ps1x::scene {
 
-std::string RenderReference(const LoadedScene& scene, const NumericModel& model,
-                            interp::Output* out) {
+Status RenderReference(const LoadedScene& scene, const NumericModel& model, interp::Output* out) {
   interp::Inputs inputs = scene.MakeInputs();
   std::string error = interp::Run(scene.program, model, inputs, out);
-  if (error.empty() && scene.mesh) ApplyCoverage(scene.covered, scene.scene.clear, out);
-  return error;
+  if (!error.empty()) return Error{ErrorKind::kInvalidInput, error};
+  if (scene.mesh) ApplyCoverage(scene.covered, scene.scene.clear, out);
+  return {};
 }
 
 void ApplyCoverage(const std::vector<uint8_t>& covered, const tex::Float4& clear,

@@ -84,13 +84,11 @@ tex::Texture GeneratePow(const Texture& t) {
                            std::move(codes));
 }
 
-std::optional<tex::Texture> BuildTexture(const Texture& t, const ImageReader& read_image,
-                                         std::string* error) {
+Result<tex::Texture> BuildTexture(const Texture& t, const ImageReader& read_image) {
   std::optional<tex::Texture> out;
   switch (t.source) {
     case TextureSource::kNone:
-      *error = "stage " + std::to_string(t.stage) + " has no texels";
-      return std::nullopt;
+      return Error{ErrorKind::kInvalidInput, "stage " + std::to_string(t.stage) + " has no texels"};
     case TextureSource::kTexels:
       out = tex::MakeTexture(t.type, t.size[0], t.size[1], t.size[2], t.format, t.codes);
       break;
@@ -100,16 +98,17 @@ std::optional<tex::Texture> BuildTexture(const Texture& t, const ImageReader& re
       break;
     }
     case TextureSource::kImage: {
-      Image image;
       if (!read_image) {
-        *error = "image textures are not available in this program (no image reader)";
-        return std::nullopt;
+        return Error{ErrorKind::kUnsupported,
+                     "image textures are not available in this program (no image reader)"};
       }
-      if (!read_image(t.image, &image, error)) return std::nullopt;
+      Result<Image> read = read_image(t.image);
+      if (!read) return read.error();
+      const Image& image = *read;
       if (t.type == TextureType::k1d && image.height != 1) {
-        *error = "image '" + t.image + "' of a 1d texture must be one row high, not " +
-                 std::to_string(image.height);
-        return std::nullopt;
+        return Error{ErrorKind::kInvalidInput, "image '" + t.image +
+                                                   "' of a 1d texture must be one row high, not " +
+                                                   std::to_string(image.height)};
       }
       if (image.is_8bit) {
         std::vector<double> codes(image.rgba8.begin(), image.rgba8.end());
@@ -138,10 +137,10 @@ std::optional<tex::Texture> BuildTexture(const Texture& t, const ImageReader& re
       break;
   }
   if (!out) {
-    *error = "the texture of stage " + std::to_string(t.stage) + " has an invalid shape";
-    return std::nullopt;
+    return Error{ErrorKind::kInvalidInput,
+                 "the texture of stage " + std::to_string(t.stage) + " has an invalid shape"};
   }
-  return out;
+  return std::move(*out);
 }
 
 }  // namespace ps1x::scene

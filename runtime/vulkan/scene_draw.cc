@@ -12,6 +12,11 @@
 namespace ps1x::vulkan {
 namespace {
 
+struct SceneDrawRequest {
+  DrawRequest request;
+  bool writes_depth = false;
+};
+
 std::unique_ptr<Context>& ProcessContextSlot() {
   static std::unique_ptr<Context> context;
   return context;
@@ -55,13 +60,12 @@ void AttachMesh(const scene::LoadedScene& ls, DrawRequest* request) {
   request->mesh = std::move(m);
 }
 
-}  // namespace
-
-std::optional<SceneDrawRequest> MakeSceneDrawRequest(const scene::LoadedScene& ls,
-                                                     const NumericModel& model,
-                                                     const tex::StageArray& stages,
-                                                     const std::optional<glsl::TraceOptions>& trace,
-                                                     std::string* error) {
+// The draw of `ls` under `model` with `stages` (the scene's own, or replacements such as
+// point-sampled ones). Fails when the shader cannot be translated or the request is invalid.
+Result<SceneDrawRequest> MakeSceneDrawRequest(const scene::LoadedScene& ls,
+                                              const NumericModel& model,
+                                              const tex::StageArray& stages,
+                                              const std::optional<glsl::TraceOptions>& trace) {
   const scene::Scene& sc = ls.scene;
   glsl::Options options;
   options.model = model;
@@ -77,9 +81,9 @@ std::optional<SceneDrawRequest> MakeSceneDrawRequest(const scene::LoadedScene& l
   if (generated)
     words = spirv::CompileFragment(generated->glsl, {}, diags, ls.program.version_span);
   if (!words) {
-    *error = "the shader cannot be translated for Vulkan:\n" +
-             (ls.shader_file ? diags.Format(*ls.shader_file) : std::string());
-    return std::nullopt;
+    return Error{ErrorKind::kInvalidRequest,
+                 "the shader cannot be translated for Vulkan:\n" +
+                     (ls.shader_file ? diags.Format(*ls.shader_file) : std::string())};
   }
 
   // Inputs the scene leaves out take the interpreter's (Direct3D's) defaults: v0 (1, 1, 1, 1),
@@ -102,21 +106,19 @@ std::optional<SceneDrawRequest> MakeSceneDrawRequest(const scene::LoadedScene& l
 
   auto request = MakeDrawRequest(generated->reflection, std::move(*words), bindings,
                                  uint32_t(sc.width), uint32_t(sc.height));
-  if (!request) {
-    *error = request.error().message;
-    return std::nullopt;
-  }
+  if (!request) return request.error();
   request->clear_color = sc.clear;
   AttachMesh(ls, &*request);
   return SceneDrawRequest{std::move(*request), generated->reflection.writes_depth};
 }
 
+}  // namespace
+
 Result<SceneDrawn> DrawScene(Context& context, const scene::LoadedScene& ls,
                              const NumericModel& model, const SceneDrawOptions& options) {
-  std::string error;
-  std::optional<SceneDrawRequest> request = MakeSceneDrawRequest(
-      ls, model, options.stages ? *options.stages : ls.stages, options.trace, &error);
-  if (!request) return Error{ErrorKind::kInvalidRequest, error};
+  Result<SceneDrawRequest> request =
+      MakeSceneDrawRequest(ls, model, options.stages ? *options.stages : ls.stages, options.trace);
+  if (!request) return Error{ErrorKind::kInvalidRequest, request.error().message};
   request->request.capture_inputs = options.capture_inputs;
   request->request.repeat = options.repeat;
   Result<DrawResult> drawn = Draw(context, request->request);
@@ -146,9 +148,8 @@ Result<Context*> ProcessContext() {
     if (selection.empty())
       if (const char* env = std::getenv("PS1X_DEVICE"); env != nullptr) selection = env;
     if (!selection.empty()) {
-      std::string error;
-      if (!ParseDeviceSelection(selection, &options, &error)) {
-        failure = Error{ErrorKind::kNoDevice, error};
+      if (Status parsed = ParseDeviceSelection(selection, &options); !parsed) {
+        failure = Error{ErrorKind::kNoDevice, parsed.error().message};
         return *failure;
       }
     }
@@ -162,21 +163,21 @@ Result<Context*> ProcessContext() {
   return context.get();
 }
 
-bool ParseDeviceSelection(const std::string& text, ContextOptions* options, std::string* error) {
+Status ParseDeviceSelection(const std::string& text, ContextOptions* options) {
   if (text.empty() || text.find_first_not_of(" \t") == std::string::npos) {
-    *error = "the device selection is empty; give an index or a name from 'ps1x devices'";
-    return false;
+    return Error{ErrorKind::kInvalidInput,
+                 "the device selection is empty; give an index or a name from 'ps1x devices'"};
   }
   if (text.find_first_not_of("0123456789") == std::string::npos) {
     if (text.size() > 9) {
-      *error = "device index '" + text + "' is out of range; 'ps1x devices' lists the devices";
-      return false;
+      return Error{ErrorKind::kInvalidInput,
+                   "device index '" + text + "' is out of range; 'ps1x devices' lists the devices"};
     }
     options->device_index = uint32_t(std::stoul(text));
   } else {
     options->device_name = text;
   }
-  return true;
+  return {};
 }
 
 void SetGlslPatchForTesting(GlslPatch patch) {

@@ -22,11 +22,6 @@
 
 namespace ps1x::vulkan {
 
-struct SceneDrawRequest {
-  DrawRequest request;
-  bool writes_depth = false;
-};
-
 /// How DrawScene draws a scene.
 struct SceneDrawOptions {
   /// The stages to bind instead of the scene's own (such as point-sampled ones); null = the
@@ -67,15 +62,6 @@ struct SceneDrawn {
 Result<SceneDrawn> DrawScene(Context& context, const scene::LoadedScene& ls,
                              const NumericModel& model, const SceneDrawOptions& options = {});
 
-/// Builds the draw of `ls` under `model` with `stages` (the scene's own, or replacements such
-/// as point-sampled ones). Returns nullopt with a message in `error` when the shader cannot be
-/// translated or the request is invalid.
-std::optional<SceneDrawRequest> MakeSceneDrawRequest(const scene::LoadedScene& ls,
-                                                     const NumericModel& model,
-                                                     const tex::StageArray& stages,
-                                                     const std::optional<glsl::TraceOptions>& trace,
-                                                     std::string* error);
-
 /// The process's Vulkan device (default options), created on the first call and kept until
 /// exit. A failure to create it is remembered: every later call returns the same error.
 Result<Context*> ProcessContext();
@@ -92,8 +78,8 @@ void SetGlslPatchForTesting(GlslPatch patch);
 void SelectProcessDevice(const std::string& selection);
 
 /// Parses a device selection (all digits: an index; otherwise a case-insensitive part of the
-/// name) into `options`; false with a one-sentence `error` for an empty or absurd one.
-bool ParseDeviceSelection(const std::string& text, ContextOptions* options, std::string* error);
+/// name) into `options`; an ErrorKind::kInvalidInput error for an empty or absurd one.
+Status ParseDeviceSelection(const std::string& text, ContextOptions* options);
 
 /// The process's device if ProcessContext() has created it, otherwise null.
 const Context* ProcessContextIfCreated();

@@ -12,6 +12,7 @@
 
 #include "bench/article/article_cases.h"
 #include "runtime/scene/scene_loader.h"
+#include "tests/support/status.h"
 
 namespace ps1x::article {
 namespace {
@@ -37,7 +38,7 @@ TEST_P(ArticleTest, ExpectationsHoldInEveryProfile) {
     auto model = ResolveNumericModel(name, s.program.version.code());
     ASSERT_TRUE(model) << model.error().message;
     interp::Output out;
-    ASSERT_EQ(scene::RenderReference(s, *model, &out), "");
+    ASSERT_EQ(test::ErrorOf(scene::RenderReference(s, *model, &out)), "");
     int applied = 0;
     // Scenes with a mesh: probes on pixels it does not cover must say "covered": false.
     const std::vector<uint8_t>* covered = s.mesh ? &s.covered : nullptr;
@@ -64,7 +65,7 @@ TEST_P(ArticleTest, WithinAllowanceOfTheIdealFunction) {
     auto model = ResolveNumericModel(name, s.program.version.code());
     ASSERT_TRUE(model) << model.error().message;
     interp::Output out;
-    ASSERT_EQ(scene::RenderReference(s, *model, &out), "");
+    ASSERT_EQ(test::ErrorOf(scene::RenderReference(s, *model, &out)), "");
     double worst = 0;
     size_t at = 0;
     for (size_t i = 0; i < ideal->size(); ++i)

@@ -13,6 +13,7 @@
 
 #include "runtime/compare/report.h"
 #include "tests/support/files.h"
+#include "tests/support/status.h"
 
 namespace ps1x::compare {
 namespace {
@@ -36,8 +37,7 @@ CheckResult FailedCheck() {
   r.reference.discarded = {0, 0};
   r.gpu = r.reference;
   r.gpu.rgba8[1][0] = 43;
-  std::string error;
-  r.diff = DiffFrames(r.reference, r.gpu, {}, &error);
+  r.diff = *DiffFrames(r.reference, r.gpu, {});
   r.kinds.assign(2, MismatchKind::kArithmetic);
   r.arithmetic = 1;
   FirstMismatch fm;
@@ -57,11 +57,10 @@ TEST(ReportBrowserTest, RendersWithoutScriptErrorsAndInspectsPixels) {
   CheckResult passed = FailedCheck();
   passed.scene = "scenes/passing.json";
   passed.gpu = passed.reference;
-  std::string error;
-  passed.diff = DiffFrames(passed.reference, passed.gpu, {}, &error);
+  passed.diff = *DiffFrames(passed.reference, passed.gpu, {});
   passed.first_mismatch.reset();
   passed.arithmetic = 0;
-  ASSERT_TRUE(WriteReport((dir / "report").string(), {FailedCheck(), passed}, &error)) << error;
+  ASSERT_EQ(test::ErrorOf(WriteReport((dir / "report").string(), {FailedCheck(), passed})), "");
 
   const fs::path profile = dir / "profile";
   std::string cmd =

@@ -15,6 +15,7 @@
 #include "runtime/compare/vulkan_runner.h"
 #include "runtime/scene/image_io.h"
 #include "tests/compare/corpus_scenes.h"
+#include "tests/support/status.h"
 
 namespace ps1x::compare {
 namespace {
@@ -37,11 +38,11 @@ TEST_P(CheckCorpusTest, GpuAgreesWithTheReference) {
   for (const std::string& name : scene::ScenePrecisions(ls.scene)) {
     auto model = ResolveNumericModel(name, ls.program.version.code());
     ASSERT_TRUE(model) << model.error().message;
-    std::string error;
     CheckResult r;
-    GpuStatus status = CrossCheck(ls, *model, gpu, {}, &r, &error);
-    if (status == GpuStatus::kNoDevice) GTEST_SKIP() << error;
-    ASSERT_EQ(status, GpuStatus::kOk) << error;
+    Status checked = CrossCheck(ls, *model, gpu, {}, &r);
+    if (!checked && checked.error().kind == ErrorKind::kNoDevice)
+      GTEST_SKIP() << checked.error().message;
+    ASSERT_EQ(test::ErrorOf(checked), "");
     EXPECT_TRUE(r.inputs_captured || ls.program.instructions.empty() || r.inputs.empty());
     EXPECT_EQ(r.diff.mismatched, 0u) << FailureText(r);
     EXPECT_LE(r.diff.max_abs_diff_8bit, r.tolerance_8bit) << SummaryLine(r);

@@ -9,6 +9,7 @@
 
 #include "runtime/compare/cross_check.h"
 #include "tests/compare/load_util.h"
+#include "tests/support/status.h"
 
 namespace ps1x::compare {
 namespace {
@@ -19,15 +20,13 @@ struct FakeGpu {
   bool linear_as_point = false;           ///< the fake texture unit only point-samples
   std::optional<CubeTieRule> cube_ties;   ///< the fake texture unit's tie rule, if not the model's
   std::optional<FilterMath> filter_math;  ///< its filter arithmetic, if not the model's
-  std::optional<GpuStatus> fail;
+  std::optional<ErrorKind> fail;
   int calls = 0;
 
-  GpuStatus operator()(const GpuRequest& req, GpuRun* out, std::string* error) {
+  Result<GpuRun> operator()(const GpuRequest& req) {
     ++calls;
-    if (fail) {
-      *error = "no device here";
-      return *fail;
-    }
+    if (fail) return Error{*fail, "no device here"};
+    GpuRun run;
     const scene::LoadedScene& ls = *req.scene;
     const int w = ls.scene.width, h = ls.scene.height;
     std::vector<CapturedInput> inputs;
@@ -51,12 +50,12 @@ struct FakeGpu {
     NumericModel model = *req.model;
     if (cube_ties) model.filter.cube_ties = *cube_ties;
     if (filter_math) model.filter.math = *filter_math;
-    *error = interp::Run(ls.program, model, in, &out->frame);
-    if (!error->empty()) return GpuStatus::kInvalidInput;
-    if (perturb_frame) perturb_frame(out->frame);
-    if (req.capture_inputs) out->inputs = std::move(inputs);
-    out->device = "scripted";
-    return GpuStatus::kOk;
+    std::string error = interp::Run(ls.program, model, in, &run.frame);
+    if (!error.empty()) return Error{ErrorKind::kInvalidInput, error};
+    if (perturb_frame) perturb_frame(run.frame);
+    if (req.capture_inputs) run.inputs = std::move(inputs);
+    run.device = "scripted";
+    return run;
   }
 };
 
@@ -75,9 +74,7 @@ TEST(CrossCheckTest, IdenticalExecutionsPass) {
   scene::LoadedScene ls = Load(kGradientScene);
   FakeGpu fake;
   CheckResult r;
-  std::string error;
-  ASSERT_EQ(CrossCheck(ls, Model("fixed8"), std::ref(fake), {}, &r, &error), GpuStatus::kOk)
-      << error;
+  ASSERT_EQ(test::ErrorOf(CrossCheck(ls, Model("fixed8"), std::ref(fake), {}, &r)), "");
   EXPECT_TRUE(r.passed());
   EXPECT_EQ(r.precision, "fixed8");
   EXPECT_EQ(r.device, "scripted");
@@ -103,8 +100,7 @@ TEST(CrossCheckTest, AMismatchNamesThePixelBothValuesAndTheReferenceTrace) {
   FakeGpu fake;
   fake.perturb_frame = [](interp::Output& f) { f.rgba8[2][0] = 161; };
   CheckResult r;
-  std::string error;
-  ASSERT_EQ(CrossCheck(ls, Model("fixed8"), std::ref(fake), {}, &r, &error), GpuStatus::kOk);
+  ASSERT_EQ(test::ErrorOf(CrossCheck(ls, Model("fixed8"), std::ref(fake), {}, &r)), "");
   EXPECT_FALSE(r.passed());
   EXPECT_EQ(r.diff.mismatched, 1u);
   EXPECT_EQ(r.diff.max_abs_diff_8bit, 2);
@@ -130,16 +126,15 @@ TEST(CrossCheckTest, AMismatchNamesThePixelBothValuesAndTheReferenceTrace) {
 TEST(CrossCheckTest, FloatAllowsOneUnitAndNoMore) {
   scene::LoadedScene ls = Load(kGradientScene);
   CheckResult r;
-  std::string error;
   FakeGpu one;
   one.perturb_frame = [](interp::Output& f) { f.rgba8[0][0] += 1; };
-  ASSERT_EQ(CrossCheck(ls, Model("float"), std::ref(one), {}, &r, &error), GpuStatus::kOk);
+  ASSERT_EQ(test::ErrorOf(CrossCheck(ls, Model("float"), std::ref(one), {}, &r)), "");
   EXPECT_EQ(r.tolerance_8bit, 1);
   EXPECT_TRUE(r.passed());
   EXPECT_EQ(r.diff.differing, 1u);
   FakeGpu two;
   two.perturb_frame = [](interp::Output& f) { f.rgba8[0][0] += 2; };
-  ASSERT_EQ(CrossCheck(ls, Model("float"), std::ref(two), {}, &r, &error), GpuStatus::kOk);
+  ASSERT_EQ(test::ErrorOf(CrossCheck(ls, Model("float"), std::ref(two), {}, &r)), "");
   EXPECT_FALSE(r.passed());
   // clamp, fixed8 and fixed12 allow no difference at all.
   for (const char* p : {"clamp", "fixed8", "fixed12"}) ASSERT_EQ(ToleranceFor(Model(p)), 0) << p;
@@ -154,8 +149,7 @@ TEST(CrossCheckTest, TheReferenceSeesTheCapturedInputs) {
     in[0].values[0][0] = 0.125f + 1.0f / 255.0f;
   };
   CheckResult r;
-  std::string error;
-  ASSERT_EQ(CrossCheck(ls, Model("fixed8"), std::ref(fake), {}, &r, &error), GpuStatus::kOk);
+  ASSERT_EQ(test::ErrorOf(CrossCheck(ls, Model("fixed8"), std::ref(fake), {}, &r)), "");
   EXPECT_TRUE(r.passed());
   EXPECT_EQ(r.reference.rgba8[0][0], 33);
   EXPECT_EQ(r.rasterization_pixels, 1u);
@@ -184,8 +178,7 @@ TEST(CrossCheckTest, MismatchesThatVanishWithPointSamplingAreFiltering) {
   FakeGpu fake;
   fake.linear_as_point = true;
   CheckResult r;
-  std::string error;
-  ASSERT_EQ(CrossCheck(ls, Model("fixed8"), std::ref(fake), {}, &r, &error), GpuStatus::kOk);
+  ASSERT_EQ(test::ErrorOf(CrossCheck(ls, Model("fixed8"), std::ref(fake), {}, &r)), "");
   EXPECT_TRUE(r.linear_filtering);
   ASSERT_EQ(r.reference.rgba8.size(), 4u);
   EXPECT_EQ(r.reference.rgba8[0][0], 64);
@@ -209,8 +202,7 @@ TEST(CrossCheckTest, MismatchesThatSurvivePointSamplingAreArithmetic) {
   fake.linear_as_point = true;
   fake.perturb_frame = [](interp::Output& f) { f.rgba8[0][0] += 2; };
   CheckResult r;
-  std::string error;
-  ASSERT_EQ(CrossCheck(ls, Model("fixed8"), std::ref(fake), {}, &r, &error), GpuStatus::kOk);
+  ASSERT_EQ(test::ErrorOf(CrossCheck(ls, Model("fixed8"), std::ref(fake), {}, &r)), "");
   EXPECT_EQ(r.diff.mismatched, 4u);
   EXPECT_EQ(r.filtering, 3u);
   EXPECT_EQ(r.arithmetic, 1u);
@@ -236,8 +228,7 @@ TEST(CrossCheckTest, MismatchesOnFaceTiesAreCubeTies) {
   FakeGpu fake;
   fake.cube_ties = CubeTieRule::kXYZ;  // a device that prefers X
   CheckResult r;
-  std::string error;
-  ASSERT_EQ(CrossCheck(ls, Model("fixed12", 14), std::ref(fake), {}, &r, &error), GpuStatus::kOk);
+  ASSERT_EQ(test::ErrorOf(CrossCheck(ls, Model("fixed12", 14), std::ref(fake), {}, &r)), "");
   ASSERT_EQ(r.reference.rgba8.size(), 8u);
   // The reference (Z wins) reads +Z = (0, 255, 255) on the five ties, the fake GPU +X.
   for (int x = 0; x < 5; ++x) {
@@ -261,8 +252,7 @@ TEST(CrossCheckTest, TiePixelsAreCountedWhenTheDeviceAgrees) {
   scene::LoadedScene ls = Load(kCubeTieScene);
   FakeGpu fake;
   CheckResult r;
-  std::string error;
-  ASSERT_EQ(CrossCheck(ls, Model("fixed12", 14), std::ref(fake), {}, &r, &error), GpuStatus::kOk);
+  ASSERT_EQ(test::ErrorOf(CrossCheck(ls, Model("fixed12", 14), std::ref(fake), {}, &r)), "");
   EXPECT_EQ(r.diff.mismatched, 0u);
   EXPECT_EQ(r.cube_tie_pixels, 5u);
   EXPECT_TRUE(r.passed());
@@ -283,8 +273,7 @@ TEST(CrossCheckTest, MismatchesExplainedByAnotherFilterArithmeticAreFiltering) {
   FakeGpu fake;
   fake.filter_math = FilterMath::kFixed;
   CheckResult r;
-  std::string error;
-  ASSERT_EQ(CrossCheck(ls, Model("fixed8"), std::ref(fake), {}, &r, &error), GpuStatus::kOk);
+  ASSERT_EQ(test::ErrorOf(CrossCheck(ls, Model("fixed8"), std::ref(fake), {}, &r)), "");
   ASSERT_GT(r.diff.mismatched, 0u);  // 8-bit weights move some of the 16 ramp values
   EXPECT_EQ(r.filtering, r.diff.mismatched);
   EXPECT_EQ(r.arithmetic, 0u);
@@ -293,11 +282,12 @@ TEST(CrossCheckTest, MismatchesExplainedByAnotherFilterArithmeticAreFiltering) {
 TEST(CrossCheckTest, GpuFailuresAreReturned) {
   scene::LoadedScene ls = Load(kGradientScene);
   FakeGpu fake;
-  fake.fail = GpuStatus::kNoDevice;
+  fake.fail = ErrorKind::kNoDevice;
   CheckResult r;
-  std::string error;
-  EXPECT_EQ(CrossCheck(ls, Model("fixed8"), std::ref(fake), {}, &r, &error), GpuStatus::kNoDevice);
-  EXPECT_EQ(error, "no device here");
+  Status checked = CrossCheck(ls, Model("fixed8"), std::ref(fake), {}, &r);
+  ASSERT_FALSE(checked);
+  EXPECT_EQ(checked.error().kind, ErrorKind::kNoDevice);
+  EXPECT_EQ(checked.error().message, "no device here");
 }
 
 TEST(InputsFromCaptureTest, CapturedArraysReplaceTheScenesInputs) {

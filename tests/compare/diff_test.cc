@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "runtime/compare/diff.h"
+#include "tests/support/status.h"
 
 namespace ps1x::compare {
 namespace {
@@ -26,9 +27,9 @@ TEST(DiffFramesTest, CountsChannelDifferencesAgainstTheTolerance) {
   interp::Output gpu = ref;
   gpu.rgba8[1][1] = 21;  // pixel (1, 0): G off by 1
   gpu.rgba8[2][2] = 33;  // pixel (0, 1): B off by 3
-  std::string error;
-  DiffResult d = DiffFrames(ref, gpu, {.tolerance_8bit = 1}, &error);
-  ASSERT_EQ(error, "");
+  Result<DiffResult> diffed = DiffFrames(ref, gpu, {.tolerance_8bit = 1});
+  ASSERT_EQ(test::ErrorOf(diffed), "");
+  const DiffResult& d = *diffed;
   EXPECT_EQ(d.pixels, 4u);
   EXPECT_EQ(d.differing, 2u);
   EXPECT_EQ(d.mismatched, 1u);  // only the 3-unit difference exceeds 1
@@ -45,7 +46,7 @@ TEST(DiffFramesTest, CountsChannelDifferencesAgainstTheTolerance) {
   EXPECT_EQ(d.first_mismatch->max_abs_diff_8bit, 3);
   EXPECT_EQ(d.mismatch_mask, (std::vector<uint8_t>{0, 0, 1, 0}));
 
-  DiffResult exact = DiffFrames(ref, gpu, {.tolerance_8bit = 0}, &error);
+  DiffResult exact = *DiffFrames(ref, gpu, {.tolerance_8bit = 0});
   EXPECT_EQ(exact.mismatched, 2u);
   ASSERT_TRUE(exact.first_mismatch);
   EXPECT_EQ(exact.first_mismatch->x, 1);  // row-major: (1, 0) comes before (0, 1)
@@ -60,9 +61,10 @@ TEST(DiffFramesTest, DiscardAndDepthMismatchesCountEvenWithEqualColours) {
   gpu.discarded[0] = 1;           // pixel 0: only the GPU discards
   gpu.depth[1] = 0.5f + 0.01f;    // pixel 1: depth off by 0.01
   gpu.depth[2] = 0.75f + 0.001f;  // pixel 2: depth off by 0.001 (within 1/255)
-  std::string error;
-  DiffResult d = DiffFrames(ref, gpu, {.tolerance_8bit = 0, .depth_tolerance = 1.0f / 255}, &error);
-  ASSERT_EQ(error, "");
+  Result<DiffResult> diffed =
+      DiffFrames(ref, gpu, {.tolerance_8bit = 0, .depth_tolerance = 1.0f / 255});
+  ASSERT_EQ(test::ErrorOf(diffed), "");
+  const DiffResult& d = *diffed;
   EXPECT_EQ(d.discard_mismatches, 1u);
   EXPECT_EQ(d.depth_mismatches, 1u);
   EXPECT_EQ(d.mismatched, 2u);
@@ -75,18 +77,16 @@ TEST(DiffFramesTest, DiscardAndDepthMismatchesCountEvenWithEqualColours) {
 }
 
 TEST(DiffFramesTest, DifferentSizesAreAnError) {
-  std::string error;
-  DiffResult d = DiffFrames(Frame(2, 2, {}), Frame(2, 1, {}), {}, &error);
-  EXPECT_NE(error.find("differ in size"), std::string::npos);
-  EXPECT_EQ(d.pixels, 0u);
+  Result<DiffResult> d = DiffFrames(Frame(2, 2, {}), Frame(2, 1, {}), {});
+  ASSERT_FALSE(d);
+  EXPECT_NE(d.error().message.find("differ in size"), std::string::npos);
 }
 
 TEST(DiffFramesTest, AFrameWithoutDiscardMaskKeepsEveryPixel) {
   interp::Output ref = Frame(2, 1, {1, 2, 3, 4});
   interp::Output gpu = ref;
   gpu.discarded.clear();
-  std::string error;
-  EXPECT_EQ(DiffFrames(ref, gpu, {}, &error).mismatched, 0u);
+  EXPECT_EQ(DiffFrames(ref, gpu, {})->mismatched, 0u);
 }
 
 TEST(HeatMapTest, ColoursFollowTheDocumentedScale) {
@@ -96,8 +96,7 @@ TEST(HeatMapTest, ColoursFollowTheDocumentedScale) {
   gpu.rgba8[2][0] = 102;  // off by 2 -> (255, 255 - 64, 0)
   gpu.rgba8[3][0] = 110;  // off by 10 -> pure red
   gpu.discarded[4] = 1;   // discard only -> magenta
-  std::string error;
-  DiffResult d = DiffFrames(ref, gpu, {.tolerance_8bit = 1}, &error);
+  DiffResult d = *DiffFrames(ref, gpu, {.tolerance_8bit = 1});
   std::vector<uint8_t> h = HeatMap(d);
   ASSERT_EQ(h.size(), 20u);
   EXPECT_EQ(std::vector<uint8_t>(h.begin(), h.begin() + 4), (std::vector<uint8_t>{0, 0, 0, 255}));

@@ -14,6 +14,7 @@
 #include "runtime/compare/gpu_trace.h"
 #include "runtime/compare/report.h"
 #include "tests/compare/load_util.h"
+#include "tests/support/status.h"
 
 namespace ps1x::compare {
 namespace {
@@ -45,25 +46,26 @@ struct ScriptedGpu {
   std::function<void(interp::Output&)> perturb_frame;
   int traced_calls = 0;
 
-  GpuStatus operator()(const GpuRequest& req, GpuRun* out, std::string* error) {
+  Result<GpuRun> operator()(const GpuRequest& req) {
     interp::Inputs in = gpu_scene->MakeInputs();
     in.stages = req.stages;
-    *error = interp::Run(gpu_scene->program, *req.model, in, &out->frame);
-    if (!error->empty()) return GpuStatus::kInvalidInput;
-    if (perturb_frame) perturb_frame(out->frame);
-    out->device = "scripted";
+    GpuRun run;
+    std::string error = interp::Run(gpu_scene->program, *req.model, in, &run.frame);
+    if (!error.empty()) return Error{ErrorKind::kInvalidInput, error};
+    if (perturb_frame) perturb_frame(run.frame);
+    run.device = "scripted";
     if (req.trace) {
       ++traced_calls;
       if (!traces) {
-        out->trace_error = "the device does not support fragment-shader stores";
-        return GpuStatus::kOk;
+        run.trace_error = "the device does not support fragment-shader stores";
+        return run;
       }
       interp::Trace t;
-      *error = interp::TracePixel(gpu_scene->program, *req.model, in, req.trace_x, req.trace_y, &t);
-      if (!error->empty()) return GpuStatus::kInvalidInput;
-      out->trace = FromInterpreter(t);
+      error = interp::TracePixel(gpu_scene->program, *req.model, in, req.trace_x, req.trace_y, &t);
+      if (!error.empty()) return Error{ErrorKind::kInvalidInput, error};
+      run.trace = FromInterpreter(t);
     }
-    return GpuStatus::kOk;
+    return run;
   }
 };
 
@@ -84,9 +86,7 @@ TEST(DivergenceTest, NamesTheFirstDivergingInstructionWithBothValues) {
   ScriptedGpu gpu;
   gpu.gpu_scene = &wrong;
   CheckResult r;
-  std::string error;
-  ASSERT_EQ(CrossCheck(ref, Model("fixed8"), std::ref(gpu), {}, &r, &error), GpuStatus::kOk)
-      << error;
+  ASSERT_EQ(test::ErrorOf(CrossCheck(ref, Model("fixed8"), std::ref(gpu), {}, &r)), "");
   EXPECT_EQ(r.diff.mismatched, 4u);
   EXPECT_EQ(gpu.traced_calls, 1);
   ASSERT_TRUE(r.first_mismatch);
@@ -134,8 +134,7 @@ TEST(DivergenceTest, AgreeingTracesNameNoInstruction) {
   gpu.gpu_scene = &ref;
   gpu.perturb_frame = [](interp::Output& f) { f.rgba8[0][0] ^= 1; };
   CheckResult r;
-  std::string error;
-  ASSERT_EQ(CrossCheck(ref, Model("fixed8"), std::ref(gpu), {}, &r, &error), GpuStatus::kOk);
+  ASSERT_EQ(test::ErrorOf(CrossCheck(ref, Model("fixed8"), std::ref(gpu), {}, &r)), "");
   ASSERT_TRUE(r.first_mismatch);
   EXPECT_FALSE(r.first_mismatch->first_divergence.has_value());
   EXPECT_NE(r.first_mismatch->divergence.find("agree with the reference at every instruction"),
@@ -153,8 +152,7 @@ TEST(DivergenceTest, AnUntraceableGpuIsReported) {
   gpu.gpu_scene = &wrong;
   gpu.traces = false;
   CheckResult r;
-  std::string error;
-  ASSERT_EQ(CrossCheck(ref, Model("fixed8"), std::ref(gpu), {}, &r, &error), GpuStatus::kOk);
+  ASSERT_EQ(test::ErrorOf(CrossCheck(ref, Model("fixed8"), std::ref(gpu), {}, &r)), "");
   ASSERT_TRUE(r.first_mismatch);
   EXPECT_FALSE(r.first_mismatch->first_divergence.has_value());
   EXPECT_NE(r.first_mismatch->divergence.find("fragment-shader stores"), std::string::npos);
@@ -208,11 +206,10 @@ void PutVec4(std::vector<uint8_t>& b, size_t index, const tex::Float4& v) {
 // 3 + 16 * 3 = 51 vec4s.
 TEST(DivergenceTest, DecodesTheTraceBufferLayout) {
   std::vector<uint8_t> b(51 * 16, 0);
-  std::string error;
-  EXPECT_FALSE(DecodeGpuTrace(b, 2, &error));  // header still zero
-  EXPECT_NE(error.find("did not run"), std::string::npos);
-  EXPECT_FALSE(DecodeGpuTrace(std::span(b).first(50 * 16), 2, &error));
-  EXPECT_NE(error.find("needs 816"), std::string::npos) << error;
+  EXPECT_NE(test::ErrorOf(DecodeGpuTrace(b, 2)).find("did not run"),
+            std::string::npos);  // header still zero
+  const std::string short_buffer = test::ErrorOf(DecodeGpuTrace(std::span(b).first(50 * 16), 2));
+  EXPECT_NE(short_buffer.find("needs 816"), std::string::npos) << short_buffer;
 
   PutVec4(b, 0, {1, 2, 0, 0});
   PutVec4(b, 1 + 16 * 0 + 12, {0.25f, 0.5f, 0.75f, 1});  // record 0: v0
@@ -221,8 +218,8 @@ TEST(DivergenceTest, DecodesTheTraceBufferLayout) {
   PutVec4(b, 1 + 16 * 2 + 14, {1, 0.25f, 1, 0});         // record 2: killed, depth
   PutVec4(b, 1 + 16 * 3, {0, 0.25f, 1, 1});              // end state: completed
   PutVec4(b, 2 + 16 * 3, {10, 20, 255, 0});              // output codes
-  auto t = DecodeGpuTrace(b, 2, &error);
-  ASSERT_TRUE(t) << error;
+  auto t = DecodeGpuTrace(b, 2);
+  ASSERT_EQ(test::ErrorOf(t), "");
   EXPECT_EQ(t->initial.registers.v[0][1], 0.5f);
   ASSERT_EQ(t->steps.size(), 2u);
   EXPECT_EQ(t->steps[0].registers.r[3][3], 4.0f);
@@ -233,9 +230,9 @@ TEST(DivergenceTest, DecodesTheTraceBufferLayout) {
   EXPECT_TRUE(t->completed);
   ASSERT_TRUE(t->rgba8);
   EXPECT_EQ((*t->rgba8)[2], 255);
-  EXPECT_FALSE(DecodeGpuTrace(b, 3, &error));  // too short for 3 instructions
+  EXPECT_FALSE(DecodeGpuTrace(b, 3));  // too short for 3 instructions
   PutVec4(b, 0, {1, 5, 0, 0});
-  EXPECT_FALSE(DecodeGpuTrace(b, 2, &error));  // the header names another length
+  EXPECT_FALSE(DecodeGpuTrace(b, 2));  // the header names another length
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include "runtime/compare/report.h"
 #include "runtime/scene/image_io.h"
+#include "tests/support/status.h"
 
 namespace ps1x::compare {
 namespace {
@@ -27,8 +28,7 @@ CheckResult FailedCheck() {
   r.reference.discarded = {0, 0};
   r.gpu = r.reference;
   r.gpu.rgba8[1][0] = 43;
-  std::string error;
-  r.diff = DiffFrames(r.reference, r.gpu, {}, &error);
+  r.diff = *DiffFrames(r.reference, r.gpu, {});
   r.kinds.assign(2, MismatchKind::kArithmetic);
   r.arithmetic = 1;
   FirstMismatch fm;
@@ -64,8 +64,7 @@ TEST(CheckJsonTest, HasTheContractFieldsAndTheFirstMismatch) {
 TEST(CheckJsonTest, APassingCheckHasANullFirstMismatch) {
   CheckResult r = FailedCheck();
   r.gpu = r.reference;
-  std::string error;
-  r.diff = DiffFrames(r.reference, r.gpu, {}, &error);
+  r.diff = *DiffFrames(r.reference, r.gpu, {});
   r.first_mismatch.reset();
   nlohmann::ordered_json j = CheckToJson(r);
   EXPECT_EQ(j["mismatched"], 0);
@@ -99,22 +98,23 @@ TEST(ReportTest, WritesTheImagesAndTheIndex) {
   std::filesystem::path dir = std::filesystem::temp_directory_path() / "ps1x_compare_report_test";
   std::filesystem::remove_all(dir);
   std::vector<CheckResult> results = {FailedCheck()};
-  std::string error;
-  ASSERT_TRUE(WriteReport((dir / "nested").string(), results, &error)) << error;
+  ASSERT_EQ(test::ErrorOf(WriteReport((dir / "nested").string(), results)), "");
   ReportImages im = ReportImageNames(results[0], 0);
   EXPECT_TRUE(std::filesystem::exists(dir / "nested" / "index.html"));
-  scene::Image ref, gpu, diff;
-  ASSERT_TRUE(scene::ReadImage((dir / "nested" / im.reference).string(), &ref, &error)) << error;
-  ASSERT_TRUE(scene::ReadImage((dir / "nested" / im.gpu).string(), &gpu, &error)) << error;
-  ASSERT_TRUE(scene::ReadImage((dir / "nested" / im.diff).string(), &diff, &error)) << error;
-  EXPECT_EQ(ref.width, 2);
-  EXPECT_EQ(ref.rgba8[4], 40);
-  EXPECT_EQ(gpu.rgba8[4], 43);
+  Result<scene::Image> ref = scene::ReadImage((dir / "nested" / im.reference).string());
+  Result<scene::Image> gpu = scene::ReadImage((dir / "nested" / im.gpu).string());
+  Result<scene::Image> diff = scene::ReadImage((dir / "nested" / im.diff).string());
+  ASSERT_EQ(test::ErrorOf(ref), "");
+  ASSERT_EQ(test::ErrorOf(gpu), "");
+  ASSERT_EQ(test::ErrorOf(diff), "");
+  EXPECT_EQ(ref->width, 2);
+  EXPECT_EQ(ref->rgba8[4], 40);
+  EXPECT_EQ(gpu->rgba8[4], 43);
   // Pixel 0 equal: black. Pixel 1 off by 3 (tolerance 0): (255, 255 - 96, 0).
-  EXPECT_EQ(diff.rgba8[0], 0);
-  EXPECT_EQ(diff.rgba8[4], 255);
-  EXPECT_EQ(diff.rgba8[5], 159);
-  EXPECT_EQ(diff.rgba8[6], 0);
+  EXPECT_EQ(diff->rgba8[0], 0);
+  EXPECT_EQ(diff->rgba8[4], 255);
+  EXPECT_EQ(diff->rgba8[5], 159);
+  EXPECT_EQ(diff->rgba8[6], 0);
   std::filesystem::remove_all(dir);
 }
 

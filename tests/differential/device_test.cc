@@ -10,6 +10,7 @@
 #include "runtime/fuzz/generator.h"
 #include "runtime/fuzz/reduce.h"
 #include "runtime/vulkan/scene_draw.h"
+#include "tests/support/status.h"
 
 namespace ps1x::fuzz {
 namespace {
@@ -58,26 +59,24 @@ TEST(DeviceFuzzTest, InjectedWriterBugReducesToAFewInstructions) {
     Case c = GenerateCase(17, i);
     if (!c.program || c.shader.find("lrp") == std::string::npos) continue;
     compare::CheckResult r;
-    std::string error;
-    if (CheckSceneText("bug.json", c.scene, "fixed8", gpu, &r, &error) == Verdict::kFail)
+    if (VerdictOf(CheckSceneText("bug.json", c.scene, "fixed8", gpu, &r)) == Verdict::kFail)
       failing = std::move(c);
   }
   ASSERT_TRUE(failing.has_value()) << "no generated case exposes the injected bug";
   FailPredicate fails = [&](const std::string&, const Json& s) {
     compare::CheckResult r;
-    std::string error;
-    return CheckSceneText("bug.json", s, "fixed8", gpu, &r, &error) == Verdict::kFail;
+    return VerdictOf(CheckSceneText("bug.json", s, "fixed8", gpu, &r)) == Verdict::kFail;
   };
   const Reduction red = Reduce(failing->shader, failing->scene, fails, 300);
   vulkan::SetGlslPatchForTesting({});
   EXPECT_LE(red.instructions, 3) << red.shader;
   EXPECT_NE(red.shader.find("lrp"), std::string::npos) << red.shader;
-  EXPECT_TRUE(CompileShader(red.shader, nullptr).has_value());
+  EXPECT_TRUE(CompileShader(red.shader).ok());
   // Without the bug the reduced case passes: the failure was the injected one.
   compare::CheckResult r;
-  std::string error;
-  EXPECT_EQ(CheckSceneText("bug.json", red.scene, "fixed8", gpu, &r, &error), Verdict::kPass)
-      << error;
+  Result<Verdict> checked = CheckSceneText("bug.json", red.scene, "fixed8", gpu, &r);
+  ASSERT_EQ(test::ErrorOf(checked), "");
+  EXPECT_EQ(*checked, Verdict::kPass);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "frontend/ir/printer.h"
 #include "runtime/fuzz/generator.h"
 #include "runtime/scene/scene_loader.h"
+#include "tests/support/status.h"
 
 namespace ps1x::fuzz {
 namespace {
@@ -108,7 +109,7 @@ TEST(GeneratorTest, ScenesLoadAndRenderInEveryProfile) {
       auto m = ResolveNumericModel(profile, c.version);
       ASSERT_TRUE(m) << m.error().message;
       interp::Output out;
-      EXPECT_EQ(scene::RenderReference(*r.scene, *m, &out), "") << c.shader;
+      EXPECT_EQ(test::ErrorOf(scene::RenderReference(*r.scene, *m, &out)), "") << c.shader;
     }
   }
 }

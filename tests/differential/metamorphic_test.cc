@@ -9,6 +9,7 @@
 #include "runtime/fuzz/metamorphic.h"
 #include "runtime/fuzz/reduce.h"
 #include "runtime/scene/scene_loader.h"
+#include "tests/support/status.h"
 
 namespace ps1x::fuzz {
 namespace {
@@ -21,7 +22,7 @@ std::vector<std::array<uint8_t, 4>> Render(const Json& scene, const char* profil
   if (!r.scene) return {};
   auto m = ResolveNumericModel(profile, version);
   interp::Output out;
-  EXPECT_EQ(scene::RenderReference(*r.scene, *m, &out), "");
+  EXPECT_EQ(test::ErrorOf(scene::RenderReference(*r.scene, *m, &out)), "");
   for (size_t p = 0; p < out.rgba8.size(); ++p)
     if (!out.discarded.empty() && out.discarded[p]) out.rgba8[p] = {1, 2, 3, 4};
   return out.rgba8;
@@ -50,7 +51,7 @@ TEST(MetamorphicTest, VariantsKeepTheReferenceImage) {
 
 TEST(MetamorphicTest, SplitKeepsADependentPairTogether) {
   // The second half reads r0.a, which the first half writes: splitting would change it.
-  auto p = CompileShader("ps.1.1\nmov r0, c0\nmov r0.a, c1\n+mov r0.rgb, r0.a\n", nullptr);
+  auto p = CompileShader("ps.1.1\nmov r0, c0\nmov r0.a, c1\n+mov r0.rgb, r0.a\n");
   ASSERT_TRUE(p);
   Rng rng(1);
   for (const Variant& v : MetamorphicVariants(*p, rng, 8)) EXPECT_NE(v.kind, "split");
@@ -84,7 +85,7 @@ TEST(ReduceTest, ShrinksToTheInstructionThatFails) {
   const Reduction r = Reduce(shader, scene, fails, 400);
   EXPECT_LE(r.instructions, 2) << r.shader;
   EXPECT_NE(r.shader.find("lrp_d2"), std::string::npos);
-  EXPECT_TRUE(CompileShader(r.shader, nullptr).has_value()) << r.shader;
+  EXPECT_TRUE(CompileShader(r.shader).ok()) << r.shader;
   EXPECT_EQ(r.scene["shader_source"], r.shader);
   EXPECT_FALSE(r.scene["inputs"].contains("v0") && r.scene["inputs"]["v0"].is_object())
       << "the gradient should have become a constant or gone";

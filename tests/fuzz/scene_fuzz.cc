@@ -28,8 +28,8 @@ std::string CheckSceneInvariants(const std::string& name, const uint8_t* data, s
     Result<NumericModel> model = ResolveNumericModel(profile, ls.program.version.code());
     if (!model) return "a loaded scene lists a profile that does not resolve: " + profile;
     interp::Output out;
-    std::string error = scene::RenderReference(ls, *model, &out);
-    if (!error.empty()) return "the reference could not render a loaded scene: " + error;
+    if (Status rendered = scene::RenderReference(ls, *model, &out); !rendered)
+      return "the reference could not render a loaded scene: " + rendered.error().message;
     if (out.width != w || out.height != h || out.rgba8.size() != size_t(w) * size_t(h))
       return "the rendered image does not have the scene's size";
     const std::vector<uint8_t>* covered = ls.mesh ? &ls.covered : nullptr;

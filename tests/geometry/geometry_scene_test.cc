@@ -3,6 +3,7 @@
 #include <string>
 
 #include "runtime/scene/scene_loader.h"
+#include "tests/support/status.h"
 
 namespace ps1x::scene {
 namespace {
@@ -28,7 +29,7 @@ TEST(GeometrySceneTest, LoadsAndCoversTheDisc) {
   EXPECT_TRUE(ls.covered[8 * 16 + 8]);
   EXPECT_FALSE(ls.covered[0]);
   interp::Output out;
-  ASSERT_EQ(RenderReference(ls, Fixed8(), &out), "");
+  ASSERT_EQ(test::ErrorOf(RenderReference(ls, Fixed8(), &out)), "");
   // Uncovered: the clear colour (0, 0, 0, 0). Pixel (8, 8)'s centre is 0.5 px right of and
   // below the image centre: ray slopes 0.5 / 8 * tan(22.5 deg) = 0.0259, meeting the sphere
   // about 2 units from the eye at P = (0.0518, -0.0518, 1.0): u = 0.5 + 0.0518 / (2 pi) =
@@ -46,7 +47,7 @@ TEST(GeometrySceneTest, ProbeOnAnUncoveredPixelFails) {
                                      {"pixel": [8, 8], "covered": false}])"));
   ASSERT_TRUE(r.scene) << r.messages;
   interp::Output out;
-  ASSERT_EQ(RenderReference(*r.scene, Fixed8(), &out), "");
+  ASSERT_EQ(test::ErrorOf(RenderReference(*r.scene, Fixed8(), &out)), "");
   auto probes = CheckExpectations(r.scene->scene, out, "fixed8", &r.scene->covered);
   ASSERT_EQ(probes.size(), 3u);
   EXPECT_FALSE(probes[0].passed);  // colour right, but the pixel is not covered

@@ -6,6 +6,7 @@
 
 #include "runtime/scene/image_io.h"
 #include "runtime/scene/scene_loader.h"
+#include "tests/support/status.h"
 
 namespace ps1x::scene {
 namespace {
@@ -20,10 +21,10 @@ TEST(ImageIoTest, PngAndTgaRoundTripExactly) {
   const uint8_t px[2 * 2 * 4] = {1, 2, 3, 4, 250, 251, 252, 253, 0, 128, 255, 0, 9, 8, 7, 6};
   for (const char* ext : {"png", "tga"}) {
     std::string path = TempPath(std::string("rt.") + ext);
-    std::string error;
-    ASSERT_TRUE(WriteRgba8Image(path, 2, 2, px, &error)) << error;
-    Image img;
-    ASSERT_TRUE(ReadImage(path, &img, &error)) << error;
+    ASSERT_EQ(test::ErrorOf(WriteRgba8Image(path, 2, 2, px)), "");
+    Result<Image> read = ReadImage(path);
+    ASSERT_EQ(test::ErrorOf(read), "");
+    const Image& img = *read;
     EXPECT_EQ(img.width, 2);
     EXPECT_EQ(img.height, 2);
     EXPECT_TRUE(img.is_8bit);
@@ -39,10 +40,10 @@ TEST(ImageIoTest, ExrReadsFloats) {
   // and 1 survive a half round trip within 1/2048.
   const uint8_t px[4] = {0, 128, 255, 255};
   std::string path = TempPath("f.exr");
-  std::string error;
-  ASSERT_TRUE(WriteRgba8Image(path, 1, 1, px, &error)) << error;
-  Image img;
-  ASSERT_TRUE(ReadImage(path, &img, &error)) << error;
+  ASSERT_EQ(test::ErrorOf(WriteRgba8Image(path, 1, 1, px)), "");
+  Result<Image> read = ReadImage(path);
+  ASSERT_EQ(test::ErrorOf(read), "");
+  const Image& img = *read;
   EXPECT_FALSE(img.is_8bit);
   EXPECT_NEAR(img.rgba[0], 0.0f, 1e-6);
   EXPECT_NEAR(img.rgba[1], 128 / 255.0f, 1.0 / 2048);
@@ -51,26 +52,25 @@ TEST(ImageIoTest, ExrReadsFloats) {
 }
 
 TEST(ImageIoTest, MissingFileIsAnError) {
-  Image img;
-  std::string error;
-  EXPECT_FALSE(ReadImage("/nonexistent/x.png", &img, &error));
+  Result<Image> img = ReadImage("/nonexistent/x.png");
+  ASSERT_FALSE(img);
+  const std::string& error = img.error().message;
   EXPECT_NE(error.find("cannot read image '/nonexistent/x.png'"), std::string::npos) << error;
 }
 
 // A device is refused before any format reader probes it (reading /dev/zero never ends).
 TEST(ImageIoTest, DeviceIsNotReadAsAnImage) {
-  Image img;
-  std::string error;
-  EXPECT_FALSE(ReadImage("/dev/zero", &img, &error));
-  EXPECT_EQ(error, "cannot read image '/dev/zero': it is a device, not a regular file");
+  Result<Image> img = ReadImage("/dev/zero");
+  ASSERT_FALSE(img);
+  EXPECT_EQ(img.error().message,
+            "cannot read image '/dev/zero': it is a device, not a regular file");
 }
 
 TEST(ImageIoTest, SceneSamplesAnImageFile) {
   // A 2 x 1 PNG (red, green) as stage 0; pixel x of a 2 x 1 target samples texel x.
   const uint8_t px[8] = {200, 0, 0, 255, 0, 100, 0, 255};
   std::string path = TempPath("tex.png");
-  std::string error;
-  ASSERT_TRUE(WriteRgba8Image(path, 2, 1, px, &error)) << error;
+  ASSERT_EQ(test::ErrorOf(WriteRgba8Image(path, 2, 1, px)), "");
   LoadOptions options;
   options.read_image = &ReadImage;
   LoadResult r = LoadSceneText("scene.json",
@@ -83,7 +83,7 @@ TEST(ImageIoTest, SceneSamplesAnImageFile) {
   ASSERT_TRUE(r.scene) << r.messages;
   auto model = ResolveNumericModel("fixed8", 11);
   interp::Output out;
-  ASSERT_EQ(RenderReference(*r.scene, *model, &out), "");
+  ASSERT_EQ(test::ErrorOf(RenderReference(*r.scene, *model, &out)), "");
   EXPECT_EQ(out.rgba8[0], (std::array<uint8_t, 4>{200, 0, 0, 255}));
   EXPECT_EQ(out.rgba8[1], (std::array<uint8_t, 4>{0, 100, 0, 255}));
   std::remove(path.c_str());

@@ -10,6 +10,7 @@
 
 #include "runtime/scene/image_io.h"
 #include "runtime/scene/scene_loader.h"
+#include "tests/support/status.h"
 
 namespace ps1x::scene {
 namespace {
@@ -45,7 +46,7 @@ void CheckScene(const std::string& path) {
     auto model = ResolveNumericModel(name, s.program.version.code());
     ASSERT_TRUE(model) << model.error().message;
     interp::Output out;
-    ASSERT_EQ(RenderReference(s, *model, &out), "");
+    ASSERT_EQ(test::ErrorOf(RenderReference(s, *model, &out)), "");
     std::string profile = Describe(*model);
     int applied = 0;
     const std::vector<uint8_t>* covered = s.covered.empty() ? nullptr : &s.covered;

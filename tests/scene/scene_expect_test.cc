@@ -3,6 +3,7 @@
 #include <string>
 
 #include "runtime/scene/scene_loader.h"
+#include "tests/support/status.h"
 
 namespace ps1x::scene {
 namespace {
@@ -102,7 +103,7 @@ TEST(ExpectTest, EndToEndRenderAndCheck) {
   ASSERT_TRUE(r.scene) << r.messages;
   auto model = ResolveNumericModel("float", 11);
   interp::Output out;
-  ASSERT_EQ(RenderReference(*r.scene, *model, &out), "");
+  ASSERT_EQ(test::ErrorOf(RenderReference(*r.scene, *model, &out)), "");
   auto probes = CheckExpectations(r.scene->scene, out, "float");
   ASSERT_EQ(probes.size(), 1u);
   EXPECT_TRUE(probes[0].passed) << (probes[0].failures.empty() ? "" : probes[0].failures[0]);

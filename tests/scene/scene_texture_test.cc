@@ -4,6 +4,7 @@
 #include <string>
 
 #include "runtime/scene/scene_loader.h"
+#include "tests/support/status.h"
 
 namespace ps1x::scene {
 namespace {
@@ -16,7 +17,7 @@ interp::Output Render(const std::string& json) {
   if (!r.scene) return out;
   auto model = ResolveNumericModel("float", r.scene->program.version.code());
   EXPECT_TRUE(model) << model.error().message;
-  EXPECT_EQ(RenderReference(*r.scene, *model, &out), "");
+  EXPECT_EQ(test::ErrorOf(RenderReference(*r.scene, *model, &out)), "");
   return out;
 }
 

@@ -9,6 +9,7 @@
 #include "tests/support/files.h"
 #include "tests/support/golden.h"
 #include "tests/support/process.h"
+#include "tests/support/status.h"
 
 namespace ps1x::test {
 namespace {
@@ -84,6 +85,13 @@ TEST(RunShellTest, CapturesOutputErrorAndExitCodeOutsideTheFolder) {
     ++files;
   }
   EXPECT_EQ(files, 1);
+}
+
+TEST(ErrorOfTest, IsEmptyForASuccessAndTheMessageOtherwise) {
+  EXPECT_EQ(ErrorOf(Status{}), "");
+  EXPECT_EQ(ErrorOf(Status(Error{ErrorKind::kIo, "cannot read 'x'"})), "cannot read 'x'");
+  EXPECT_EQ(ErrorOf(Result<int>(3)), "");
+  EXPECT_EQ(ErrorOf(Result<int>(Error{ErrorKind::kLimit, "too many"})), "too many");
 }
 
 }  // namespace

@@ -100,13 +100,17 @@ class Analysis {
     const ValueFacts zero = ExactlyOn(0.0f, m_, grid_);
     for (auto& reg : temps_) reg.fill(zero);
     for (auto& reg : textures_) reg.fill(zero);
+    // The loads are monotone, so their results at the ends of the input's domain bound them
+    // (a quantized end may lie an ULP beyond +-1 when +-1 is off the grid).
     const bool qc = m_.quantize_constants && m_.quantizes() && grid_.fixed_point;
-    for (auto& reg : constants_) reg.fill(ValueFacts::Within(-1.0f, 1.0f, qc));
+    for (auto& reg : constants_)
+      reg.fill(ValueFacts::Within(LoadConstant(-1.0f, m_), LoadConstant(1.0f, m_), qc));
     for (const ir::Constant& c : p_.defs)
       for (int i = 0; i < 4; ++i)
         constants_[c.index][size_t(i)] = ExactlyOn(LoadConstant(c.value[i], m_), m_, grid_);
     const bool qv = m_.quantize_color_inputs && m_.quantizes() && grid_.fixed_point;
-    for (auto& reg : colors_) reg.fill(ValueFacts::Within(0.0f, 1.0f, qv));
+    for (auto& reg : colors_)
+      reg.fill(ValueFacts::Within(LoadColor(0.0f, m_), LoadColor(1.0f, m_), qv));
   }
 
   using Reg = std::array<ValueFacts, 4>;
@@ -183,8 +187,10 @@ class Analysis {
     if (!reg || inst.dst.reg.file == ir::RegFile::kConst ||
         inst.dst.reg.file == ir::RegFile::kInput)
       return;
-    // Texture instructions: every register value is 0 or a Store result, so the stored facts
-    // of an unknown value hold whatever they write (or leave).
+    // Only the instructions that write their destination change it (texkill, texdepth and
+    // the texm pads read or reserve it). A texture instruction's value is a Store result.
+    const ir::DstUse use = ir::Info(inst.op).dst;
+    if (use != ir::DstUse::kMasked && use != ir::DstUse::kWhole) return;
     const bool texture = ir::IsTexture(inst.op);
     for (int c = 0; c < 4; ++c) {
       if (!(inst.dst.mask & (1u << c))) continue;

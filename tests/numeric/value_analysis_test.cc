@@ -160,6 +160,30 @@ TEST(ValueAnalysisTest, OnlyEnabledStepsArePlanned) {
   EXPECT_FALSE(f.clamp || f.quantize);
 }
 
+// When +-1 is off the grid, a quantized load of 1 may lie an ULP beyond it: with the step
+// 1/4543, Dequantize(4543) = 1.00000012. The constant's interval must say so, or the clamp of
+// `mov r1, -c0` would be left out of -1.00000012.
+TEST(ValueAnalysisTest, QuantizedLoadsMayLieBeyondTheirClampBounds) {
+  const NumericModel m = Model("range=1,step=1/4543,round=floor", 11);
+  ASSERT_GT(LoadConstant(1.0f, m), 1.0f);
+  ASSERT_GT(LoadColor(1.0f, m), 1.0f);
+  EXPECT_TRUE(Only(Inst(Opcode::kMov, 0, {Src(RegFile::kConst, 0, ir::SrcMod::kNeg)}), m).clamp);
+  EXPECT_TRUE(Only(Inst(Opcode::kMov, 0, {Src(RegFile::kInput, 0)}), m).clamp);
+}
+
+// texkill reads its register and leaves it as it was: 0 before any write, outside a range of
+// [0.25, 1], so `mov r0, r1` after it keeps its clamp.
+TEST(ValueAnalysisTest, InstructionsThatDoNotWriteTheirRegisterLeaveItsFacts) {
+  const NumericModel m = Model("min=0.25,max=1", 14);
+  ir::Instruction kill;
+  kill.op = Opcode::kTexkill;
+  kill.has_dst = true;
+  kill.dst.reg = {RegFile::kTemp, 1};
+  const std::vector<StorePlan> plans =
+      PlanStores(Ps(4, {kill, Inst(Opcode::kMov, 0, {Src(RegFile::kTemp, 1)})}), m);
+  EXPECT_TRUE(plans[1].clamp);
+}
+
 // Random arithmetic programs over random inputs, evaluated here with semantics.h: wherever a
 // plan leaves out the clamp, the value is in range and not NaN; wherever it leaves out the
 // quantization, Quantize(RangeClamp(x)) is x (up to the sign of zero, which no output shows).
@@ -181,6 +205,8 @@ class Evaluator {
       std::array<std::array<float, 4>, 2> out{};
       for (size_t k = 0; k < n; ++k) {
         const ir::Instruction& inst = p_.instructions[i + k];
+        const ir::DstUse use = ir::Info(inst.op).dst;
+        if (use != ir::DstUse::kMasked && use != ir::DstUse::kWhole) continue;  // no write
         for (int c = 0; c < 4; ++c) {
           const float x = Result(inst, c, rng);
           if (!(inst.dst.mask & (1u << c))) continue;
@@ -188,10 +214,13 @@ class Evaluator {
           out[k][c] = Store(x, m_);
         }
       }
-      for (size_t k = 0; k < n; ++k)
+      for (size_t k = 0; k < n; ++k) {
+        const ir::Instruction& inst = p_.instructions[i + k];
+        const ir::DstUse use = ir::Info(inst.op).dst;
+        if (use != ir::DstUse::kMasked && use != ir::DstUse::kWhole) continue;
         for (int c = 0; c < 4; ++c)
-          if (p_.instructions[i + k].dst.mask & (1u << c))
-            regs_[p_.instructions[i + k].dst.reg.index][c] = out[k][c];
+          if (inst.dst.mask & (1u << c)) regs_[inst.dst.reg.index][c] = out[k][c];
+      }
       i += n;
     }
     return "";
@@ -290,9 +319,9 @@ class Evaluator {
 };
 
 ir::Program RandomProgram(std::mt19937& rng, int minor) {
-  static const Opcode kOps[] = {Opcode::kMov, Opcode::kAdd, Opcode::kSub,   Opcode::kMul,
-                                Opcode::kMad, Opcode::kLrp, Opcode::kCnd,   Opcode::kCmp,
-                                Opcode::kDp3, Opcode::kDp4, Opcode::kTexcrd};
+  static const Opcode kOps[] = {Opcode::kMov, Opcode::kAdd, Opcode::kSub,    Opcode::kMul,
+                                Opcode::kMad, Opcode::kLrp, Opcode::kCnd,    Opcode::kCmp,
+                                Opcode::kDp3, Opcode::kDp4, Opcode::kTexcrd, Opcode::kTexkill};
   static const ir::SrcMod kMods[] = {ir::SrcMod::kNone,   ir::SrcMod::kNone,    ir::SrcMod::kNeg,
                                      ir::SrcMod::kBias,   ir::SrcMod::kBiasNeg, ir::SrcMod::kBx2,
                                      ir::SrcMod::kBx2Neg, ir::SrcMod::kComp,    ir::SrcMod::kX2,
@@ -341,7 +370,11 @@ TEST(ValueAnalysisTest, ClaimsHoldOnRandomPrograms) {
                                                  {"clamp", 14},
                                                  {"range=2,step=1/64,round=floor", 14},
                                                  {"range=1,step=1/256,round=zero", 11},
-                                                 {"range=8,step=1/1024,round=up", 14}};
+                                                 {"range=8,step=1/1024,round=up", 14},
+                                                 {"range=1,step=1/4543,round=floor", 11},
+                                                 {"range=1,step=1/4543,quantize=constants", 14},
+                                                 {"min=0.25,max=1", 14},
+                                                 {"min=-0.5,max=1,step=1/3", 11}};
   int dropped = 0, writes = 0;
   for (const auto& [spec, version] : kModels) {
     const NumericModel m = Model(spec, version);

@@ -7,5 +7,6 @@ target_link_libraries(ps1x_bench_gpu_common
 ps1x_target_warnings(ps1x_bench_gpu_common)
 
 add_executable(ps1x_bench_gpu gpu_profiles.cc)
-target_link_libraries(ps1x_bench_gpu PRIVATE ps1x_bench_gpu_common CLI11::CLI11)
+target_link_libraries(ps1x_bench_gpu PRIVATE ps1x_bench_gpu_common CLI11::CLI11
+                                             nlohmann_json::nlohmann_json)
 ps1x_target_warnings(ps1x_bench_gpu)

@@ -12,7 +12,8 @@
 //     with the same options (glslang parse + link + GlslangToSpv with the optimizer off, then
 //     the same SPIRV-Tools validation), median of REPS interleaved repetitions after warm-up.
 //
-// The table goes to standard output and, with --out, to a Markdown file.
+// The table goes to standard output and, with --out, to a Markdown file; --json writes the same
+// figures for scripts (docs/benchmarks.md describes the fields).
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
@@ -21,6 +22,7 @@
 #include <fstream>
 #include <functional>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -222,11 +224,13 @@ int Main(int argc, char** argv) {
   uint32_t draws = 6;
   int compile_reps = 61;
   std::string out_path;
+  std::string json_path;
   app.add_option("--size", size, "framebuffer width and height")->check(CLI::Range(16, 4096));
   app.add_option("--rounds", rounds, "interleaved rounds of draws")->check(CLI::Range(1, 50));
   app.add_option("--draws", draws, "timed draws per request")->check(CLI::Range(1, 100));
   app.add_option("--compile-reps", compile_reps, "compile repetitions")->check(CLI::Range(1, 1000));
   app.add_option("--out", out_path, "also write the tables to this Markdown file");
+  app.add_option("--json", json_path, "also write the figures to this JSON file");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -241,8 +245,14 @@ int Main(int argc, char** argv) {
   }
   const auto started = std::chrono::steady_clock::now();
   std::ostringstream md;
+  nlohmann::json doc;
+  doc["settings"] = {
+      {"size", size}, {"rounds", rounds}, {"draws", draws}, {"compile_reps", compile_reps}};
   md << "# GPU cost of the ps.1.x numeric profiles, and ps1x compile time\n\n";
   md << "- device: " << DeviceDescription(*ctx) << "\n";
+  doc["device"] = DeviceDescription(*ctx);
+  doc["host"] = HostDescription();
+  doc["date"] = UtcNow();
   md << "- host: " << HostDescription() << "\n";
   md << "- date: " << UtcNow() << "\n";
   md << "- settings: " << size << "x" << size << " RGBA8, " << rounds << " interleaved rounds x "
@@ -300,9 +310,19 @@ int Main(int argc, char** argv) {
     const double base = Median(samples[size_t(s)][0]);
     const double base_min = Min(samples[size_t(s)][0]);
     md << "| `" << kShaders[s].name << "`";
+    nlohmann::json& shader = doc["shaders"][size_t(s)];
+    shader["name"] = kShaders[s].name;
+    shader["description"] = kShaders[s].description;
     for (int p = 0; p < kNumProfiles; ++p) {
       const double m = Median(samples[size_t(s)][size_t(p)]);
       const double lo = Min(samples[size_t(s)][size_t(p)]);
+      shader["frames"].push_back({{"profile", kProfiles[p].precision},
+                                  {"optimize", kProfiles[p].optimize},
+                                  {"median_ms", m},
+                                  {"min_ms", lo},
+                                  {"ratio_to_float_median", m / base},
+                                  {"ratio_to_float_min", lo / base_min},
+                                  {"samples", samples[size_t(s)][size_t(p)].size()}});
       md << " | **" << Fixed(m / base, 2) << "x** (" << Fixed(m, 2) << " ms; min "
          << Fixed(lo / base_min, 2) << "x)";
     }
@@ -364,6 +384,15 @@ int Main(int argc, char** argv) {
       const int lines = t ? int(std::count(t->glsl.begin(), t->glsl.end(), '\n')) : 0;
       const double total = Median(ct.ps1x_total), base = Median(ct.glslang_total);
       const double total_min = Min(ct.ps1x_total), base_min = Min(ct.glslang_total);
+      doc["shaders"][size_t(s)]["compile"].push_back({{"profile", profile.precision},
+                                                      {"optimize", profile.optimize},
+                                                      {"glsl_lines", lines},
+                                                      {"ps1x_us_median", 1e3 * total},
+                                                      {"ps1x_us_min", 1e3 * total_min},
+                                                      {"glslang_us_median", 1e3 * base},
+                                                      {"glslang_us_min", 1e3 * base_min},
+                                                      {"ratio_median", total / base},
+                                                      {"ratio_min", total_min / base_min}});
       md << "| `" << kShaders[s].name << "` | " << profile.label << " | " << lines << " | "
          << Fixed(1e3 * Min(ct.frontend), 0) << " | " << Fixed(1e3 * Min(ct.writer), 0) << " | "
          << Fixed(1e3 * Min(ct.glslang), 0) << " | " << Fixed(1e3 * Min(ct.validate), 0) << " | "
@@ -376,6 +405,15 @@ int Main(int argc, char** argv) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   md << "\nTotal run time " << Fixed(seconds, 1) << " s.\n";
 
+  doc["run_seconds"] = seconds;
+  if (!json_path.empty()) {
+    std::ofstream f(json_path);
+    f << doc.dump(2) << "\n";
+    if (!f) {
+      std::fprintf(stderr, "ps1x_bench_gpu: cannot write %s\n", json_path.c_str());
+      return 1;
+    }
+  }
   std::fputs(md.str().c_str(), stdout);
   if (!out_path.empty()) {
     std::ofstream f(out_path);

@@ -25,8 +25,8 @@ constexpr uint16_t kInvalidPrecision = 5001;
 constexpr uint16_t kInvalidProjection = 5002;
 constexpr uint16_t kSkippedValidation = 5003;
 constexpr uint16_t kInvalidNumericProfile = 5004;
-constexpr uint16_t kOutOfMemory = 5005;
-constexpr uint16_t kUnexpectedException = 5006;
+// E5005 (out of memory) and E5006 (another exception) are the codes of Stopped() below, which
+// builds its message without the Diagnostics machinery.
 
 // The front end's limit on shader text (frontend/frontend.cc), checked here before the text
 // is copied into a SourceFile and its lines are indexed.

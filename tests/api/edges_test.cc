@@ -286,6 +286,7 @@ TEST(ApiEdges, ExceptionsFromTheIncludeCallbackBecomeErrors) {
   EXPECT_EQ(r.errors, 1u);
 }
 
+#ifndef PS1X_TEST_ASAN
 // Bytes of address space this process maps now (/proc/self/statm: pages).
 size_t MappedBytes() {
   FILE* f = std::fopen("/proc/self/statm", "r");
@@ -319,6 +320,7 @@ int RunOutOfMemory() {
   if (!ps1x::Compile("ps.1.1\nmov r0, v0\n", "small.psh").ok()) return 16;
   return 0;
 }
+#endif
 
 TEST(ApiEdgesDeathTest, AllocationFailureBecomesAnError) {
 #ifdef PS1X_TEST_ASAN

@@ -70,12 +70,16 @@ struct Printer {
       Line(r + " = " + r + " * " + FloatLiteral(sem::ShiftFactor(inst.shift)) + ";");
     if (inst.saturate) Line(r + " = " + num.Saturate(r) + ";");
     const size_t i = size_t(&inst - program.instructions.data());
-    std::string stored = num.Store(r);
+    // Only the helpers a write calls are emitted, so the whole Store is asked for only when
+    // there is no plan.
+    std::string stored;
     if (i < lowered.stores.size()) {
       const sem::StorePlan plan = lowered.stores[i];
       stored = num.StoreSteps(r, plan.clamp, plan.quantize);
       if (std::string why = num.OmittedSteps(plan.clamp, plan.quantize); !why.empty())
         Line("// " + why);
+    } else {
+      stored = num.Store(r);
     }
     if (stored != r) Line(r + " = " + stored + ";");
   }

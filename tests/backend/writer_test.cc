@@ -111,6 +111,8 @@ TEST(Writer, StoresKeepOnlyTheStepsThatCanChangeTheValue) {
     ++stores;
   EXPECT_EQ(stores, 4u);
   EXPECT_FALSE(Has(literal, "stored as it is") || Has(literal, "no range clamp"));
+  // A shader none of whose writes needs a Store declares no Store helper.
+  EXPECT_FALSE(Has(Glsl("ps.1.1\nmov r0, v0\n", "fixed8"), "ps1x_store"));
 }
 
 TEST(Writer, CoissuedHalvesReadBeforeEitherWrites) {

@@ -25,3 +25,13 @@ add_test(NAME api_install_consumer
                  "-DPS1X_CONSUMER_LINK_FLAGS=${consumer_link_flags}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
 set_tests_properties(api_install_consumer PROPERTIES TIMEOUT 300)
+
+# The C API from a C99 program (no gtest: a C program that counts its failed checks).
+add_executable(ps1x_c_api_test c_api_test.c)
+set_target_properties(ps1x_c_api_test PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
+                                                 C_EXTENSIONS OFF)
+target_link_libraries(ps1x_c_api_test PRIVATE ps1x::ps1x)
+target_compile_options(ps1x_c_api_test PRIVATE -Wall -Wextra -Wshadow -Wpedantic
+                                               -Wstrict-prototypes $<$<BOOL:${PS1X_WERROR}>:-Werror>)
+ps1x_sanitizer_executable(ps1x_c_api_test)
+add_test(NAME api_c_test COMMAND ps1x_c_api_test)

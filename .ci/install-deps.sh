@@ -5,7 +5,7 @@ pkgs=(g++ clang cmake ninja-build pkg-config git
   glslang-dev glslang-tools spirv-tools
   libvulkan-dev mesa-vulkan-drivers vulkan-tools vulkan-validationlayers
   libglm-dev libopenimageio-dev libgtest-dev libgmock-dev libbenchmark-dev
-  nlohmann-json3-dev libcli11-dev libboost-wave-dev libboost-thread-dev clang-format
+  nlohmann-json3-dev libcli11-dev libboost-wave-dev libboost-thread-dev libxxhash-dev clang-format
   libclang-rt-14-dev chromium)
 missing=()
 for p in "${pkgs[@]}"; do

@@ -1,6 +1,7 @@
 # ps1x_api (exported as ps1x::ps1x): the embedding library behind <ps1x/ps1x.h>. Its public
 # interface is only runtime/include; the libraries it wraps are private link dependencies.
-add_library(ps1x_api STATIC compile.cc profile.cc run.cc scenes.cc c_api.cc)
+add_library(ps1x_api STATIC c_api.cc cache.cc cache_format.cc compile.cc profile.cc run.cc
+                            saved.cc scenes.cc)
 add_library(ps1x::ps1x ALIAS ps1x_api)
 set_target_properties(ps1x_api PROPERTIES EXPORT_NAME ps1x)
 target_include_directories(ps1x_api

@@ -1,0 +1,256 @@
+// SaveCompiled() and LoadCompiled(): a compile result as bytes ("PS1XSHD1" format, see
+// cache_format.h), read back by re-reading the program from its canonical text and
+// regenerating its GLSL, so only glslang's work is saved.
+#include <bit>
+#include <memory>
+#include <string>
+#include <utility>
+
+#include "backend/spirv/compiler.h"
+#include "ps1x/ps1x_cache.h"
+#include "runtime/api/cache_format.h"
+#include "runtime/api/internal.h"
+#include "runtime/api/saved.h"
+
+namespace ps1x {
+namespace {
+
+constexpr std::string_view kMagic = "PS1XSHD1";
+constexpr int kMaxNoteDepth = 4;
+
+void PutMessage(api::ByteWriter& w, const Message& m, int depth) {
+  w.U8(uint8_t(m.severity));
+  w.Str(m.code);
+  w.Str(m.file);
+  w.U32(m.line);
+  w.U32(m.column);
+  w.U32(m.begin);
+  w.U32(m.end);
+  w.Str(m.text);
+  w.U64(uint64_t(m.stream_offset));
+  const bool notes = depth < kMaxNoteDepth;
+  w.U64(notes ? m.notes.size() : 0);
+  if (notes)
+    for (const Message& n : m.notes) PutMessage(w, n, depth + 1);
+}
+
+Message GetMessage(api::ByteReader& r, int depth) {
+  Message m;
+  uint8_t severity = r.U8();
+  if (severity > uint8_t(Message::Severity::kNote)) r.Reject("a bad severity");
+  m.severity = Message::Severity(severity);
+  m.code = r.Str();
+  m.file = r.Str();
+  m.line = r.U32();
+  m.column = r.U32();
+  m.begin = r.U32();
+  m.end = r.U32();
+  m.text = r.Str();
+  m.stream_offset = int64_t(r.U64());
+  // A message takes at least 49 bytes: a count beyond what is left fails the reader.
+  uint64_t n = r.Count(49);
+  if (depth >= kMaxNoteDepth && n > 0) r.Reject("notes nested too deep");
+  for (uint64_t i = 0; i < n && !r.failed(); ++i) m.notes.push_back(GetMessage(r, depth + 1));
+  return m;
+}
+
+void PutProfile(api::ByteWriter& w, const NumericProfile& p) {
+  w.Str(p.name);
+  w.U8(p.clamp_range);
+  w.U32(std::bit_cast<uint32_t>(p.range_min));
+  w.U32(std::bit_cast<uint32_t>(p.range_max));
+  w.U32(std::bit_cast<uint32_t>(p.scale));
+  w.U8(uint8_t(p.rounding));
+  w.U8(uint8_t(p.quantize_register_writes | p.quantize_constants << 1 |
+               p.quantize_color_inputs << 2 | p.quantize_texture_fetches << 3 |
+               p.quantize_texcoords << 4));
+  w.U8(uint8_t(p.quirk_coissued_cnd_selects_src1 | p.quirk_texbeml_clamp_luminance << 1));
+}
+
+NumericProfile GetProfile(api::ByteReader& r) {
+  NumericProfile p;
+  p.name = r.Str();
+  p.clamp_range = r.U8() != 0;
+  p.range_min = std::bit_cast<float>(r.U32());
+  p.range_max = std::bit_cast<float>(r.U32());
+  p.scale = std::bit_cast<float>(r.U32());
+  p.rounding = RoundingMode(r.U8() & 3);
+  uint8_t q = r.U8();
+  p.quantize_register_writes = q & 1;
+  p.quantize_constants = q & 2;
+  p.quantize_color_inputs = q & 4;
+  p.quantize_texture_fetches = q & 8;
+  p.quantize_texcoords = q & 16;
+  uint8_t quirks = r.U8();
+  p.quirk_coissued_cnd_selects_src1 = quirks & 1;
+  p.quirk_texbeml_clamp_luminance = quirks & 2;
+  return p;
+}
+
+// What a saved result holds besides what re-reading its program gives back.
+struct Saved {
+  std::string version;
+  int version_code = 0;
+  NumericProfile numeric;
+  std::array<TextureType, kNumStages> types{};
+  std::array<uint8_t, kNumStages> projected{};
+  bool has_glsl = false;
+  bool has_spirv = false;
+  std::string ir, glsl, reflection_json, diagnostics;
+  std::vector<uint32_t> spirv, bytecode;
+  std::vector<std::vector<uint32_t>> comments;
+  std::vector<Message> messages;
+  uint64_t errors = 0, warnings = 0;
+};
+
+std::optional<Saved> Read(std::span<const std::byte> data, std::string* why) {
+  api::ByteReader r(data, kMagic);
+  Saved s;
+  s.version = r.Str();
+  if (!r.failed() && s.version != VersionString()) {
+    *why = "it was saved by ps1x " + s.version + ", not by this version (" + VersionString() +
+           "); compile the shader again";
+    return std::nullopt;
+  }
+  s.version_code = int(r.U32());
+  s.numeric = GetProfile(r);
+  for (TextureType& t : s.types) {
+    uint8_t v = r.U8();
+    if (v > uint8_t(TextureType::kCube)) r.Reject("a bad texture type");
+    t = TextureType(v);
+  }
+  for (uint8_t& p : s.projected) p = r.U8();
+  s.has_glsl = r.U8() != 0;
+  s.has_spirv = r.U8() != 0;
+  s.ir = r.Str();
+  s.glsl = r.Str();
+  s.spirv = r.Words();
+  s.reflection_json = r.Str();
+  s.bytecode = r.Words();
+  uint64_t comments = r.Count(8);
+  for (uint64_t i = 0; i < comments && !r.failed(); ++i) s.comments.push_back(r.Words());
+  uint64_t messages = r.Count(49);
+  for (uint64_t i = 0; i < messages && !r.failed(); ++i) s.messages.push_back(GetMessage(r, 0));
+  s.diagnostics = r.Str();
+  s.errors = r.U64();
+  s.warnings = r.U64();
+  if (!r.failed() && !r.at_end()) r.Reject("bytes after the end");
+  if (r.failed()) {
+    *why = r.problem() == "bad magic" || r.problem() == "too short"
+               ? "it is not a shader saved by ps1x::SaveCompiled"
+               : "it is damaged (" + r.problem() + ")";
+    return std::nullopt;
+  }
+  if (s.errors != 0) {
+    *why = "it is damaged (it records a failed compile)";
+    return std::nullopt;
+  }
+  return s;
+}
+
+CompileResult Failed(std::string_view name, const std::string& why) {
+  CompileResult r;
+  Message m;
+  m.code = "E5020";
+  m.file = std::string(name);
+  m.text = "cannot load the saved shader: " + why;
+  r.diagnostics = m.file + ":1:1: error: " + m.text + " [" + m.code + "]\n";
+  r.messages.push_back(std::move(m));
+  r.errors = 1;
+  return r;
+}
+
+}  // namespace
+
+namespace api {
+
+std::vector<std::byte> SaveResult(const CompileResult& result) {
+  if (!result.ok()) return {};
+  const Shader& shader = *result.shader;
+  ByteWriter w(kMagic);
+  w.Str(VersionString());
+  w.U32(uint32_t(result.version_code));
+  PutProfile(w, result.numeric);
+  for (TextureType t : shader.variant.type) w.U8(uint8_t(t));
+  for (uint8_t p : shader.variant.projected) w.U8(p);
+  w.U8(!result.glsl.empty());
+  w.U8(!result.spirv.empty());
+  w.Str(result.ir);
+  w.Str(result.glsl);
+  w.Words(result.spirv);
+  w.Str(result.reflection_json);
+  w.Words(result.bytecode);
+  w.U64(result.comments.size());
+  for (const std::vector<uint32_t>& c : result.comments) w.Words(c);
+  w.U64(result.messages.size());
+  for (const Message& m : result.messages) PutMessage(w, m, 0);
+  w.Str(result.diagnostics);
+  w.U64(result.errors);
+  w.U64(result.warnings);
+  return w.Finish();
+}
+
+CompileResult LoadResult(std::span<const std::byte> data, std::string_view name,
+                         bool validate_spirv) {
+  std::string why;
+  std::optional<Saved> s = Read(data, &why);
+  if (!s) return Failed(name, why);
+
+  // The program, read back from its canonical text under the saved model and variant.
+  CompileOptions options;
+  options.numeric = s->numeric;
+  options.texture_types = s->types;
+  options.projected = s->projected;
+  options.emit_glsl = s->has_glsl;
+  options.emit_spirv = false;
+  CompileResult r = Compile(s->ir, name, options);
+  if (!r.ok() && !s->has_glsl) {
+    options.skip_validation = true;  // saved from a compile that skipped validation
+    r = Compile(s->ir, name, options);
+  }
+  if (!r.ok() || r.ir != s->ir || r.version_code != s->version_code)
+    return Failed(name, "it is damaged (its program does not read back)");
+  if (r.glsl != s->glsl || r.reflection_json != s->reflection_json)
+    return Failed(name,
+                  "it was saved by another build of ps1x " + s->version +
+                      " (this build generates different GLSL for it); compile the shader again");
+  if (s->has_spirv) {
+    if (validate_spirv) {
+      if (Status valid = spirv::Validate(s->spirv); !valid)
+        return Failed(name, "its SPIR-V is invalid: " + valid.error().message);
+    }
+    auto shader = std::make_shared<Shader>(*r.shader);
+    shader->spirv = s->spirv;
+    r.shader = std::move(shader);
+    r.spirv = std::move(s->spirv);
+  }
+  r.bytecode = std::move(s->bytecode);
+  r.comments = std::move(s->comments);
+  r.messages = std::move(s->messages);
+  r.diagnostics = std::move(s->diagnostics);
+  r.errors = 0;
+  r.warnings = size_t(s->warnings);
+  return r;
+}
+
+}  // namespace api
+
+std::vector<std::byte> SaveCompiled(const CompileResult& result) noexcept {
+  return api::Guard([] { return std::string("saving a compiled shader"); },
+                    [&] { return api::SaveResult(result); },
+                    [](api::Failure) { return std::vector<std::byte>(); },
+                    [] { return std::vector<std::byte>(); });
+}
+
+CompileResult LoadCompiled(std::span<const std::byte> data, std::string_view name) noexcept {
+  return api::Guard([&] { return "loading '" + std::string(name) + "'"; },
+                    [&] { return api::LoadResult(data, name, /*validate_spirv=*/true); },
+                    [&](api::Failure f) { return Failed(name, f.sentence); },
+                    [] {
+                      CompileResult r;
+                      r.errors = 1;
+                      return r;
+                    });
+}
+
+}  // namespace ps1x

@@ -1,5 +1,6 @@
 #include "backend/glsl/numeric_helpers.h"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdio>
@@ -82,6 +83,28 @@ std::string FloatLiteral(float value) {
   return s;
 }
 
+namespace {
+
+/// Whether fma(k, hi, k * lo) is exact for every code a value within the model's range (or
+/// [-1, 1] for constants and colours) rounds to.
+bool FusedFormExact(const NumericModel& m) {
+  if (!m.quantizes() || !m.clamp_range) return false;
+  const double r = std::max({std::fabs(double(m.range_min)), std::fabs(double(m.range_max)), 1.0});
+  if (!std::isfinite(r)) return false;
+  const double codes = std::ceil(r * double(m.scale)) + 1;
+  const double limit = sem::ExactHiProductLimit(sem::QuantizeStepOf(m.scale));
+  return limit > 0 && codes <= limit;
+}
+
+}  // namespace
+
+NumericEmitter::NumericEmitter(const NumericModel& model, bool fuse)
+    : fused_(fuse && FusedFormExact(model)), model_(model) {}
+
+std::string NumericEmitter::QuantizeInRange(std::string_view x) {
+  return Call(fused_ ? &use_quantize_in_range_ : &use_quantize_, InRangeName(), x);
+}
+
 std::string NumericEmitter::Call(bool* used, std::string_view name, std::string_view arg) {
   *used = true;
   return std::string(name) + "(" + std::string(arg) + ")";
@@ -90,7 +113,7 @@ std::string NumericEmitter::Call(bool* used, std::string_view name, std::string_
 std::string NumericEmitter::Store(std::string_view x) {
   const bool quantize = QuantizeFor(model_.quantize_register_writes);
   if (!model_.clamp_range && !quantize) return std::string(x);
-  if (quantize) use_quantize_ = true;
+  if (quantize) UseInRange();
   return Call(&use_store_, "ps1x_store", x);
 }
 
@@ -100,7 +123,7 @@ std::string NumericEmitter::StoreSteps(std::string_view x, bool clamp, bool quan
   if (clamp == model_.clamp_range && quantize == QuantizeFor(model_.quantize_register_writes))
     return Store(x);
   if (clamp) return Call(&use_range_, "ps1x_range", x);
-  if (quantize) return Call(&use_quantize_, "ps1x_quantize", x);
+  if (quantize) return QuantizeInRange(x);  // a value the analysis placed within the range
   return std::string(x);
 }
 
@@ -116,12 +139,12 @@ std::string NumericEmitter::OmittedSteps(bool clamp, bool quantize) const {
 }
 
 std::string NumericEmitter::LoadConstant(std::string_view x) {
-  if (QuantizeFor(model_.quantize_constants)) use_quantize_ = true;
+  if (QuantizeFor(model_.quantize_constants)) UseInRange();
   return Call(&use_constant_, "ps1x_constant", x);
 }
 
 std::string NumericEmitter::LoadColor(std::string_view x) {
-  if (QuantizeFor(model_.quantize_color_inputs)) use_quantize_ = true;
+  if (QuantizeFor(model_.quantize_color_inputs)) UseInRange();
   use_saturate_ = true;
   return Call(&use_color_, "ps1x_color", x);
 }
@@ -179,6 +202,17 @@ std::string NumericEmitter::Helpers() const {
         "  return q;\n"
         "}\n";
   }
+  if (use_quantize_in_range_) {
+    const sem::QuantizeStep step = sem::QuantizeStepOf(model_.scale);
+    out += std::string("// Quantize(x) for x within the register range, ") +
+           RoundName(model_.rounding) + ". r * hi (hi = " + FloatLiteral(step.hi) +
+           ") is exact\n// for every code r, so fma(r, hi, r * lo) = (r * hi) + (r * lo), "
+           "fused or not\n";
+    out += "vec4 ps1x_quantize_r(vec4 x) {\n  precise vec4 v = x * " + scale +
+           ";\n  precise vec4 r = " + RoundExpr(model_.rounding, "v") +
+           ";\n  precise vec4 q = fma(r, vec4(" + FloatLiteral(step.hi) + "), r * " +
+           FloatLiteral(step.lo) + ");\n  return q;\n}\n";
+  }
   if (use_range_) {
     out += "// RangeClamp(x): a register write whose value is on the grid\n";
     out += "vec4 ps1x_range(vec4 x) {\n  precise vec4 c = min(max(x, " + Vec4(model_.range_min) +
@@ -199,7 +233,7 @@ std::string NumericEmitter::Helpers() const {
       v = "c";
     }
     if (quantize) {
-      out += "  precise vec4 q = ps1x_quantize(" + v + ");\n";
+      out += "  precise vec4 q = " + std::string(InRangeName()) + "(" + v + ");\n";
       v = "q";
     }
     out += "  return " + v + ";\n}\n";
@@ -210,7 +244,8 @@ std::string NumericEmitter::Helpers() const {
     out += quantize ? ", then quantized\n" : "\n";
     out += "vec4 ps1x_constant(vec4 x) {\n";
     out += "  precise vec4 c = min(max(x, vec4(-1.0)), vec4(1.0));\n";
-    out += quantize ? "  precise vec4 q = ps1x_quantize(c);\n  return q;\n}\n" : "  return c;\n}\n";
+    out += quantize ? "  precise vec4 q = " + std::string(InRangeName()) + "(c);\n  return q;\n}\n"
+                    : "  return c;\n}\n";
   }
   if (use_color_) {
     const bool quantize = QuantizeFor(model_.quantize_color_inputs);
@@ -218,7 +253,8 @@ std::string NumericEmitter::Helpers() const {
     out += quantize ? ", then quantized\n" : "\n";
     out += "vec4 ps1x_color(vec4 x) {\n";
     out += "  precise vec4 c = ps1x_saturate(x);\n";
-    out += quantize ? "  precise vec4 q = ps1x_quantize(c);\n  return q;\n}\n" : "  return c;\n}\n";
+    out += quantize ? "  precise vec4 q = " + std::string(InRangeName()) + "(c);\n  return q;\n}\n"
+                    : "  return c;\n}\n";
   }
   return out;
 }

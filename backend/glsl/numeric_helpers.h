@@ -25,7 +25,10 @@ std::string DequantizeComment(float scale);
 /// Builds the expressions of one shader and remembers which helper functions they use.
 class NumericEmitter {
  public:
-  explicit NumericEmitter(const NumericModel& model) : model_(model) {}
+  /// With `fuse`, a quantization whose input lies within the register range turns its codes
+  /// back into values with one fma where that is exact (sem::ExactHiProductLimit);
+  /// otherwise, and always without `fuse`, with DequantizeExpr's two products.
+  NumericEmitter(const NumericModel& model, bool fuse = true);
 
   /// Register write: Quantize(RangeClamp(x)) as far as the model enables each part.
   std::string Store(std::string_view vec4_expr);
@@ -56,7 +59,14 @@ class NumericEmitter {
  private:
   bool QuantizeFor(bool which) const { return which && model_.quantizes(); }
   std::string Call(bool* used, std::string_view name, std::string_view arg);
+  /// Quantize of a value within [-R, R], R = max(|range_min|, |range_max|, 1): the fused form
+  /// when it applies, else ps1x_quantize.
+  std::string QuantizeInRange(std::string_view arg);
+  const char* InRangeName() const { return fused_ ? "ps1x_quantize_r" : "ps1x_quantize"; }
+  void UseInRange() { (fused_ ? use_quantize_in_range_ : use_quantize_) = true; }
   bool use_range_ = false;
+  bool fused_ = false;
+  bool use_quantize_in_range_ = false;
 
   NumericModel model_;
   bool use_store_ = false;

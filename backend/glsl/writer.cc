@@ -53,7 +53,7 @@ std::optional<Output> Generate(const ir::Program& program, const Options& option
   std::optional<TraceWriter> trace;
   if (options.trace) trace.emplace(program, lowered, result.reflection, *options.trace);
   const TraceWriter* tracer = trace ? &*trace : nullptr;
-  NumericEmitter numeric(options.model);
+  NumericEmitter numeric(options.model, options.optimize);
   // The body first: it decides which numeric helpers the shader needs.
   std::string prologue = PrintPrologue(lowered, result.reflection, numeric);
   std::string body = PrintInstructions(program, lowered, options.variant, numeric, tracer);

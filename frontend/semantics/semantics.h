@@ -130,6 +130,7 @@
 //   or texm3x2depth ran, is the value above; a discarded pixel keeps the clear colour.
 #pragma once
 
+#include <bit>
 #include <cmath>
 #include <cstdint>
 
@@ -192,6 +193,17 @@ inline QuantizeStep QuantizeStepOf(float scale) {
 /// products and a correctly rounded sum (-0 stays -0, inf and NaN pass through).
 inline float Dequantize(float k, QuantizeStep s) {
   return (k * s.hi) + (k * s.lo);
+}
+
+/// The largest K such that k * s.hi is exact for every whole number |k| <= K (k * hi is then
+/// the product of two integers below 2^24, scaled by a power of two). For such codes
+/// fma(k, hi, k * lo) equals Dequantize(k) whether or not a device fuses it: the sum's first
+/// term needs no rounding. 0 when the step is a power of two (lo = 0: one multiply is exact).
+inline double ExactHiProductLimit(QuantizeStep s) {
+  if (s.lo == 0.0f || !(s.hi >= 1.17549435e-38f)) return 0;
+  uint32_t m = (std::bit_cast<uint32_t>(s.hi) & 0x7FFFFFu) | 0x800000u;
+  while ((m & 1u) == 0) m >>= 1;
+  return std::floor(16777216.0 / double(m));
 }
 
 inline float Quantize(float x, const NumericModel& m) {

@@ -26,16 +26,24 @@ vec4 ps1x_quantize(vec4 x) {
   precise vec4 q = (r * 0.003921509) + (r * 5.983839e-08);
   return q;
 }
+// Quantize(x) for x within the register range, round half to even. r * hi (hi = 0.003921509) is exact
+// for every code r, so fma(r, hi, r * lo) = (r * hi) + (r * lo), fused or not
+vec4 ps1x_quantize_r(vec4 x) {
+  precise vec4 v = x * 255.0;
+  precise vec4 r = roundEven(v);
+  precise vec4 q = fma(r, vec4(0.003921509), r * 5.983839e-08);
+  return q;
+}
 // Store(x): every register write, clamped to [-1.0, 1.0], then quantized
 vec4 ps1x_store(vec4 x) {
   precise vec4 c = min(max(x, vec4(-1.0)), vec4(1.0));
-  precise vec4 q = ps1x_quantize(c);
+  precise vec4 q = ps1x_quantize_r(c);
   return q;
 }
 // v#: saturated, then quantized
 vec4 ps1x_color(vec4 x) {
   precise vec4 c = ps1x_saturate(x);
-  precise vec4 q = ps1x_quantize(c);
+  precise vec4 q = ps1x_quantize_r(c);
   return q;
 }
 

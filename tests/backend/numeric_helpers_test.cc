@@ -85,19 +85,61 @@ TEST(NumericEmitter, Fixed8QuantizesBy255WithoutADivision) {
   EXPECT_TRUE(Has(h, "precise vec4 v = x * 255.0;")) << h;
   EXPECT_TRUE(Has(h, "precise vec4 r = roundEven(v);")) << h;
   // k / 255 as (k * hi) + (k * lo): OpFDiv may be 2.5 ULP off on a device, a multiply and
-  // an add are correctly rounded (semantics.h Quantize).
+  // an add are correctly rounded (semantics.h Quantize). A fetch or a texture coordinate
+  // may lie outside the register range: the general helper.
   const sem::QuantizeStep step = sem::QuantizeStepOf(255.0f);
-  EXPECT_TRUE(Has(h, "precise vec4 q = (r * " + FloatLiteral(step.hi) + ") + (r * " +
-                         FloatLiteral(step.lo) + ");"))
+  const std::string hi = FloatLiteral(step.hi), lo = FloatLiteral(step.lo);
+  EXPECT_TRUE(Has(h,
+                  "vec4 ps1x_quantize(vec4 x) {\n  precise vec4 v = x * 255.0;\n  precise "
+                  "vec4 r = roundEven(v);\n  precise vec4 q = (r * " +
+                      hi + ") + (r * " + lo + ");"))
+      << h;
+  // A register write is clamped first, so its codes are -255..255, for which r * hi is exact
+  // (hi = 2056 * 2^-19, 255 * 257 < 2^24): one fma, fused or not the same sum.
+  EXPECT_TRUE(Has(h,
+                  "vec4 ps1x_quantize_r(vec4 x) {\n  precise vec4 v = x * 255.0;\n  precise "
+                  "vec4 r = roundEven(v);\n  precise vec4 q = fma(r, vec4(" +
+                      hi + "), r * " + lo + ");"))
       << h;
   EXPECT_FALSE(Has(h, "r / ")) << h;
   // The clamp comes before the quantization (Store = Quantize(RangeClamp(x))).
   EXPECT_LT(h.find("precise vec4 c = min(max(x, vec4(-1.0)), vec4(1.0));\n"
-                   "  precise vec4 q = ps1x_quantize(c);"),
+                   "  precise vec4 q = ps1x_quantize_r(c);"),
             h.size())
       << h;
-  // ps1x_quantize is defined before ps1x_store uses it.
+  // The quantize helpers are defined before ps1x_store uses them.
   EXPECT_LT(h.find("vec4 ps1x_quantize("), h.find("vec4 ps1x_store("));
+  EXPECT_LT(h.find("vec4 ps1x_quantize_r("), h.find("vec4 ps1x_store("));
+}
+
+TEST(NumericEmitter, TheFusedFormOnlyWhereEveryCodeIsExact) {
+  // 1/255's hi is 2056 * 2^-19 = 257 * 2^-16: r * hi is exact for |r| <= 2^24 / 257 = 65280.
+  // A range of 255 has codes up to 255 * 255 + 1 = 65026: fused. A range of 256 has codes up
+  // to 65281: two products.
+  struct Case {
+    const char* spec;
+    bool fused;
+  } cases[] = {{"fixed8", true},
+               {"range=255,step=1/255", true},
+               {"range=256,step=1/255", false},
+               {"step=1/255", false},  // no range clamp: a write may have any code
+               // 1/1000: hi = 2097 * 2^-21, limit floor(2^24 / 2097) = 8000: range 7 has
+               // codes up to 7001, range 8 up to 8001.
+               {"range=7,step=1/1000", true},
+               {"range=8,step=1/1000", false},
+               {"fixed12", false}};  // 1/4096: one exact multiply, nothing to fuse
+  for (const Case& c : cases) {
+    NumericEmitter e(Model(c.spec));
+    EXPECT_EQ(e.LoadConstant("x"), "ps1x_constant(x)");
+    e.Store("x");
+    EXPECT_EQ(Has(e.Helpers(), "fma("), c.fused) << c.spec << "\n" << e.Helpers();
+  }
+  // Without fusing (--no-optimize) every quantization uses the two products.
+  NumericEmitter literal(Model("fixed8"), /*fuse=*/false);
+  literal.Store("x");
+  literal.LoadColor("v");
+  EXPECT_FALSE(Has(literal.Helpers(), "fma(")) << literal.Helpers();
+  EXPECT_FALSE(Has(literal.Helpers(), "ps1x_quantize_r")) << literal.Helpers();
 }
 
 TEST(NumericEmitter, Fixed12UsesTheSigned4Dot12Range) {

@@ -102,7 +102,7 @@ TEST(Writer, StoresKeepOnlyTheStepsThatCanChangeTheValue) {
                   "    // stored as it is: within [-1.0, 1.0] and on the grid\n"
                   "    R0 = ra;\n"));
   EXPECT_TRUE(
-      Has(optimized, "    // no range clamp: within [-1.0, 1.0]\n    ra = ps1x_quantize(ra);\n"));
+      Has(optimized, "    // no range clamp: within [-1.0, 1.0]\n    ra = ps1x_quantize_r(ra);\n"));
   EXPECT_TRUE(Has(optimized, "    precise vec4 ra = (R1 + R0);\n    ra = ps1x_store(ra);\n"));
   const std::string literal = Glsl(shader, "fixed8", false);
   size_t stores = 0;

@@ -4,6 +4,7 @@
 // k / scale, which the CPU's IEEE division gives (this file is built without contraction).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -55,6 +56,51 @@ TEST(QuantizeExhaustiveTest, Fixed12EveryCode) {
                    int(std::floor(m.range_max * m.scale)));
   // Every code a 24-bit float can hold.
   ExpectExactCodes(m.scale, -(1 << 24), 1 << 24);
+}
+
+// The fused form the GLSL writer uses for values within the register range,
+// fma(k, hi, k * lo), against Dequantize: equal for every code up to ExactHiProductLimit,
+// whether the device fuses it (std::fma) or not (a product, then a sum).
+TEST(QuantizeExhaustiveTest, FusedFormEqualsDequantizeUpToTheLimit) {
+  const QuantizeStep step = QuantizeStepOf(255.0f);
+  // 1/255 = 0.0039215686...; ilogb = -8; hi = nearbyint(2^19 / 255) * 2^-19 = 2056 * 2^-19,
+  // whose odd part is 257, so the limit is floor(2^24 / 257) = 65280.
+  EXPECT_EQ(step.hi, std::ldexp(2056.0f, -19));
+  EXPECT_EQ(ExactHiProductLimit(step), 65280.0);
+  int mismatches = 0;
+  for (int k = -65280; k <= 65280; ++k) {
+    const float code = float(k);
+    volatile float product = code * step.lo;
+    volatile float hi_product = code * step.hi;
+    const float fused = std::fma(code, step.hi, float(product));
+    const float unfused = float(hi_product) + float(product);
+    const float want = Dequantize(code, step);
+    if ((fused != want || unfused != want) && ++mismatches <= 5)
+      ADD_FAILURE() << "code " << k << ": fused " << fused << ", unfused " << unfused
+                    << ", Dequantize " << want;
+    // The premise: k * hi needs no rounding.
+    if (double(float(hi_product)) != double(code) * double(step.hi) && ++mismatches <= 5)
+      ADD_FAILURE() << "code " << k << ": k * hi is not exact";
+  }
+  EXPECT_EQ(mismatches, 0);
+  // The limit is tight: 65281 * 257 = 2^24 + 1 is not a float.
+  volatile float beyond = 65281.0f * step.hi;
+  EXPECT_NE(double(float(beyond)), 65281.0 * double(step.hi));
+  // A power-of-two step has nothing to fuse.
+  EXPECT_EQ(ExactHiProductLimit(QuantizeStepOf(4096.0f)), 0.0);
+  // Every step a custom list can name (1/N, N = 1..4096): where the limit covers a code,
+  // both evaluations of the fused form are Dequantize's.
+  for (int n = 1; n <= 4096; ++n) {
+    const QuantizeStep s = QuantizeStepOf(float(n));
+    const double limit = ExactHiProductLimit(s);
+    for (int k : {1, 2, 3, n - 1, n, n + 1, int(std::min(limit, 8.0 * n))}) {
+      if (k <= 0 || k > limit) continue;
+      volatile float p = float(k) * s.lo;
+      volatile float h = float(k) * s.hi;
+      EXPECT_EQ(std::fma(float(k), s.hi, float(p)), Dequantize(float(k), s)) << n << " " << k;
+      EXPECT_EQ(float(h) + float(p), Dequantize(float(k), s)) << n << " " << k;
+    }
+  }
 }
 
 TEST(QuantizeExhaustiveTest, OutputCodes) {

@@ -29,5 +29,6 @@ Action AddCheckCommand(CLI::App& root);
 Action AddPowCommand(CLI::App& root);
 Action AddDevicesCommand(CLI::App& root);
 Action AddFuzzCommand(CLI::App& root);
+Action AddTradeCommand(CLI::App& root);
 
 }  // namespace ps1x::cli

@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
   add(&AddPowCommand);
   add(&AddDevicesCommand);
   add(&AddFuzzCommand);
+  add(&AddTradeCommand);
 
   // Whatever was printed must have reached standard output: a full disk or a closed pipe
   // there is a failed write (exit code 2) like any other output.

@@ -14,3 +14,7 @@ ps1x_add_test(report_browser_test SOURCES report_browser_test.cc LIBS ps1x_compa
 add_test(NAME readme_images
          COMMAND bash ${PROJECT_SOURCE_DIR}/docs/images/make-images.sh $<TARGET_FILE:ps1x>
                  ${CMAKE_CURRENT_BINARY_DIR}/readme_images)
+# `ps1x trade`: errors against the truth derived by hand.
+ps1x_add_test(trade_test SOURCES trade_test.cc LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(trade_test PRIVATE PS1X_BINARY="$<TARGET_FILE:ps1x>")
+add_dependencies(trade_test ps1x)

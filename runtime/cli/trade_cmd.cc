@@ -52,6 +52,15 @@ struct ErrorStats {
   int64_t pixels = 0;
 };
 
+// One profile over all the scenes.
+struct Summary {
+  std::string name;
+  std::vector<double> ratios;
+  int max = 0;
+  double mean_sum = 0;
+  int64_t differing = 0, pixels = 0;
+};
+
 struct ProfileRow {
   std::string name;      // as given
   std::string resolved;  // Describe(model)
@@ -129,6 +138,7 @@ int Trade(const TradeOptions& o) {
   Json scenes = Json::array();
   std::ostringstream text;
   bool device_printed = false;
+  std::vector<Summary> summary;
   for (const std::string& path : o.scenes) {
     std::string scene_text;
     if (!ReadCommandLineFile(path, &scene_text)) return kExitUsage;
@@ -212,6 +222,15 @@ int Trade(const TradeOptions& o) {
       text << "| " << row.resolved << " | " << Fixed(ratio, 2) << " | " << Fixed(ms, 3) << " | "
            << row.error.max << " | " << Fixed(row.error.mean, 4) << " | "
            << Percent(row.error.pixels_differing, row.error.pixels) << " |\n";
+      auto sum = std::find_if(summary.begin(), summary.end(),
+                              [&](const Summary& x) { return x.name == row.resolved; });
+      if (sum == summary.end())
+        sum = summary.insert(summary.end(), Summary{row.resolved, {}, 0, 0, 0, 0});
+      sum->ratios.push_back(ratio);
+      sum->max = std::max(sum->max, row.error.max);
+      sum->mean_sum += row.error.mean;
+      sum->differing += row.error.pixels_differing;
+      sum->pixels += row.error.pixels;
       std::vector<double> sorted = row.times_ms;
       std::sort(sorted.begin(), sorted.end());
       pj.push_back({{"precision", row.resolved},
@@ -234,6 +253,30 @@ int Trade(const TradeOptions& o) {
     scenes.push_back(std::move(sj));
   }
   doc["scenes"] = std::move(scenes);
+  if (o.scenes.size() > 1) {
+    // Over the scenes: the median and the largest frame-time ratio, the largest error, the
+    // mean of the scenes' mean errors and the share of all pixels that differ.
+    text << "\nAll " << o.scenes.size()
+         << " scenes:\n\n| profile | frame time / float, median (worst) | max diff (8-bit) | "
+            "mean diff | pixels differing |\n|---|---|---|---|---|\n";
+    Json all = Json::array();
+    for (const Summary& x : summary) {
+      const double median = Median(x.ratios);
+      const double worst = *std::max_element(x.ratios.begin(), x.ratios.end());
+      const double mean = x.mean_sum / double(x.ratios.size());
+      text << "| " << x.name << " | " << Fixed(median, 2) << " (" << Fixed(worst, 2) << ") | "
+           << x.max << " | " << Fixed(mean, 4) << " | " << Percent(x.differing, x.pixels) << " |\n";
+      all.push_back({{"precision", x.name},
+                     {"scenes", x.ratios.size()},
+                     {"time_ratio_to_float", {{"median", median}, {"worst", worst}}},
+                     {"error",
+                      {{"max", x.max},
+                       {"mean_of_means", mean},
+                       {"pixels_differing", x.differing},
+                       {"pixels", x.pixels}}}});
+    }
+    doc["summary"] = std::move(all);
+  }
   if (o.json)
     std::printf("%s\n", doc.dump(2, ' ', false, Json::error_handler_t::replace).c_str());
   else

@@ -10,6 +10,7 @@ add_executable(ps1x_bench_gpu gpu_profiles.cc)
 target_link_libraries(ps1x_bench_gpu PRIVATE ps1x_bench_gpu_common CLI11::CLI11
                                              nlohmann_json::nlohmann_json)
 ps1x_target_warnings(ps1x_bench_gpu)
+target_compile_definitions(ps1x_bench_gpu PRIVATE PS1X_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(ps1x_bench_quantize quantize_forms.cc)
 target_link_libraries(ps1x_bench_quantize PRIVATE ps1x_bench_gpu_common CLI11::CLI11

@@ -57,13 +57,19 @@ constexpr Profile kProfiles[] = {{"float", true, "float"},
                                  {"fixed12", false, "fixed12 --no-optimize"}};
 constexpr int kNumProfiles = int(std::size(kProfiles));
 
-struct BenchShader {
+struct InlineShader {
   const char* name;
   const char* description;
   const char* text;
 };
 
-const BenchShader kShaders[] = {
+struct BenchShader {
+  std::string name;
+  std::string description;
+  std::string text;
+};
+
+const InlineShader kInlineShaders[] = {
     {"tex_arith_11", "ps.1.1, 2 tex + 4 arithmetic (dp3 lighting, modulate, co-issue)",
      R"(ps.1.1
 def c0, 0.8, 0.7, 0.6, 1.0
@@ -105,6 +111,58 @@ mad_sat r0, r0, v0, c1
 )"},
 };
 
+// The chapter's shaders and corpus shaders of testdata/glsl (arithmetic, texture addressing,
+// ps.1.4 phases), read from the source tree; each is drawn with pattern textures on every
+// stage, all 2d.
+struct CorpusShader {
+  const char* path;  // under the source folder
+  const char* description;
+};
+const CorpusShader kCorpus[] = {
+    {"testdata/article/phong.psh", "chapter: per-pixel Phong with a per-pixel exponent"},
+    {"testdata/article/pow_const.psh", "chapter: x^n with a constant exponent"},
+    {"testdata/article/pow_per_pixel.psh", "chapter: x^n with a per-pixel exponent"},
+    {"testdata/article/smooth_select.psh", "chapter: smooth conditional"},
+    {"testdata/article/smooth_symmetric.psh", "chapter: symmetric smooth step"},
+    {"testdata/article/smooth_asymmetric.psh", "chapter: asymmetric smooth step"},
+    {"testdata/article/volume_light.psh", "chapter: volume-bounded light"},
+    {"testdata/glsl/arith_ps11.psh", "corpus: ps.1.1 arithmetic"},
+    {"testdata/glsl/modifiers_ps11.psh", "corpus: ps.1.1 source and result modifiers"},
+    {"testdata/glsl/coissue_ps11.psh", "corpus: ps.1.1 co-issue"},
+    {"testdata/glsl/ps10_basic.psh", "corpus: ps.1.0 texture and arithmetic"},
+    {"testdata/glsl/cmp_dp4_ps12.psh", "corpus: ps.1.2 cmp and dp4"},
+    {"testdata/glsl/texbem_ps11.psh", "corpus: ps.1.1 texbem"},
+    {"testdata/glsl/texm3x2_ps11.psh", "corpus: ps.1.1 texm3x2tex"},
+    {"testdata/glsl/texm3x3spec_ps11.psh", "corpus: ps.1.1 texm3x3spec"},
+    {"testdata/glsl/texreg_ps12.psh", "corpus: ps.1.2 texreg2ar/gb"},
+    {"testdata/glsl/texdp3_ps13.psh", "corpus: ps.1.3 texdp3tex"},
+    {"testdata/glsl/ps14_arith.psh", "corpus: ps.1.4 arithmetic"},
+    {"testdata/glsl/ps14_phase.psh", "corpus: ps.1.4 two phases, dependent read"},
+    {"testdata/glsl/ps14_depth_kill.psh", "corpus: ps.1.4 texdepth and texkill"},
+};
+
+// The inline shaders, then (with `corpus`) those of kCorpus; false with `error` set when a
+// file cannot be read.
+bool LoadShaders(bool corpus, std::vector<BenchShader>* out, std::string* error) {
+  for (const InlineShader& s : kInlineShaders) out->push_back({s.name, s.description, s.text});
+  if (!corpus) return true;
+  for (const CorpusShader& c : kCorpus) {
+    const std::string path = std::string(PS1X_SOURCE_DIR) + "/" + c.path;
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    if (!in) {
+      *error = "cannot read '" + path + "'";
+      return false;
+    }
+    std::string name = c.path;
+    name = name.substr(name.find_last_of('/') + 1);
+    name = name.substr(0, name.find('.'));
+    out->push_back({name, c.description, text.str()});
+  }
+  return true;
+}
+
 // A 256 x 256 RGBA8 texture with a smooth pattern: each channel a different low-frequency
 // sum of sines, so linear filtering does real work.
 std::shared_ptr<const tex::Texture> PatternTexture(int seed) {
@@ -134,7 +192,7 @@ vulkan::ShaderBindings Bindings() {
     b.texcoords[size_t(i)] = InputGradient{{0, 0, 0, 1}, {2, 0, 0, 1}, {0, 2, 0, 1}};
   tex::SamplerState linear_wrap;
   linear_wrap.filter = tex::Filter::kLinear;
-  for (int s = 0; s < 4; ++s) {
+  for (int s = 0; s < 6; ++s) {
     b.stages[size_t(s)].texture = PatternTexture(s);
     b.stages[size_t(s)].sampler = linear_wrap;
   }
@@ -193,7 +251,7 @@ bool MeasureCompile(const BenchShader& s, const Profile& p, int warmup, int reps
         MillisecondsOf([&] { ok = ok && spirv::CompileFragment(glsl, {}, diags).has_value(); });
     ok = ok && program && generated && generated->glsl == glsl;
     if (!ok) {
-      *error = std::string(s.name) + " (" + profile + "): a compile-time repetition failed";
+      *error = s.name + " (" + profile + "): a compile-time repetition failed";
       return false;
     }
     if (!keep) continue;
@@ -231,6 +289,10 @@ int Main(int argc, char** argv) {
   app.add_option("--compile-reps", compile_reps, "compile repetitions")->check(CLI::Range(1, 1000));
   app.add_option("--out", out_path, "also write the tables to this Markdown file");
   app.add_option("--json", json_path, "also write the figures to this JSON file");
+  bool corpus = false;
+  app.add_flag("--corpus", corpus,
+               "also the chapter's shaders and 13 corpus shaders of testdata (default: the "
+               "three inline shaders)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -238,6 +300,11 @@ int Main(int argc, char** argv) {
   }
 
   std::string error;
+  std::vector<BenchShader> shaders;
+  if (!LoadShaders(corpus, &shaders, &error)) {
+    std::fprintf(stderr, "ps1x_bench_gpu: %s\n", error.c_str());
+    return 2;
+  }
   vulkan::Context* ctx = SharedContext(&error);
   if (ctx == nullptr) {
     std::fprintf(stderr, "ps1x_bench_gpu: no usable Vulkan device: %s\n", error.c_str());
@@ -261,19 +328,20 @@ int Main(int argc, char** argv) {
 
   // Draw requests for every (shader, profile).
   const vulkan::ShaderBindings bindings = Bindings();
-  const int num_shaders = int(std::size(kShaders));
+  const int num_shaders = int(shaders.size());
   std::vector<std::vector<vulkan::DrawRequest>> requests(static_cast<size_t>(num_shaders));
   for (int s = 0; s < num_shaders; ++s) {
     for (const Profile& profile : kProfiles) {
-      std::optional<TranslatedShader> t = Translate(
-          kShaders[s].name, kShaders[s].text, profile.precision, {}, &error, profile.optimize);
+      std::optional<TranslatedShader> t =
+          Translate(shaders[size_t(s)].name, shaders[size_t(s)].text, profile.precision, {}, &error,
+                    profile.optimize);
       if (!t) {
         std::fprintf(stderr, "ps1x_bench_gpu: %s\n", error.c_str());
         return 1;
       }
       auto req = vulkan::MakeDrawRequest(t->reflection, t->spirv, bindings, size, size);
       if (!req) {
-        std::fprintf(stderr, "ps1x_bench_gpu: %s: %s\n", kShaders[s].name,
+        std::fprintf(stderr, "ps1x_bench_gpu: %s: %s\n", shaders[size_t(s)].name.c_str(),
                      req.error().message.c_str());
         return 1;
       }
@@ -290,7 +358,7 @@ int Main(int argc, char** argv) {
       for (int p = 0; p < kNumProfiles; ++p)
         if (!TimeDraw(requests[size_t(s)][size_t(p)], draws, &samples[size_t(s)][size_t(p)],
                       &source, &error)) {
-          std::fprintf(stderr, "ps1x_bench_gpu: %s (%s): %s\n", kShaders[s].name,
+          std::fprintf(stderr, "ps1x_bench_gpu: %s (%s): %s\n", shaders[size_t(s)].name.c_str(),
                        kProfiles[p].label, error.c_str());
           return 1;
         }
@@ -309,10 +377,10 @@ int Main(int argc, char** argv) {
   for (int s = 0; s < num_shaders; ++s) {
     const double base = Median(samples[size_t(s)][0]);
     const double base_min = Min(samples[size_t(s)][0]);
-    md << "| `" << kShaders[s].name << "`";
+    md << "| `" << shaders[size_t(s)].name << "`";
     nlohmann::json& shader = doc["shaders"][size_t(s)];
-    shader["name"] = kShaders[s].name;
-    shader["description"] = kShaders[s].description;
+    shader["name"] = shaders[size_t(s)].name;
+    shader["description"] = shaders[size_t(s)].description;
     for (int p = 0; p < kNumProfiles; ++p) {
       const double m = Median(samples[size_t(s)][size_t(p)]);
       const double lo = Min(samples[size_t(s)][size_t(p)]);
@@ -328,9 +396,26 @@ int Main(int argc, char** argv) {
     }
     md << " |\n";
   }
+  // Over the shaders: the median and the worst ratio of each profile (the issue's targets are
+  // stated this way: fixed8 / float median <= 1.25, worst <= 1.5).
+  md << "| **all " << num_shaders << " shaders: median (worst)**";
+  for (int p = 0; p < kNumProfiles; ++p) {
+    std::vector<double> ratios;
+    for (int s = 0; s < num_shaders; ++s)
+      ratios.push_back(Median(samples[size_t(s)][size_t(p)]) / Median(samples[size_t(s)][0]));
+    const double worst = *std::max_element(ratios.begin(), ratios.end());
+    const double median = Median(ratios);
+    md << " | **" << Fixed(median, 2) << "x** (" << Fixed(worst, 2) << "x)";
+    doc["summary"].push_back({{"profile", kProfiles[p].precision},
+                              {"optimize", kProfiles[p].optimize},
+                              {"shaders", num_shaders},
+                              {"ratio_to_float_median", median},
+                              {"ratio_to_float_worst", worst}});
+  }
+  md << " |\n";
   md << "\n";
   for (int s = 0; s < num_shaders; ++s)
-    md << "- `" << kShaders[s].name << "`: " << kShaders[s].description << "\n";
+    md << "- `" << shaders[size_t(s)].name << "`: " << shaders[size_t(s)].description << "\n";
   md << "\n";
 
   // The value analysis: each profile against its --no-optimize form, from the same draws.
@@ -344,7 +429,7 @@ int Main(int argc, char** argv) {
     if (!p.optimize) md << "---|";
   md << "\n";
   for (int s = 0; s < num_shaders; ++s) {
-    md << "| `" << kShaders[s].name << "`";
+    md << "| `" << shaders[size_t(s)].name << "`";
     for (int literal = 0; literal < kNumProfiles; ++literal) {
       if (kProfiles[literal].optimize) continue;
       for (int opt = 0; opt < kNumProfiles; ++opt) {
@@ -375,12 +460,13 @@ int Main(int argc, char** argv) {
   for (int s = 0; s < num_shaders; ++s) {
     for (const Profile& profile : kProfiles) {
       CompileTimes ct;
-      if (!MeasureCompile(kShaders[s], profile, 3, compile_reps, &ct, &error)) {
+      if (!MeasureCompile(shaders[size_t(s)], profile, 3, compile_reps, &ct, &error)) {
         std::fprintf(stderr, "ps1x_bench_gpu: %s\n", error.c_str());
         return 1;
       }
-      std::optional<TranslatedShader> t = Translate(
-          kShaders[s].name, kShaders[s].text, profile.precision, {}, &error, profile.optimize);
+      std::optional<TranslatedShader> t =
+          Translate(shaders[size_t(s)].name, shaders[size_t(s)].text, profile.precision, {}, &error,
+                    profile.optimize);
       const int lines = t ? int(std::count(t->glsl.begin(), t->glsl.end(), '\n')) : 0;
       const double total = Median(ct.ps1x_total), base = Median(ct.glslang_total);
       const double total_min = Min(ct.ps1x_total), base_min = Min(ct.glslang_total);
@@ -393,7 +479,7 @@ int Main(int argc, char** argv) {
                                                       {"glslang_us_min", 1e3 * base_min},
                                                       {"ratio_median", total / base},
                                                       {"ratio_min", total_min / base_min}});
-      md << "| `" << kShaders[s].name << "` | " << profile.label << " | " << lines << " | "
+      md << "| `" << shaders[size_t(s)].name << "` | " << profile.label << " | " << lines << " | "
          << Fixed(1e3 * Min(ct.frontend), 0) << " | " << Fixed(1e3 * Min(ct.writer), 0) << " | "
          << Fixed(1e3 * Min(ct.glslang), 0) << " | " << Fixed(1e3 * Min(ct.validate), 0) << " | "
          << Fixed(1e3 * total, 0) << " (" << Fixed(1e3 * total_min, 0) << ") | "

@@ -120,6 +120,7 @@ std::vector<std::byte> EncodeEntry(const Stored& s) {
 // The entry in `data` when it is one for exactly this input; else nullopt with `problem` set
 // when the file is damaged (a different input under the same digest is no problem).
 std::optional<Stored> DecodeEntry(std::span<const std::byte> data, const Stored& want,
+                                  const CompileOptions& options, bool* stale,
                                   std::string* problem) {
   api::ByteReader r(data, kEntryMagic);
   Stored s;
@@ -127,7 +128,7 @@ std::optional<Stored> DecodeEntry(std::span<const std::byte> data, const Stored&
   s.file_name = r.Str();
   s.source[0] = r.U64();
   s.source[1] = r.U64();
-  uint64_t n = r.Count(50);
+  uint64_t n = r.Count(41);  // the smallest include record
   for (uint64_t k = 0; k < n && !r.failed(); ++k) {
     IncludeRead i;
     i.name = r.Str();
@@ -145,6 +146,10 @@ std::optional<Stored> DecodeEntry(std::span<const std::byte> data, const Stored&
   }
   if (s.key_text != want.key_text || s.file_name != want.file_name || s.source != want.source)
     return std::nullopt;
+  if (!IncludesUnchanged(s.includes, options)) {
+    *stale = true;
+    return std::nullopt;
+  }
   s.result = api::LoadResult(std::as_bytes(std::span(saved.data(), saved.size())), s.file_name,
                              /*validate_spirv=*/false);
   if (!s.result.ok()) {
@@ -167,7 +172,11 @@ ShaderKey ShaderKey::Of(const CompileOptions& o) noexcept {
       Field(t, "precision", o.precision);
     std::string types, projected;
     for (int s = 0; s < kNumStages; ++s) {
-      types += (s ? "," : "") + std::string(TextureTypeName(o.texture_types[size_t(s)]));
+      const TextureType type = o.texture_types[size_t(s)];
+      // A value outside the enum (rejected when GLSL is written) is keyed by its number.
+      types += (s ? "," : "") + (uint8_t(type) <= uint8_t(TextureType::kCube)
+                                     ? std::string(TextureTypeName(type))
+                                     : "#" + std::to_string(int(type)));
       projected += (s ? "," : "") + std::to_string(o.projected[size_t(s)]);
     }
     Field(t, "texture_types", types);
@@ -229,17 +238,14 @@ struct ShaderCache::Impl {
       return std::nullopt;
     }
     std::string problem;
-    std::optional<Stored> s =
-        DecodeEntry(std::as_bytes(std::span(bytes->data(), bytes->size())), want, &problem);
-    if (!s) {
-      if (!problem.empty()) Problem("'" + io::ShowPath(path) + "' is " + problem);
-      return std::nullopt;
-    }
-    if (!IncludesUnchanged(s->includes, options_)) {
+    bool stale = false;
+    std::optional<Stored> s = DecodeEntry(std::as_bytes(std::span(bytes->data(), bytes->size())),
+                                          want, options_, &stale, &problem);
+    if (stale) {
       std::lock_guard lock(mutex);
       ++stats.stale;
-      return std::nullopt;
     }
+    if (!s && !problem.empty()) Problem("'" + io::ShowPath(path) + "' is " + problem);
     return s;
   }
 
@@ -261,7 +267,23 @@ struct ShaderCache::Impl {
   }
 
   // Records a finished slot (or drops it for a failed compile) and wakes the waiters.
-  void Finish(const std::string& id, std::shared_ptr<const Stored> stored) {
+  void Finish(const std::string& id, std::shared_ptr<const Stored> stored) noexcept {
+    try {
+      Record(id, std::move(stored));
+    } catch (...) {
+      // Out of memory (the LRU node): drop the slot, which allocates nothing, so that the
+      // waiters compile for themselves.
+      try {
+        std::lock_guard lock(mutex);
+        slots.erase(id);
+        stats.entries = lru.size();
+      } catch (...) {
+      }
+      done.notify_all();
+    }
+  }
+
+  void Record(const std::string& id, std::shared_ptr<const Stored> stored) {
     std::lock_guard lock(mutex);
     auto it = slots.find(id);
     if (it != slots.end()) {
@@ -304,6 +326,7 @@ CompileResult ShaderCache::Impl::Get(char kind, std::span<const std::byte> sourc
   identity += api::DigestHex(want.source);
   const std::string id = api::DigestHex(api::DigestOf(identity));
 
+  bool stale_in_memory = false;
   {
     std::unique_lock lock(mutex);
     for (;;) {
@@ -324,6 +347,7 @@ CompileResult ShaderCache::Impl::Get(char kind, std::span<const std::byte> sourc
       }
       lock.lock();
       it = slots.find(id);
+      stale_in_memory = true;  // the folder holds the same entry: do not read it
       if (it != slots.end() && it->second.ready && it->second.stored == stored) {
         ++stats.stale;
         lru.erase(it->second.lru);
@@ -341,7 +365,7 @@ CompileResult ShaderCache::Impl::Get(char kind, std::span<const std::byte> sourc
     ~FinishOnExit() { impl->Finish(id, *stored); }
   } on_exit{this, id, &finished};
 
-  if (std::optional<Stored> disk = ReadDisk(id, want, options_)) {
+  if (std::optional<Stored> disk = stale_in_memory ? std::nullopt : ReadDisk(id, want, options_)) {
     {
       std::lock_guard lock(mutex);
       ++stats.disk_hits;

@@ -6,7 +6,10 @@
 #include <string>
 #include <utility>
 
+#include <glslang/build_info.h>
+
 #include "backend/spirv/compiler.h"
+#include "frontend/semantics/numeric_model.h"
 #include "ps1x/ps1x_cache.h"
 #include "runtime/api/cache_format.h"
 #include "runtime/api/internal.h"
@@ -17,6 +20,13 @@ namespace {
 
 constexpr std::string_view kMagic = "PS1XSHD1";
 constexpr int kMaxNoteDepth = 4;
+
+// What made the saved code: the ps1x version and the glslang it compiled with.
+std::string BuildId() {
+  return std::string("ps1x ") + VersionString() + " glslang " +
+         std::to_string(GLSLANG_VERSION_MAJOR) + "." + std::to_string(GLSLANG_VERSION_MINOR) + "." +
+         std::to_string(GLSLANG_VERSION_PATCH);
+}
 
 void PutMessage(api::ByteWriter& w, const Message& m, int depth) {
   w.U8(uint8_t(m.severity));
@@ -54,44 +64,11 @@ Message GetMessage(api::ByteReader& r, int depth) {
   return m;
 }
 
-void PutProfile(api::ByteWriter& w, const NumericProfile& p) {
-  w.Str(p.name);
-  w.U8(p.clamp_range);
-  w.U32(std::bit_cast<uint32_t>(p.range_min));
-  w.U32(std::bit_cast<uint32_t>(p.range_max));
-  w.U32(std::bit_cast<uint32_t>(p.scale));
-  w.U8(uint8_t(p.rounding));
-  w.U8(uint8_t(p.quantize_register_writes | p.quantize_constants << 1 |
-               p.quantize_color_inputs << 2 | p.quantize_texture_fetches << 3 |
-               p.quantize_texcoords << 4));
-  w.U8(uint8_t(p.quirk_coissued_cnd_selects_src1 | p.quirk_texbeml_clamp_luminance << 1));
-}
-
-NumericProfile GetProfile(api::ByteReader& r) {
-  NumericProfile p;
-  p.name = r.Str();
-  p.clamp_range = r.U8() != 0;
-  p.range_min = std::bit_cast<float>(r.U32());
-  p.range_max = std::bit_cast<float>(r.U32());
-  p.scale = std::bit_cast<float>(r.U32());
-  p.rounding = RoundingMode(r.U8() & 3);
-  uint8_t q = r.U8();
-  p.quantize_register_writes = q & 1;
-  p.quantize_constants = q & 2;
-  p.quantize_color_inputs = q & 4;
-  p.quantize_texture_fetches = q & 8;
-  p.quantize_texcoords = q & 16;
-  uint8_t quirks = r.U8();
-  p.quirk_coissued_cnd_selects_src1 = quirks & 1;
-  p.quirk_texbeml_clamp_luminance = quirks & 2;
-  return p;
-}
-
 // What a saved result holds besides what re-reading its program gives back.
 struct Saved {
-  std::string version;
+  std::string build;
   int version_code = 0;
-  NumericProfile numeric;
+  std::string precision;  // Describe() of the model: every field, filter keys included
   std::array<TextureType, kNumStages> types{};
   std::array<uint8_t, kNumStages> projected{};
   bool has_glsl = false;
@@ -106,14 +83,14 @@ struct Saved {
 std::optional<Saved> Read(std::span<const std::byte> data, std::string* why) {
   api::ByteReader r(data, kMagic);
   Saved s;
-  s.version = r.Str();
-  if (!r.failed() && s.version != VersionString()) {
-    *why = "it was saved by ps1x " + s.version + ", not by this version (" + VersionString() +
+  s.build = r.Str();
+  if (!r.failed() && s.build != BuildId()) {
+    *why = "it was saved by " + s.build + ", not by this build (" + BuildId() +
            "); compile the shader again";
     return std::nullopt;
   }
   s.version_code = int(r.U32());
-  s.numeric = GetProfile(r);
+  s.precision = r.Str();
   for (TextureType& t : s.types) {
     uint8_t v = r.U8();
     if (v > uint8_t(TextureType::kCube)) r.Reject("a bad texture type");
@@ -168,9 +145,9 @@ std::vector<std::byte> SaveResult(const CompileResult& result) {
   if (!result.ok()) return {};
   const Shader& shader = *result.shader;
   ByteWriter w(kMagic);
-  w.Str(VersionString());
+  w.Str(BuildId());
   w.U32(uint32_t(result.version_code));
-  PutProfile(w, result.numeric);
+  w.Str(Describe(shader.model));
   for (TextureType t : shader.variant.type) w.U8(uint8_t(t));
   for (uint8_t p : shader.variant.projected) w.U8(p);
   w.U8(!result.glsl.empty());
@@ -198,7 +175,7 @@ CompileResult LoadResult(std::span<const std::byte> data, std::string_view name,
 
   // The program, read back from its canonical text under the saved model and variant.
   CompileOptions options;
-  options.numeric = s->numeric;
+  options.precision = s->precision;
   options.texture_types = s->types;
   options.projected = s->projected;
   options.emit_glsl = s->has_glsl;
@@ -211,9 +188,11 @@ CompileResult LoadResult(std::span<const std::byte> data, std::string_view name,
   if (!r.ok() || r.ir != s->ir || r.version_code != s->version_code)
     return Failed(name, "it is damaged (its program does not read back)");
   if (r.glsl != s->glsl || r.reflection_json != s->reflection_json)
-    return Failed(name,
-                  "it was saved by another build of ps1x " + s->version +
-                      " (this build generates different GLSL for it); compile the shader again");
+    return Failed(name, "it was saved by another build of " + s->build +
+                            " (this build generates different GLSL for it); compile the shader "
+                            "again");
+  // The token stream is regenerated from the program, not taken from the bytes.
+  if (r.bytecode != s->bytecode) return Failed(name, "it is damaged (its token stream differs)");
   if (s->has_spirv) {
     if (validate_spirv) {
       if (Status valid = spirv::Validate(s->spirv); !valid)
@@ -224,7 +203,6 @@ CompileResult LoadResult(std::span<const std::byte> data, std::string_view name,
     r.shader = std::move(shader);
     r.spirv = std::move(s->spirv);
   }
-  r.bytecode = std::move(s->bytecode);
   r.comments = std::move(s->comments);
   r.messages = std::move(s->messages);
   r.diagnostics = std::move(s->diagnostics);

@@ -61,6 +61,7 @@ void ExpectSameResult(const ps1x::CompileResult& a, const ps1x::CompileResult& b
   EXPECT_EQ(a.numeric.name, b.numeric.name);
   EXPECT_EQ(a.numeric.scale, b.numeric.scale);
   EXPECT_EQ(a.reflection.precision, b.reflection.precision);
+  EXPECT_EQ(a.shader != nullptr, b.shader != nullptr);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -327,6 +328,45 @@ TEST(ShaderCacheFolderTest, AnotherCacheOnTheFolderCompilesNothing) {
   fs::remove_all(dir);
 }
 
+TEST(ShaderCacheFolderTest, KeepsEveryFieldOfACustomPrecision) {
+  // The filter keys of a custom precision are not NumericProfile fields: the saved form keeps
+  // the whole precision text.
+  fs::path dir = FreshFolder("custom");
+  ps1x::CompileOptions o;
+  o.precision = "range=8,step=1/4096,filter=fixed,subtexel=4";
+  ps1x::CompileResult direct = ps1x::Compile(kShader, "s.psh", o);
+  ASSERT_TRUE(direct.ok()) << direct.diagnostics;
+  EXPECT_NE(direct.reflection.precision.find("filter=fixed"), std::string::npos)
+      << direct.reflection.precision;
+  ps1x::ShaderCache({.directory = dir.string()}).Compile(kShader, "s.psh", o);
+  ps1x::ShaderCache reader({.directory = dir.string()});
+  ExpectSameResult(reader.Compile(kShader, "s.psh", o), direct);
+  EXPECT_EQ(reader.stats().disk_hits, 1u);
+  EXPECT_EQ(reader.stats().disk_problems, 0u) << reader.stats().last_disk_problem;
+  fs::remove_all(dir);
+}
+
+TEST(ShaderCacheFolderTest, AnEntryWhoseIncludeChangedIsCompiledAgain) {
+  fs::path dir = FreshFolder("include");
+  fs::create_directories(dir / "src");
+  std::ofstream(dir / "src" / "c.inc") << "def c1, 0.5, 0.5, 0.5, 0.5\n";
+  ps1x::CompileOptions o;
+  o.include_dirs = {(dir / "src").string()};
+  const char* shader = "ps.1.1\n#include \"c.inc\"\nmov r0, c1\n";
+  const std::string cache_dir = (dir / "cache").string();
+  ps1x::ShaderCache({.directory = cache_dir}).Compile(shader, "i.psh", o);
+  std::ofstream(dir / "src" / "c.inc") << "def c1, 0.25, 0.25, 0.25, 0.25\n";
+  ps1x::ShaderCache reader({.directory = cache_dir});
+  ps1x::CompileResult r = reader.Compile(shader, "i.psh", o);
+  ASSERT_TRUE(r.ok()) << r.diagnostics;
+  EXPECT_NE(r.ir.find("def c1, 0.25, 0.25, 0.25, 0.25"), std::string::npos) << r.ir;
+  EXPECT_EQ(reader.stats().disk_hits, 0u);
+  EXPECT_EQ(reader.stats().stale, 1u);
+  EXPECT_EQ(reader.stats().compiles, 1u);
+  EXPECT_EQ(reader.stats().disk_problems, 0u) << reader.stats().last_disk_problem;
+  fs::remove_all(dir);
+}
+
 TEST(ShaderCacheFolderTest, ADamagedEntryIsReportedAndReplaced) {
   fs::path dir = FreshFolder("damaged");
   {
@@ -384,7 +424,8 @@ void Reseal(std::vector<std::byte>* data) {
 
 TEST(SavedShaderTest, LoadGivesBackTheSavedResult) {
   for (const char* text : {kShader, kWarningShader}) {
-    for (const char* precision : {"float", "fixed8", "fixed12"}) {
+    for (const char* precision :
+         {"float", "fixed8", "fixed12", "range=8,step=1/4096,filter=fixed,subtexel=4"}) {
       ps1x::CompileOptions o;
       o.precision = precision;
       o.texture_types[0] = ps1x::TextureType::kCube;
@@ -439,16 +480,20 @@ TEST(SavedShaderTest, BadBytesAreRejectedWithASentence) {
     EXPECT_EQ(error_of(flipped), "cannot load the saved shader: it is damaged (checksum mismatch)")
         << i;
   }
-  // Another version: the version string follows the magic (u64 length 5, "0.1.0").
+  // Another build: the build text follows the magic (a u64 length, then "ps1x 0.1.0 glslang
+  // ..."); its first version digit is at byte 8 + 8 + 5.
   std::vector<std::byte> other = saved;
-  ASSERT_EQ(std::string(reinterpret_cast<const char*>(other.data()) + 16, 5),
-            ps1x::VersionString());
-  other[16] = std::byte('9');
+  const std::string build = "ps1x " + std::string(ps1x::VersionString()) + " glslang ";
+  ASSERT_EQ(std::string(reinterpret_cast<const char*>(other.data()) + 16, build.size()), build);
+  other[21] = std::byte('9');
   Reseal(&other);
-  EXPECT_EQ(error_of(other), "cannot load the saved shader: it was saved by ps1x 9" +
-                                 std::string(ps1x::VersionString()).substr(1) +
-                                 ", not by this version (" + ps1x::VersionString() +
-                                 "); compile the shader again");
+  const std::string message = error_of(other);
+  EXPECT_EQ(message.find("cannot load the saved shader: it was saved by ps1x 9" +
+                         std::string(ps1x::VersionString()).substr(1) + " glslang "),
+            0u)
+      << message;
+  EXPECT_NE(message.find(", not by this build (" + build), std::string::npos) << message;
+  EXPECT_NE(message.find("); compile the shader again"), std::string::npos) << message;
   // GLSL that this build does not generate (as a changed writer would have saved).
   std::vector<std::byte> changed = saved;
   std::string bytes(reinterpret_cast<const char*>(changed.data()), changed.size());

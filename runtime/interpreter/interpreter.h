@@ -1,7 +1,8 @@
 // The reference interpreter: runs one ir::Program under a NumericModel over a W x H image on
-// the CPU, with the exact float32 semantics of semantics.h. Pixels are executed in batches
-// (structure of arrays: one instruction over a batch of pixels at a time) and large images are
-// split across threads; the result does not depend on the batch size or the thread count.
+// the CPU, with the exact float32 semantics of semantics.h. Pixels are executed in tiles
+// (structure of arrays: one instruction over a tile of pixels at a time, by kernels chosen
+// once per program) and the tiles are spread over a pool of threads; the result does not
+// depend on the tile size, the vector width or the thread count (docs/interpreter.md).
 //
 // Inputs are explicit per-pixel arrays, so a cross-check can feed the interpolated values the
 // GPU captured; an absent array reads a constant value everywhere.
@@ -53,9 +54,23 @@ struct Inputs {
   Float4 clear{0, 0, 0, 0};
 };
 
+/// Which executor runs the program; both give the same bits (docs/interpreter.md).
+enum class Engine : uint8_t {
+  /// The program planned once into kernels, run over tiles of pixels with SIMD loops.
+  kTiled,
+  /// One instruction at a time over a batch of 64 pixels with a loop per lane (what
+  /// TracePixel runs; the reference the tiled executor is tested against).
+  kSimple,
+};
+
 struct Options {
-  /// Threads to split the image over; 0 = std::thread::hardware_concurrency().
+  /// Threads to split the image over; 0 = std::thread::hardware_concurrency(). The result
+  /// does not depend on it.
   int threads = 0;
+  Engine engine = Engine::kTiled;
+  /// kTiled: use the kernels of the baseline instruction set (SSE2 on x86-64) even where the
+  /// CPU has wider vectors (AVX2), e.g. to test both against each other.
+  bool baseline_simd = false;
 };
 
 struct Output {

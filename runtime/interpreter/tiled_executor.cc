@@ -1,0 +1,687 @@
+// The tiled executor (internal.h, docs/interpreter.md). The program is planned once: each
+// instruction becomes a step that names its kernels (tiled_kernels.h) for its source
+// modifiers, its operation and its result pipeline, so no per-pixel or per-tile decision is
+// left but the texture lookups. A tile of kTile pixels then runs step by step, each kernel
+// over every lane of the tile, and a pool of workers takes the tiles from a shared queue.
+#include <algorithm>
+#include <cstring>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "frontend/ir/analysis.h"
+#include "frontend/semantics/semantics.h"
+#include "frontend/support/check.h"
+#include "runtime/interpreter/internal.h"
+#include "runtime/interpreter/thread_pool.h"
+#include "runtime/interpreter/tiled_kernels.h"
+#include "runtime/texture/sampler.h"
+
+namespace ps1x::interp::detail {
+namespace {
+
+using ir::Opcode;
+using ir::RegFile;
+using ir::SrcMod;
+using tiled::FinishKernel;
+using tiled::FinishParams;
+using tiled::KernelTable;
+using tiled::kTile;
+
+// One 4-vector register for a tile of pixels, channel-major (structure of arrays).
+struct Vec {
+  alignas(64) float c[4][kTile];
+};
+
+struct Lanes {
+  alignas(64) float v[kTile];
+};
+
+enum class Kind : uint8_t { kPerChannel, kDp3, kDp4, kBem, kTexture };
+
+// A source operand: the register, its swizzle and the kernel of its modifier.
+struct SrcPlan {
+  ir::Register reg;
+  int comp[4] = {0, 1, 2, 3};
+  tiled::ModKernel mod = nullptr;  // null: the stored value is read as it is
+  uint8_t channels = 0;            // the channels the operation reads (bit per channel)
+};
+
+// One instruction (or one half of a co-issued pair) with everything decided.
+struct Step {
+  const ir::Instruction* inst = nullptr;
+  Kind kind = Kind::kPerChannel;
+  bool pair_first = false;  // this and the next step are a co-issued pair
+  bool direct = false;      // a per-channel step that writes the destination in place
+  int num_src = 0;
+  SrcPlan src[ir::kMaxSources];
+  tiled::OpKernel op = nullptr;
+  int op_src[3] = {0, 1, 2};  // which source feeds each operand of `op`
+  FinishKernel finish = nullptr;
+  FinishParams params;
+};
+
+constexpr int QuantizerOf(const NumericModel& m, bool enabled) {
+  return enabled && m.quantizes() ? 1 + int(m.rounding) : 0;
+}
+
+FinishParams QuantizeParams(const NumericModel& m) {
+  FinishParams p;
+  p.scale = m.scale;
+  const sem::QuantizeStep step = sem::QuantizeStepOf(m.scale);
+  p.step_hi = step.hi;
+  p.step_lo = step.lo;
+  p.lo = m.range_min;
+  p.hi = m.range_max;
+  return p;
+}
+
+// The program once planned, shared by every worker.
+struct Plan {
+  const KernelTable* k = nullptr;
+  std::vector<Step> steps;
+  std::array<uint8_t, 4> used{};  // per RegFile, bit i: register i is referenced
+  uint8_t tc_used = 0;            // TC(i) sets the program reads
+  uint8_t written_v = 0;          // v# registers some instruction writes
+  FinishKernel load_color = nullptr;
+  FinishKernel fetch_quantize = nullptr;  // null: fetches are not quantized
+  FinishParams quantize;                  // the model's Quantize (and range)
+  bool texcoord_quantize = false;
+  bool any_texture = false;
+};
+
+void MarkUse(Plan* plan, const ir::Register& r) {
+  if (r.index < 8) plan->used[size_t(r.file)] |= uint8_t(1u << r.index);
+}
+
+tiled::Op PerChannelOp(Opcode op) {
+  constexpr std::pair<Opcode, tiled::Op> kOps[] = {
+      {Opcode::kMov, tiled::Op::kMov}, {Opcode::kAdd, tiled::Op::kAdd},
+      {Opcode::kSub, tiled::Op::kSub}, {Opcode::kMul, tiled::Op::kMul},
+      {Opcode::kMad, tiled::Op::kMad}, {Opcode::kLrp, tiled::Op::kLrp},
+      {Opcode::kCmp, tiled::Op::kCmp}, {Opcode::kCnd, tiled::Op::kCnd}};
+  for (const auto& [from, to] : kOps)
+    if (from == op) return to;
+  PS1X_UNREACHABLE("not a per-channel arithmetic opcode");
+}
+
+void PlanArith(const Prepared& prep, const KernelTable& k, Step* st) {
+  const ir::Instruction& inst = *st->inst;
+  const NumericModel& m = *prep.model;
+  const uint8_t mask = inst.dst.mask;
+  switch (inst.op) {
+    case Opcode::kDp3:
+      st->kind = Kind::kDp3;
+      st->src[0].channels = st->src[1].channels = 0x7;
+      break;
+    case Opcode::kDp4:
+      st->kind = Kind::kDp4;
+      st->src[0].channels = st->src[1].channels = 0xF;
+      break;
+    case Opcode::kBem:
+      st->kind = Kind::kBem;
+      st->src[0].channels = st->src[1].channels = 0x3;
+      break;
+    default: {
+      st->kind = Kind::kPerChannel;
+      tiled::Op op = PerChannelOp(inst.op);
+      // semantics.h quirk_coissued_cnd_selects_src1: the pair's cnd writes s1.
+      if (inst.op == Opcode::kCnd && prep.version < 14 && inst.coissue && !(mask & ir::kMaskA) &&
+          m.quirk_coissued_cnd_selects_src1) {
+        op = tiled::Op::kMov;
+        st->op_src[0] = 1;
+      }
+      st->op = k.ops[int(op)];
+      for (int s = 0; s < inst.num_src; ++s) st->src[s].channels = mask;
+      if (op == tiled::Op::kMov && st->op_src[0] == 1) {
+        st->src[0].channels = 0;
+        st->src[2].channels = 0;
+      }
+      break;
+    }
+  }
+  for (int s = inst.num_src; s < ir::kMaxSources; ++s) st->src[s].channels = 0;
+}
+
+// The step of one instruction: its sources, its result pipeline and, for arithmetic, its
+// operation (PlanArith).
+Step PlanStep(const Prepared& prep, const KernelTable& k, Plan* plan, const ir::Instruction& inst) {
+  const NumericModel& m = *prep.model;
+  Step st;
+  st.inst = &inst;
+  st.num_src = inst.num_src;
+  MarkUse(plan, inst.dst.reg);
+  if (inst.dst.reg.file == RegFile::kInput && inst.dst.reg.index < 8)
+    plan->written_v |= uint8_t(1u << inst.dst.reg.index);
+  for (int s = 0; s < inst.num_src; ++s) {
+    const ir::SrcOperand& src = inst.src[s];
+    MarkUse(plan, src.reg);
+    st.src[s].reg = src.reg;
+    for (int ch = 0; ch < 4; ++ch) st.src[s].comp[ch] = ir::SwizzleComponent(src.swizzle, ch);
+    const bool identity =
+        src.mod == SrcMod::kNone || src.mod == SrcMod::kDz || src.mod == SrcMod::kDw;
+    st.src[s].mod = identity ? nullptr : k.mods[int(src.mod)];
+  }
+  st.params = plan->quantize;
+  st.params.shift = sem::ShiftFactor(inst.shift);
+  const int store_q = QuantizerOf(m, m.quantize_register_writes);
+  st.finish = k.finish[inst.shift != 0][inst.saturate][m.clamp_range][store_q];
+  if (ir::IsTexture(inst.op)) {
+    st.kind = Kind::kTexture;
+    plan->any_texture = true;
+    if (inst.dst.reg.index < 8) plan->tc_used |= uint8_t(1u << inst.dst.reg.index);
+  } else {
+    PlanArith(prep, k, &st);
+  }
+  return st;
+}
+
+Plan MakePlan(const Prepared& prep, const KernelTable& k) {
+  Plan plan;
+  plan.k = &k;
+  const NumericModel& m = *prep.model;
+  plan.quantize = QuantizeParams(m);
+  plan.load_color = k.finish[0][1][0][QuantizerOf(m, m.quantize_color_inputs)];
+  if (int q = QuantizerOf(m, m.quantize_texture_fetches); q != 0)
+    plan.fetch_quantize = k.finish[0][0][0][q];
+  plan.texcoord_quantize = m.quantize_texcoords && m.quantizes();
+  const auto& insts = prep.program->instructions;
+  for (size_t i = 0; i < insts.size(); ++i) {
+    const ir::Instruction& inst = insts[i];
+    if (inst.op == Opcode::kNop) continue;
+    Step st = PlanStep(prep, k, &plan, inst);
+    if (st.kind != Kind::kTexture) {
+      // The pairing rule of the simple executor: an arithmetic instruction followed by a
+      // co-issued arithmetic one.
+      st.pair_first = i + 1 < insts.size() && insts[i + 1].coissue &&
+                      ir::IsArith(insts[i + 1].op) && insts[i + 1].op != Opcode::kNop;
+      // A lone per-channel operation may write the destination as it goes when no source
+      // reads that register unmodified (a modified source is read from its own copy).
+      st.direct = !st.pair_first && st.kind == Kind::kPerChannel;
+      for (int s = 0; s < inst.num_src; ++s)
+        if (!st.src[s].mod && st.src[s].reg.file == inst.dst.reg.file &&
+            st.src[s].reg.index == inst.dst.reg.index)
+          st.direct = false;
+    }
+    plan.steps.push_back(st);
+    if (st.pair_first) plan.steps.push_back(PlanStep(prep, k, &plan, insts[++i]));
+  }
+  // Every TC(i) behind a t# the program names is loaded, and t# starts as TC(i).
+  plan.tc_used |= plan.used[size_t(RegFile::kTexture)];
+  return plan;
+}
+
+class TileExecutor {
+ public:
+  TileExecutor(const Plan& plan, const Prepared& prep);
+  /// Runs pixels [first, first + n) (n <= kTile) and writes their results into `out`.
+  void Run(size_t first, int n, Output* out);
+
+ private:
+  Vec& Reg(const ir::Register& r) {
+    switch (r.file) {
+      case RegFile::kTemp:
+        return r_[r.index];
+      case RegFile::kTexture:
+        return t_[r.index];
+      case RegFile::kInput:
+        return v_[r.index];
+      case RegFile::kConst:
+        return c_[r.index];
+    }
+    return r_[0];
+  }
+  bool Is14() const { return prep_.version >= 14; }
+  float QuantizeTexcoord(float x) const {
+    if (!plan_.texcoord_quantize) return x;
+    const FinishParams& q = plan_.quantize;
+    return sem::Dequantize(sem::Round(x * q.scale, model_.rounding), {q.step_hi, q.step_lo});
+  }
+  float QuantizeFetch(float x) const {
+    if (!plan_.fetch_quantize) return x;
+    const FinishParams& q = plan_.quantize;
+    return sem::Dequantize(sem::Round(x * q.scale, model_.rounding), {q.step_hi, q.step_lo});
+  }
+
+  void Load(size_t first, int n);
+  void Arith(const Step& st, Vec& res);
+  void Commit(const Step& st, Vec& res);
+  void ReadSource(const SrcPlan& src, Vec& dst);
+  void Texture(const Step& st, int n);
+  void FetchLane(int stage, const float* coord, float* out);
+
+  const Plan& plan_;
+  const Prepared& prep_;
+  const NumericModel& model_;
+
+  Vec r_[6]{};
+  Vec t_[6]{};
+  Vec v_[kNumColors]{};
+  Vec c_[kNumConstants]{};
+  Vec tc_[kNumTexcoords]{};
+  Vec src_[ir::kMaxSources]{};
+  Vec result_[2]{};
+  Lanes pad_[6]{};  // texm3x2pad/texm3x3pad dot products, by destination register
+  alignas(64) uint8_t discarded_[kTile]{};
+  alignas(64) float depth_[kTile]{};
+  Vec color_{};
+  alignas(64) uint8_t code_[4][kTile]{};
+};
+
+TileExecutor::TileExecutor(const Plan& plan, const Prepared& prep)
+    : plan_(plan), prep_(prep), model_(*prep.model) {
+  // Constants, and inputs that are the same at every pixel, are loaded once: no instruction
+  // writes c# or TC(i), and a v# only where `written_v` says so.
+  for (int i = 0; i < kNumConstants; ++i)
+    for (int ch = 0; ch < 4; ++ch) std::fill_n(c_[i].c[ch], kTile, prep.constants[i][ch]);
+  const Inputs& in = *prep.inputs;
+  for (int i = 0; i < kNumColors; ++i)
+    for (int ch = 0; ch < 4; ++ch)
+      std::fill_n(v_[i].c[ch], kTile, sem::LoadColor(in.colors[i].value[ch], model_));
+  for (int i = 0; i < kNumTexcoords; ++i)
+    for (int ch = 0; ch < 4; ++ch) std::fill_n(tc_[i].c[ch], kTile, in.texcoords[i].value[ch]);
+}
+
+void TileExecutor::Load(size_t first, int n) {
+  const Inputs& in = *prep_.inputs;
+  const uint8_t used_v = plan_.used[size_t(RegFile::kInput)];
+  for (int i = 0; i < kNumColors; ++i) {
+    if (!(used_v & (1u << i))) continue;
+    const PixelInput& input = in.colors[i];
+    if (input.pixels.empty()) {
+      if (plan_.written_v & (1u << i))
+        for (int ch = 0; ch < 4; ++ch)
+          std::fill_n(v_[i].c[ch], kTile, sem::LoadColor(input.value[ch], model_));
+      continue;
+    }
+    const Float4* p = input.pixels.data() + first;
+    for (int lane = 0; lane < n; ++lane)
+      for (int ch = 0; ch < 4; ++ch) v_[i].c[ch][lane] = p[lane][ch];
+    for (int ch = 0; ch < 4; ++ch) plan_.load_color(v_[i].c[ch], plan_.quantize);
+  }
+  for (int i = 0; i < kNumTexcoords; ++i) {
+    if (!(plan_.tc_used & (1u << i)) || in.texcoords[i].pixels.empty()) continue;
+    const Float4* p = in.texcoords[i].pixels.data() + first;
+    for (int lane = 0; lane < n; ++lane)
+      for (int ch = 0; ch < 4; ++ch) tc_[i].c[ch][lane] = p[lane][ch];
+  }
+  const uint8_t used_t = plan_.used[size_t(RegFile::kTexture)];
+  for (int i = 0; i < 6; ++i)
+    if (used_t & (1u << i)) std::memcpy(&t_[i], &tc_[i], sizeof(Vec));
+  const uint8_t used_r = plan_.used[size_t(RegFile::kTemp)];
+  for (int i = 0; i < 6; ++i)
+    if (used_r & (1u << i)) std::memset(&r_[i], 0, sizeof(Vec));
+  if (plan_.any_texture) std::memset(pad_, 0, sizeof(pad_));
+  std::memset(discarded_, 0, sizeof(discarded_));
+  std::memset(depth_, 0, sizeof(depth_));
+}
+
+void TileExecutor::Arith(const Step& st, Vec& res) {
+  // The channels of each source after swizzle and modifier: the register itself, or the
+  // modifier's copy of the swizzled component (computed once per component).
+  const float* ch[ir::kMaxSources][4];
+  for (int s = 0; s < ir::kMaxSources; ++s) {
+    const SrcPlan& src = st.src[s];
+    for (int c = 0; c < 4; ++c) ch[s][c] = res.c[0];  // a valid array for unread channels
+    if (!src.channels) continue;
+    const Vec& reg = Reg(src.reg);
+    uint8_t done = 0;
+    for (int c = 0; c < 4; ++c) {
+      if (!(src.channels & (1 << c))) continue;
+      const int comp = src.comp[c];
+      if (!src.mod) {
+        ch[s][c] = reg.c[comp];
+        continue;
+      }
+      if (!(done & (1 << comp))) {
+        src.mod(reg.c[comp], src_[s].c[comp]);
+        done |= uint8_t(1 << comp);
+      }
+      ch[s][c] = src_[s].c[comp];
+    }
+  }
+  const ir::WriteMask mask = st.inst->dst.mask;
+  const KernelTable& k = *plan_.k;
+  switch (st.kind) {
+    case Kind::kPerChannel: {
+      Vec& out = st.direct ? Reg(st.inst->dst.reg) : res;
+      for (int c = 0; c < 4; ++c) {
+        if (!(mask & (1 << c))) continue;
+        st.op(ch[st.op_src[0]][c], ch[st.op_src[1]][c], ch[st.op_src[2]][c], out.c[c]);
+        st.finish(out.c[c], st.params);
+      }
+      break;
+    }
+    case Kind::kDp3:
+    case Kind::kDp4:
+      (st.kind == Kind::kDp3 ? k.dp3 : k.dp4)(ch[0], ch[1], res.c[3]);
+      st.finish(res.c[3], st.params);
+      break;
+    case Kind::kBem: {
+      const auto& m = prep_.inputs->stages[st.inst->dst.reg.index % kMaxStages].bumpenv;
+      const float mat[4] = {m[0], m[1], m[2], m[3]};
+      k.bem(ch[0], ch[1], mat, res.c[0], res.c[1]);
+      std::fill_n(res.c[2], kTile, 0.0f);
+      std::fill_n(res.c[3], kTile, 0.0f);
+      for (int c = 0; c < 4; ++c)
+        if (mask & (1 << c)) st.finish(res.c[c], st.params);
+      break;
+    }
+    case Kind::kTexture:
+      PS1X_UNREACHABLE("a texture step is not arithmetic");
+  }
+}
+
+void TileExecutor::Commit(const Step& st, Vec& res) {
+  if (st.direct) return;
+  Vec& dst = Reg(st.inst->dst.reg);
+  // A dot product is finished once, in the last channel's array, and written to every
+  // channel of the mask (the same value the per-channel pipeline would give each).
+  const bool dot = st.kind == Kind::kDp3 || st.kind == Kind::kDp4;
+  for (int c = 0; c < 4; ++c)
+    if (st.inst->dst.mask & (1 << c))
+      std::memcpy(dst.c[c], res.c[dot ? 3 : c], sizeof(float) * kTile);
+}
+
+void TileExecutor::ReadSource(const SrcPlan& src, Vec& dst) {
+  const Vec& reg = Reg(src.reg);
+  for (int c = 0; c < 4; ++c) {
+    if (src.mod)
+      src.mod(reg.c[src.comp[c]], dst.c[c]);
+    else
+      std::memcpy(dst.c[c], reg.c[src.comp[c]], sizeof(float) * kTile);
+  }
+}
+
+void TileExecutor::FetchLane(int stage, const float* coord, float* out) {
+  const float c[4] = {sem::SampleCoordinate(coord[0]), sem::SampleCoordinate(coord[1]),
+                      sem::SampleCoordinate(coord[2]), sem::SampleCoordinate(coord[3])};
+  Float4 f = Sample(prep_.inputs->stages[stage], c, model_.filter);
+  for (int ch = 0; ch < 4; ++ch) out[ch] = f[ch];
+}
+
+void TileExecutor::Texture(const Step& step, int n) {
+  const ir::Instruction& inst = *step.inst;
+  const int m = inst.dst.reg.index;
+  const int stage = m % kMaxStages;
+  const StageArray& stages = prep_.inputs->stages;
+  Vec& res = result_[0];
+  bool writes = true;    // writes the destination register
+  bool fetched = false;  // `res` holds a texture fetch (quantize_texture_fetches applies)
+  if (inst.num_src > 0) ReadSource(step.src[0], src_[0]);
+  if (inst.num_src > 1) ReadSource(step.src[1], src_[1]);
+  const Vec& s = src_[0];
+  auto tc_at = [&](int set, int lane, float* v) {
+    const Vec& t = tc_[(set < 0 ? 0 : set) % kNumTexcoords];
+    for (int ch = 0; ch < 4; ++ch) v[ch] = t.c[ch][lane];
+  };
+  auto src_at = [&](int lane, float* v) {
+    for (int ch = 0; ch < 4; ++ch) v[ch] = s.c[ch][lane];
+  };
+  auto put = [&](int lane, const float* v) {
+    for (int ch = 0; ch < 4; ++ch) res.c[ch][lane] = v[ch];
+  };
+  // D3DTTFF_PROJECTED divide of a 1.0-1.3 `tex`/`texbem` base coordinate.
+  auto project = [&](float* v) {
+    const StageState& st = stages[stage];
+    if (st.projected == 0) return;
+    if (st.texture && st.texture->type == TextureType::kCube) return;
+    int k = st.projected >= 2 && st.projected <= 4 ? st.projected : 4;
+    sem::ProjectedDivide(v, v[k - 1]);
+  };
+  float v[4], w[4], f[4];
+  switch (inst.op) {
+    case Opcode::kTex:
+      for (int i = 0; i < n; ++i) {
+        tc_at(stage, i, v);
+        project(v);
+        FetchLane(stage, v, f);
+        put(i, f);
+      }
+      fetched = true;
+      break;
+    case Opcode::kTexcoord:
+      for (int i = 0; i < n; ++i) {
+        tc_at(stage, i, v);
+        for (int ch = 0; ch < 3; ++ch) v[ch] = QuantizeTexcoord(sem::Saturate(v[ch]));
+        v[3] = QuantizeTexcoord(1.0f);
+        put(i, v);
+      }
+      break;
+    case Opcode::kTexkill:
+      writes = false;
+      for (int i = 0; i < n; ++i) {
+        if (Is14()) {
+          const Vec& r = Reg(inst.dst.reg);
+          for (int ch = 0; ch < 4; ++ch) v[ch] = r.c[ch][i];
+        } else {
+          tc_at(stage, i, v);
+        }
+        if (sem::Killed(v)) discarded_[i] = 1;
+      }
+      break;
+    case Opcode::kTexbem:
+    case Opcode::kTexbeml: {
+      const auto& mat = stages[stage].bumpenv;
+      for (int i = 0; i < n; ++i) {
+        tc_at(stage, i, v);
+        project(v);
+        src_at(i, w);
+        float c[4] = {sem::BumpOffset(v[0], mat[0], w[0], mat[2], w[1]),
+                      sem::BumpOffset(v[1], mat[1], w[0], mat[3], w[1]), 0.0f, 1.0f};
+        FetchLane(stage, c, f);
+        if (inst.op == Opcode::kTexbeml) {
+          for (float& x : f) x = QuantizeFetch(x);
+          float l = (w[2] * stages[stage].lscale) + stages[stage].loffset;
+          if (model_.quirk_texbeml_clamp_luminance) l = sem::Saturate(l);
+          for (float& x : f) x = x * l;
+        }
+        put(i, f);
+      }
+      fetched = inst.op == Opcode::kTexbem;
+      break;
+    }
+    case Opcode::kTexreg2ar:
+    case Opcode::kTexreg2gb:
+    case Opcode::kTexreg2rgb:
+      for (int i = 0; i < n; ++i) {
+        src_at(i, w);
+        float c[4] = {0, 0, 0, 1};
+        if (inst.op == Opcode::kTexreg2ar) {
+          c[0] = w[3], c[1] = w[0];
+        } else if (inst.op == Opcode::kTexreg2gb) {
+          c[0] = w[1], c[1] = w[2];
+        } else {
+          c[0] = w[0], c[1] = w[1], c[2] = w[2];
+        }
+        FetchLane(stage, c, f);
+        put(i, f);
+      }
+      fetched = true;
+      break;
+    case Opcode::kTexm3x2pad:
+    case Opcode::kTexm3x3pad:
+      writes = false;
+      for (int i = 0; i < n; ++i) {
+        tc_at(m, i, v);
+        src_at(i, w);
+        pad_[stage].v[i] = sem::Dp3(v, w);
+      }
+      break;
+    case Opcode::kTexm3x2tex:
+    case Opcode::kTexm3x2depth: {
+      const int p = (m + kMaxStages - 1) % kMaxStages;
+      for (int i = 0; i < n; ++i) {
+        tc_at(m, i, v);
+        src_at(i, w);
+        float d = sem::Dp3(v, w);
+        if (inst.op == Opcode::kTexm3x2depth) {
+          depth_[i] = sem::DepthRatio(pad_[p].v[i], d);
+        } else {
+          float c[4] = {pad_[p].v[i], d, 0.0f, 1.0f};
+          FetchLane(stage, c, f);
+          put(i, f);
+        }
+      }
+      if (inst.op == Opcode::kTexm3x2depth) {
+        writes = false;
+      }
+      fetched = inst.op == Opcode::kTexm3x2tex;
+      break;
+    }
+    case Opcode::kTexm3x3tex:
+    case Opcode::kTexm3x3:
+    case Opcode::kTexm3x3spec:
+    case Opcode::kTexm3x3vspec: {
+      const int p0 = (m + kMaxStages - 2) % kMaxStages;
+      const int p1 = (m + kMaxStages - 1) % kMaxStages;
+      for (int i = 0; i < n; ++i) {
+        tc_at(m, i, v);
+        src_at(i, w);
+        float nvec[4] = {pad_[p0].v[i], pad_[p1].v[i], sem::Dp3(v, w), 1.0f};
+        if (inst.op == Opcode::kTexm3x3) {
+          put(i, nvec);
+          continue;
+        }
+        if (inst.op == Opcode::kTexm3x3tex) {
+          FetchLane(stage, nvec, f);
+        } else {
+          float e[3];
+          if (inst.op == Opcode::kTexm3x3spec) {
+            for (int ch = 0; ch < 3; ++ch) e[ch] = src_[1].c[ch][i];
+          } else {
+            e[0] = tc_[p0].c[3][i];
+            e[1] = tc_[p1].c[3][i];
+            e[2] = v[3];
+          }
+          float r[4] = {0, 0, 0, 1};
+          sem::Reflect(nvec, e, r);
+          FetchLane(stage, r, f);
+        }
+        put(i, f);
+      }
+      fetched = inst.op != Opcode::kTexm3x3;
+      break;
+    }
+    case Opcode::kTexdp3:
+    case Opcode::kTexdp3tex:
+      for (int i = 0; i < n; ++i) {
+        tc_at(m, i, v);
+        src_at(i, w);
+        float d = sem::Dp3(v, w);
+        if (inst.op == Opcode::kTexdp3) {
+          float dv[4] = {d, d, d, d};
+          put(i, dv);
+        } else {
+          float c[4] = {d, 0.0f, 0.0f, 1.0f};
+          FetchLane(stage, c, f);
+          put(i, f);
+        }
+      }
+      fetched = inst.op == Opcode::kTexdp3tex;
+      break;
+    case Opcode::kTexld:
+    case Opcode::kTexcrd: {
+      const SrcMod mod = inst.num_src > 0 ? inst.src[0].mod : SrcMod::kNone;
+      for (int i = 0; i < n; ++i) {
+        src_at(i, v);
+        if (mod == SrcMod::kDz) sem::ProjectiveDivide(v, v[2]);
+        if (mod == SrcMod::kDw) sem::ProjectiveDivide(v, v[3]);
+        if (inst.op == Opcode::kTexld) {
+          FetchLane(stage, v, f);
+          put(i, f);
+        } else {
+          for (float& x : v) x = QuantizeTexcoord(x);
+          put(i, v);
+        }
+      }
+      fetched = inst.op == Opcode::kTexld;
+      break;
+    }
+    case Opcode::kTexdepth:
+      writes = false;
+      for (int i = 0; i < n; ++i) {
+        const Vec& r5 = Reg(inst.dst.reg);
+        depth_[i] = sem::DepthRatio(r5.c[0][i], r5.c[1][i]);
+      }
+      break;
+    case Opcode::kNop:
+    case Opcode::kMov:
+    case Opcode::kAdd:
+    case Opcode::kSub:
+    case Opcode::kMad:
+    case Opcode::kMul:
+    case Opcode::kDp3:
+    case Opcode::kDp4:
+    case Opcode::kLrp:
+    case Opcode::kCnd:
+    case Opcode::kCmp:
+    case Opcode::kBem:
+      PS1X_UNREACHABLE("not a texture opcode");
+  }
+  if (!writes) return;
+  const bool quantize_fetch = fetched && inst.op != Opcode::kTexbeml && plan_.fetch_quantize;
+  Vec& dst = Reg(inst.dst.reg);
+  for (int ch = 0; ch < 4; ++ch) {
+    if (!(inst.dst.mask & (1 << ch))) continue;
+    if (quantize_fetch) plan_.fetch_quantize(res.c[ch], plan_.quantize);
+    step.finish(res.c[ch], step.params);
+  }
+  for (int ch = 0; ch < 4; ++ch)
+    if (inst.dst.mask & (1 << ch)) std::memcpy(dst.c[ch], res.c[ch], sizeof(float) * kTile);
+}
+
+void TileExecutor::Run(size_t first, int n, Output* out) {
+  Load(first, n);
+  const std::vector<Step>& steps = plan_.steps;
+  for (size_t i = 0; i < steps.size(); ++i) {
+    const Step& st = steps[i];
+    if (st.kind == Kind::kTexture) {
+      Texture(st, n);
+    } else if (st.pair_first) {
+      // A co-issued pair: both halves compute from the pre-pair registers, then both commit.
+      Arith(st, result_[0]);
+      Arith(steps[i + 1], result_[1]);
+      Commit(st, result_[0]);
+      Commit(steps[i + 1], result_[1]);
+      ++i;
+    } else {
+      Arith(st, result_[0]);
+      Commit(st, result_[0]);
+    }
+  }
+  const Float4& clear = prep_.inputs->clear;
+  for (int ch = 0; ch < 4; ++ch)
+    plan_.k->output(r_[0].c[ch], discarded_, clear[ch], color_.c[ch], code_[ch]);
+  for (int lane = 0; lane < n; ++lane) {
+    const size_t p = first + lane;
+    for (int ch = 0; ch < 4; ++ch) {
+      out->color[p][ch] = color_.c[ch][lane];
+      out->rgba8[p][ch] = code_[ch][lane];
+    }
+    out->discarded[p] = discarded_[lane];
+  }
+  if (prep_.writes_depth) std::copy_n(depth_, n, out->depth.begin() + std::ptrdiff_t(first));
+}
+
+}  // namespace
+
+void RunTiled(const Prepared& prep, Output* out, int threads, bool baseline_simd) {
+  const KernelTable* avx2 = baseline_simd ? nullptr : tiled::Avx2Kernels();
+  const Plan plan = MakePlan(prep, avx2 ? *avx2 : tiled::BaselineKernels());
+  const size_t count = size_t(out->width) * size_t(out->height);
+  const size_t tiles = (count + kTile - 1) / kTile;
+  TileQueue queue(tiles, 4);
+  RunWorkers(WorkerCount(count, threads), [&](int) {
+    auto exec = std::make_unique<TileExecutor>(plan, prep);
+    size_t t0 = 0, t1 = 0;
+    while (queue.Next(&t0, &t1)) {
+      for (size_t t = t0; t < t1; ++t) {
+        const size_t first = t * kTile;
+        exec->Run(first, static_cast<int>(std::min<size_t>(kTile, count - first)), out);
+      }
+    }
+  });
+}
+
+}  // namespace ps1x::interp::detail

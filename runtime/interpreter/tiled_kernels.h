@@ -1,0 +1,65 @@
+// The kernels of the tiled executor: each runs one step of one instruction over a whole tile
+// of kTile pixels, as a plain loop over float arrays calling the inline functions of
+// semantics.h, which the compiler turns into SIMD code (no intrinsics, no fast-math, no
+// contraction: a vectorized loop computes each lane with the same IEEE operations in the same
+// order as the scalar code, docs/interpreter.md). Which kernel runs is decided once per
+// program, from the opcode, the source modifiers, the write mask and the result pipeline, and
+// the table is compiled twice: for the baseline instruction set and, on x86-64, for AVX2
+// (without FMA), chosen at run time.
+#pragma once
+
+#include <cstdint>
+
+#include "frontend/ir/program.h"
+#include "frontend/semantics/numeric_model.h"
+
+namespace ps1x::interp::tiled {
+
+/// Pixels per tile. Every kernel runs over all kTile lanes (those past the image's end in the
+/// last tile compute values nobody reads).
+inline constexpr int kTile = 256;
+
+/// The per-channel arithmetic operations (dp3, dp4 and bem have kernels of their own).
+enum class Op : uint8_t { kMov, kAdd, kSub, kMul, kMad, kLrp, kCmp, kCnd };
+inline constexpr int kNumOps = 8;
+inline constexpr int kNumSrcMods = 11;  // ir::SrcMod kNone .. kDw
+
+/// The quantization a Finish kernel applies: none, or Round by one of the rules.
+inline constexpr int kNumQuantizers = 5;  // 0: none, 1 + int(Rounding)
+
+/// The parameters of the result pipeline (semantics.h RESULT PIPELINE) and of Quantize.
+struct FinishParams {
+  float shift = 1;  ///< 2^shift
+  float lo = 0, hi = 0;
+  float scale = 0;
+  float step_hi = 0, step_lo = 0;
+};
+
+using ModKernel = void (*)(const float* in, float* out);
+using OpKernel = void (*)(const float* a, const float* b, const float* c, float* out);
+/// a[0..3], b[0..3]: the channels of the two sources; writes one channel.
+using DotKernel = void (*)(const float* const* a, const float* const* b, float* out);
+/// bem: out0, out1 from s0.rg, s1.rg and the 2x2 matrix m.
+using BemKernel = void (*)(const float* const* a, const float* const* b, const float* m,
+                           float* out0, float* out1);
+/// x = Store(Saturate?(x * 2^shift?)) in place, each part as the template says.
+using FinishKernel = void (*)(float* x, const FinishParams& p);
+/// The UNORM8 code of each lane of `x`, or of `clear` where `discarded`.
+using OutputKernel = void (*)(const float* x, const uint8_t* discarded, float clear, float* color,
+                              uint8_t* code);
+
+struct KernelTable {
+  ModKernel mods[kNumSrcMods];
+  OpKernel ops[kNumOps];
+  DotKernel dp3, dp4;
+  BemKernel bem;
+  // [shift][saturate][range clamp][quantizer]
+  FinishKernel finish[2][2][2][kNumQuantizers];
+  OutputKernel output;
+};
+
+const KernelTable& BaselineKernels();
+/// The AVX2 kernels, or null where the build or the CPU has none.
+const KernelTable* Avx2Kernels();
+
+}  // namespace ps1x::interp::tiled

@@ -1,0 +1,148 @@
+// The kernel templates of tiled_kernels.h, included by kernels_baseline.cc and
+// kernels_avx2.cc with PS1X_KERNEL_NS (the namespace) and PS1X_KERNEL_ATTR (the target
+// attribute) defined. Each loop body is the scalar code of semantics.h; __restrict tells the
+// compiler which arrays do not overlap, the fixed trip count kTile lets it vectorize without
+// a remainder.
+#include <cmath>
+#include <cstdint>
+
+#include "frontend/semantics/semantics.h"
+#include "runtime/interpreter/tiled_kernels.h"
+
+namespace ps1x::interp::tiled::PS1X_KERNEL_NS {
+namespace {
+
+using ir::SrcMod;
+
+template <SrcMod M>
+PS1X_KERNEL_ATTR void Mod(const float* __restrict in, float* __restrict out) {
+  for (int i = 0; i < kTile; ++i) out[i] = sem::ApplySrcMod(in[i], M);
+}
+
+template <Op O>
+PS1X_KERNEL_ATTR inline float Apply(float a, float b, float c) {
+  if constexpr (O == Op::kMov) return a;
+  if constexpr (O == Op::kAdd) return a + b;
+  if constexpr (O == Op::kSub) return a - b;
+  if constexpr (O == Op::kMul) return a * b;
+  if constexpr (O == Op::kMad) return sem::Mad(a, b, c);
+  if constexpr (O == Op::kLrp) return sem::Lrp(a, b, c);
+  if constexpr (O == Op::kCmp) return sem::Cmp(a, b, c);
+  if constexpr (O == Op::kCnd) return sem::Cnd(a, b, c);
+  return a;
+}
+
+template <Op O>
+PS1X_KERNEL_ATTR void Arith(const float* __restrict a, const float* __restrict b,
+                            const float* __restrict c, float* __restrict out) {
+  for (int i = 0; i < kTile; ++i) out[i] = Apply<O>(a[i], b[i], c[i]);
+}
+
+PS1X_KERNEL_ATTR void Dp3(const float* const* a, const float* const* b, float* __restrict out) {
+  const float* __restrict a0 = a[0];
+  const float* __restrict a1 = a[1];
+  const float* __restrict a2 = a[2];
+  const float* __restrict b0 = b[0];
+  const float* __restrict b1 = b[1];
+  const float* __restrict b2 = b[2];
+  for (int i = 0; i < kTile; ++i) out[i] = ((a0[i] * b0[i]) + (a1[i] * b1[i])) + (a2[i] * b2[i]);
+}
+
+PS1X_KERNEL_ATTR void Dp4(const float* const* a, const float* const* b, float* __restrict out) {
+  const float* __restrict a0 = a[0];
+  const float* __restrict a1 = a[1];
+  const float* __restrict a2 = a[2];
+  const float* __restrict a3 = a[3];
+  const float* __restrict b0 = b[0];
+  const float* __restrict b1 = b[1];
+  const float* __restrict b2 = b[2];
+  const float* __restrict b3 = b[3];
+  for (int i = 0; i < kTile; ++i)
+    out[i] = (((a0[i] * b0[i]) + (a1[i] * b1[i])) + (a2[i] * b2[i])) + (a3[i] * b3[i]);
+}
+
+PS1X_KERNEL_ATTR void Bem(const float* const* a, const float* const* b, const float* m,
+                          float* __restrict out0, float* __restrict out1) {
+  const float* __restrict a0 = a[0];
+  const float* __restrict a1 = a[1];
+  const float* __restrict b0 = b[0];
+  const float* __restrict b1 = b[1];
+  const float m0 = m[0], m1 = m[1], m2 = m[2], m3 = m[3];
+  for (int i = 0; i < kTile; ++i) {
+    out0[i] = sem::BumpOffset(a0[i], m0, b0[i], m2, b1[i]);
+    out1[i] = sem::BumpOffset(a1[i], m1, b0[i], m3, b1[i]);
+  }
+}
+
+// semantics.h RESULT PIPELINE after the operation: shift, _sat, then Store (range clamp,
+// quantization), in that order; Q = 0 for none, else 1 + the Rounding.
+template <bool Shift, bool Sat, bool RangeClamp, int Q>
+PS1X_KERNEL_ATTR void Finish(float* __restrict x, const FinishParams& p) {
+  const float f = p.shift, lo = p.lo, hi = p.hi, scale = p.scale;
+  const sem::QuantizeStep step{p.step_hi, p.step_lo};
+  for (int i = 0; i < kTile; ++i) {
+    float v = x[i];
+    if constexpr (Shift) v = v * f;
+    if constexpr (Sat) v = sem::Saturate(v);
+    if constexpr (RangeClamp) v = sem::Clamp(v, lo, hi);
+    if constexpr (Q > 0) v = sem::Dequantize(sem::Round(v * scale, Rounding(Q - 1)), step);
+    x[i] = v;
+  }
+}
+
+PS1X_KERNEL_ATTR void Output(const float* __restrict x, const uint8_t* __restrict discarded,
+                             float clear, float* __restrict color, uint8_t* __restrict code) {
+  for (int i = 0; i < kTile; ++i) {
+    const float c = discarded[i] ? clear : x[i];
+    color[i] = c;
+    code[i] = sem::OutputUnorm8(c);
+  }
+}
+
+template <bool Shift, bool Sat, bool RangeClamp>
+void FillFinish(FinishKernel (&f)[kNumQuantizers]) {
+  f[0] = &Finish<Shift, Sat, RangeClamp, 0>;
+  f[1] = &Finish<Shift, Sat, RangeClamp, 1>;
+  f[2] = &Finish<Shift, Sat, RangeClamp, 2>;
+  f[3] = &Finish<Shift, Sat, RangeClamp, 3>;
+  f[4] = &Finish<Shift, Sat, RangeClamp, 4>;
+}
+
+KernelTable MakeTable() {
+  KernelTable t{};
+  t.mods[int(SrcMod::kNone)] = &Mod<SrcMod::kNone>;
+  t.mods[int(SrcMod::kNeg)] = &Mod<SrcMod::kNeg>;
+  t.mods[int(SrcMod::kBias)] = &Mod<SrcMod::kBias>;
+  t.mods[int(SrcMod::kBiasNeg)] = &Mod<SrcMod::kBiasNeg>;
+  t.mods[int(SrcMod::kBx2)] = &Mod<SrcMod::kBx2>;
+  t.mods[int(SrcMod::kBx2Neg)] = &Mod<SrcMod::kBx2Neg>;
+  t.mods[int(SrcMod::kComp)] = &Mod<SrcMod::kComp>;
+  t.mods[int(SrcMod::kX2)] = &Mod<SrcMod::kX2>;
+  t.mods[int(SrcMod::kX2Neg)] = &Mod<SrcMod::kX2Neg>;
+  t.mods[int(SrcMod::kDz)] = &Mod<SrcMod::kDz>;
+  t.mods[int(SrcMod::kDw)] = &Mod<SrcMod::kDw>;
+  t.ops[int(Op::kMov)] = &Arith<Op::kMov>;
+  t.ops[int(Op::kAdd)] = &Arith<Op::kAdd>;
+  t.ops[int(Op::kSub)] = &Arith<Op::kSub>;
+  t.ops[int(Op::kMul)] = &Arith<Op::kMul>;
+  t.ops[int(Op::kMad)] = &Arith<Op::kMad>;
+  t.ops[int(Op::kLrp)] = &Arith<Op::kLrp>;
+  t.ops[int(Op::kCmp)] = &Arith<Op::kCmp>;
+  t.ops[int(Op::kCnd)] = &Arith<Op::kCnd>;
+  t.dp3 = &Dp3;
+  t.dp4 = &Dp4;
+  t.bem = &Bem;
+  FillFinish<false, false, false>(t.finish[0][0][0]);
+  FillFinish<false, false, true>(t.finish[0][0][1]);
+  FillFinish<false, true, false>(t.finish[0][1][0]);
+  FillFinish<false, true, true>(t.finish[0][1][1]);
+  FillFinish<true, false, false>(t.finish[1][0][0]);
+  FillFinish<true, false, true>(t.finish[1][0][1]);
+  FillFinish<true, true, false>(t.finish[1][1][0]);
+  FillFinish<true, true, true>(t.finish[1][1][1]);
+  t.output = &Output;
+  return t;
+}
+
+}  // namespace
+}  // namespace ps1x::interp::tiled::PS1X_KERNEL_NS

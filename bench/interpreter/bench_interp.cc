@@ -75,21 +75,22 @@ void BM_Interpret(benchmark::State& state) {
   NumericModel model = *ResolveNumericModel(fixed8 ? "fixed8" : "float", 11);
   interp::Options run_options;
   run_options.threads = static_cast<int>(state.range(2));
+  run_options.engine = state.range(3) ? interp::Engine::kTiled : interp::Engine::kSimple;
   interp::Output out;
   for (auto _ : state) {
     std::string err = interp::Run(*compiled.program, model, scene.inputs, &out, run_options);
     if (!err.empty()) state.SkipWithError(err.c_str());
     benchmark::DoNotOptimize(out.rgba8.data());
   }
-  state.SetLabel(std::string(kNames[shader]) + (fixed8 ? "/fixed8" : "/float") +
-                 "/threads:" + std::to_string(state.range(2)));
+  state.SetLabel(std::string(kNames[shader]) + (fixed8 ? "/fixed8" : "/float") + "/threads:" +
+                 std::to_string(state.range(2)) + (state.range(3) ? "/tiled" : "/simple"));
   state.counters["Mpix/s"] = benchmark::Counter(double(kSize) * kSize / 1e6,
                                                 benchmark::Counter::kIsIterationInvariantRate);
 }
 
 BENCHMARK(BM_Interpret)
-    ->ArgsProduct({{0, 1, 2}, {0, 1}, {1, 2}})
-    ->ArgNames({"shader", "fixed8", "threads"})
+    ->ArgsProduct({{0, 1, 2}, {0, 1}, {1, 2}, {0, 1}})
+    ->ArgNames({"shader", "fixed8", "threads", "tiled"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -49,9 +49,13 @@ bool WritesDepth(const ir::Program& program) {
 
 std::string Run(const ir::Program& program, const NumericModel& model, const Inputs& inputs,
                 Output* out, const Options& options) {
-  *out = Output{};
   detail::Prepared prep;
-  if (std::string err = detail::Prepare(program, model, inputs, &prep); !err.empty()) return err;
+  if (std::string err = detail::Prepare(program, model, inputs, &prep); !err.empty()) {
+    *out = Output{};
+    return err;
+  }
+  // Every element is written below; an `out` that already has the size keeps its storage,
+  // so a caller that renders repeatedly does not pay for fresh pages each time.
   const size_t count = size_t(inputs.width) * size_t(inputs.height);
   out->width = inputs.width;
   out->height = inputs.height;
@@ -59,7 +63,7 @@ std::string Run(const ir::Program& program, const NumericModel& model, const Inp
   out->rgba8.resize(count);
   out->discarded.resize(count);
   out->depth_written = prep.writes_depth;
-  if (prep.writes_depth) out->depth.resize(count);
+  out->depth.resize(prep.writes_depth ? count : 0);
   if (options.engine == Engine::kSimple)
     detail::RunSimple(prep, out, options.threads);
   else

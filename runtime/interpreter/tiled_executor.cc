@@ -53,7 +53,6 @@ struct Step {
   Kind kind = Kind::kPerChannel;
   bool pair_first = false;  // this and the next step are a co-issued pair
   bool direct = false;      // a per-channel step that writes the destination in place
-  int num_src = 0;
   SrcPlan src[ir::kMaxSources];
   tiled::OpKernel op = nullptr;
   int op_src[3] = {0, 1, 2};  // which source feeds each operand of `op`
@@ -149,7 +148,6 @@ Step PlanStep(const Prepared& prep, const KernelTable& k, Plan* plan, const ir::
   const NumericModel& m = *prep.model;
   Step st;
   st.inst = &inst;
-  st.num_src = inst.num_src;
   MarkUse(plan, inst.dst.reg);
   if (inst.dst.reg.file == RegFile::kInput && inst.dst.reg.index < 8)
     plan->written_v |= uint8_t(1u << inst.dst.reg.index);
@@ -243,6 +241,8 @@ class TileExecutor {
     return sem::Dequantize(sem::Round(x * q.scale, model_.rounding), {q.step_hi, q.step_lo});
   }
 
+  // n Float4 values into the channels of `dst`.
+  void Gather(const Float4* pixels, int n, Vec& dst);
   void Load(size_t first, int n);
   void Arith(const Step& st, Vec& res);
   void Commit(const Step& st, Vec& res);
@@ -282,6 +282,13 @@ TileExecutor::TileExecutor(const Plan& plan, const Prepared& prep)
     for (int ch = 0; ch < 4; ++ch) std::fill_n(tc_[i].c[ch], kTile, in.texcoords[i].value[ch]);
 }
 
+void TileExecutor::Gather(const Float4* pixels, int n, Vec& dst) {
+  static_assert(sizeof(Float4) == 4 * sizeof(float));
+  if (n == kTile) return plan_.k->gather(pixels->data(), dst.c[0], dst.c[1], dst.c[2], dst.c[3]);
+  for (int lane = 0; lane < n; ++lane)
+    for (int ch = 0; ch < 4; ++ch) dst.c[ch][lane] = pixels[lane][ch];
+}
+
 void TileExecutor::Load(size_t first, int n) {
   const Inputs& in = *prep_.inputs;
   const uint8_t used_v = plan_.used[size_t(RegFile::kInput)];
@@ -294,16 +301,12 @@ void TileExecutor::Load(size_t first, int n) {
           std::fill_n(v_[i].c[ch], kTile, sem::LoadColor(input.value[ch], model_));
       continue;
     }
-    const Float4* p = input.pixels.data() + first;
-    for (int lane = 0; lane < n; ++lane)
-      for (int ch = 0; ch < 4; ++ch) v_[i].c[ch][lane] = p[lane][ch];
+    Gather(input.pixels.data() + first, n, v_[i]);
     for (int ch = 0; ch < 4; ++ch) plan_.load_color(v_[i].c[ch], plan_.quantize);
   }
   for (int i = 0; i < kNumTexcoords; ++i) {
     if (!(plan_.tc_used & (1u << i)) || in.texcoords[i].pixels.empty()) continue;
-    const Float4* p = in.texcoords[i].pixels.data() + first;
-    for (int lane = 0; lane < n; ++lane)
-      for (int ch = 0; ch < 4; ++ch) tc_[i].c[ch][lane] = p[lane][ch];
+    Gather(in.texcoords[i].pixels.data() + first, n, tc_[i]);
   }
   const uint8_t used_t = plan_.used[size_t(RegFile::kTexture)];
   for (int i = 0; i < 6; ++i)
@@ -651,6 +654,14 @@ void TileExecutor::Run(size_t first, int n, Output* out) {
     }
   }
   const Float4& clear = prep_.inputs->clear;
+  if (n == kTile) {
+    const float* r0[4] = {r_[0].c[0], r_[0].c[1], r_[0].c[2], r_[0].c[3]};
+    plan_.k->output_tile(r0, discarded_, clear.data(), out->color[first].data(),
+                         out->rgba8[first].data());
+    std::copy_n(discarded_, n, out->discarded.begin() + std::ptrdiff_t(first));
+    if (prep_.writes_depth) std::copy_n(depth_, n, out->depth.begin() + std::ptrdiff_t(first));
+    return;
+  }
   for (int ch = 0; ch < 4; ++ch)
     plan_.k->output(r_[0].c[ch], discarded_, clear[ch], color_.c[ch], code_[ch]);
   for (int lane = 0; lane < n; ++lane) {

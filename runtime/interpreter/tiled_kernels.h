@@ -48,6 +48,12 @@ using FinishKernel = void (*)(float* x, const FinishParams& p);
 using OutputKernel = void (*)(const float* x, const uint8_t* discarded, float clear, float* color,
                               uint8_t* code);
 
+/// A full tile of Float4 values into four channel arrays.
+using GatherKernel = void (*)(const float* aos, float* x, float* y, float* z, float* w);
+/// OutputKernel for a full tile and all four channels, written as Float4 values and codes.
+using OutputTileKernel = void (*)(const float* const* r0, const uint8_t* discarded,
+                                  const float* clear, float* color, uint8_t* code);
+
 struct KernelTable {
   ModKernel mods[kNumSrcMods];
   OpKernel ops[kNumOps];
@@ -56,6 +62,8 @@ struct KernelTable {
   // [shift][saturate][range clamp][quantizer]
   FinishKernel finish[2][2][2][kNumQuantizers];
   OutputKernel output;
+  GatherKernel gather;
+  OutputTileKernel output_tile;
 };
 
 const KernelTable& BaselineKernels();

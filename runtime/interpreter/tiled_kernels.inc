@@ -99,6 +99,33 @@ PS1X_KERNEL_ATTR void Output(const float* __restrict x, const uint8_t* __restric
   }
 }
 
+// A full tile of Float4 values (AoS) into four channel arrays, and back.
+PS1X_KERNEL_ATTR void Gather(const float* __restrict aos, float* __restrict x,
+                             float* __restrict y, float* __restrict z, float* __restrict w) {
+  for (int i = 0; i < kTile; ++i) {
+    x[i] = aos[4 * i];
+    y[i] = aos[4 * i + 1];
+    z[i] = aos[4 * i + 2];
+    w[i] = aos[4 * i + 3];
+  }
+}
+
+// The output of a full tile straight into the image's arrays: r0 (or the clear colour where
+// discarded) as Float4 values and as UNORM8 codes.
+PS1X_KERNEL_ATTR void OutputTile(const float* const* r0, const uint8_t* __restrict discarded,
+                                 const float* clear, float* __restrict color,
+                                 uint8_t* __restrict code) {
+  for (int ch = 0; ch < 4; ++ch) {
+    const float* __restrict x = r0[ch];
+    const float c = clear[ch];
+    for (int i = 0; i < kTile; ++i) {
+      const float v = discarded[i] ? c : x[i];
+      color[4 * i + ch] = v;
+      code[4 * i + ch] = sem::OutputUnorm8(v);
+    }
+  }
+}
+
 template <bool Shift, bool Sat, bool RangeClamp>
 void FillFinish(FinishKernel (&f)[kNumQuantizers]) {
   f[0] = &Finish<Shift, Sat, RangeClamp, 0>;
@@ -141,6 +168,8 @@ KernelTable MakeTable() {
   FillFinish<true, true, false>(t.finish[1][1][0]);
   FillFinish<true, true, true>(t.finish[1][1][1]);
   t.output = &Output;
+  t.gather = &Gather;
+  t.output_tile = &OutputTile;
   return t;
 }
 

@@ -1,14 +1,24 @@
-// Throughput of the reference interpreter in megapixels per second ("Mpix/s"), for a few
-// shaders under the float and fixed8 profiles, on a 512x512 image with per-pixel inputs.
-//   ps1x_bench_interp [--benchmark_filter=...]
+// Throughput of the reference interpreter in megapixels per second ("Mpix/s"), for the simple
+// and the tiled executor: a few shaders under the float and fixed8 profiles on a 512x512 image
+// with per-pixel inputs (BM_Interpret), and the 1024x1024 scenes of bench/interpreter/scenes
+// (BM_Scene: interp::Run alone, the scene's inputs evaluated once before the timing), which
+// compare_lavapipe.py also draws on lavapipe.
+//   ps1x_bench_interp [--benchmark_filter=...] [--benchmark_format=json]
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "frontend/frontend.h"
 #include "runtime/interpreter/interpreter.h"
+#include "runtime/scene/scene_loader.h"
 
 namespace {
 
@@ -94,6 +104,72 @@ BENCHMARK(BM_Interpret)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
+// One scene of bench/interpreter/scenes, loaded once.
+struct LoadedBenchScene {
+  std::optional<scene::LoadedScene> scene;
+  interp::Inputs inputs;
+};
+
+void BM_Scene(benchmark::State& state, const LoadedBenchScene* s, const std::string& profile,
+              interp::Engine engine, int threads) {
+  auto model = ResolveNumericModel(profile, s->scene->program.version.code());
+  if (!model) {
+    state.SkipWithError(model.error().message.c_str());
+    return;
+  }
+  interp::Options options;
+  options.threads = threads;
+  options.engine = engine;
+  interp::Output out;
+  for (auto _ : state) {
+    std::string err = interp::Run(s->scene->program, *model, s->inputs, &out, options);
+    if (!err.empty()) state.SkipWithError(err.c_str());
+    benchmark::DoNotOptimize(out.rgba8.data());
+  }
+  state.counters["Mpix/s"] = benchmark::Counter(double(s->inputs.width) * s->inputs.height / 1e6,
+                                                benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void RegisterScenes() {
+  static std::vector<std::unique_ptr<LoadedBenchScene>> scenes;
+  for (const char* name : {"arith", "texture", "ps14"}) {
+    const std::string path =
+        std::string(PS1X_SOURCE_DIR) + "/bench/interpreter/scenes/" + name + ".json";
+    std::ifstream file(path, std::ios::binary);
+    std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+    if (!file) {
+      std::fprintf(stderr, "ps1x_bench_interp: cannot read %s\n", path.c_str());
+      continue;
+    }
+    scene::LoadResult r = scene::LoadSceneText(path, std::move(text));
+    if (!r.scene) {
+      std::fprintf(stderr, "%s", r.messages.c_str());
+      continue;
+    }
+    auto s = std::make_unique<LoadedBenchScene>();
+    s->scene.emplace(std::move(*r.scene));
+    s->inputs = s->scene->MakeInputs();
+    for (const char* profile : {"fixed8", "float"})
+      for (int threads : {1, 2})
+        for (auto [engine, engine_name] : {std::pair{interp::Engine::kSimple, "simple"},
+                                           std::pair{interp::Engine::kTiled, "tiled"}})
+          benchmark::RegisterBenchmark((std::string("BM_Scene/") + name + "/" + profile +
+                                        "/threads:" + std::to_string(threads) + "/" + engine_name)
+                                           .c_str(),
+                                       BM_Scene, s.get(), std::string(profile), engine, threads)
+              ->Unit(benchmark::kMillisecond)
+              ->UseRealTime();
+    scenes.push_back(std::move(s));
+  }
+}
+
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  RegisterScenes();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -15,6 +15,17 @@ option(PS1X_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(PS1X_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 option(PS1X_BUILD_TESTS "Build the tests" ON)
 option(PS1X_BUILD_BENCH "Build the benchmarks" ON)
+option(PS1X_BUILD_EXAMPLES "Build the examples (and run them as tests)" ON)
+option(PS1X_TEST_SHARED_BUILD
+       "Add a test that builds and installs a shared (BUILD_SHARED_LIBS) copy of the libraries" OFF)
+# BUILD_SHARED_LIBS makes the embedding libraries (ps1x::compile, ps1x::ps1x) shared; the
+# libraries below them stay static (position-independent) and are linked into them. Everything
+# is compiled with hidden visibility so that only the PS1X_API declarations are exported.
+if(BUILD_SHARED_LIBS)
+  set(CMAKE_C_VISIBILITY_PRESET hidden)
+  set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+  set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(Ps1xWarnings)
@@ -31,6 +42,9 @@ if(PS1X_BUILD_TESTS)
 endif()
 if(PS1X_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(PS1X_BUILD_EXAMPLES)
+  add_subdirectory(examples)
 endif()
 
 include(Ps1xInstall)

@@ -30,6 +30,7 @@
 #include <string_view>
 #include <vector>
 
+#include "ps1x_export.h"
 #include "texture_type.h"
 
 namespace ps1x {
@@ -39,7 +40,7 @@ inline constexpr int kVersionMinor = 1;
 inline constexpr int kVersionPatch = 0;
 
 /// "0.1.0".
-const char* VersionString() noexcept;
+PS1X_API const char* VersionString() noexcept;
 
 inline constexpr int kNumStages = 6;     ///< texture stages 0..5
 inline constexpr int kNumConstants = 8;  ///< c0..c7
@@ -109,8 +110,9 @@ struct NumericProfile {
 
 /// Resolves a precision text for a shader version (10..14). On failure returns nullopt and
 /// sets `error` (when not null) to a one-sentence message.
-std::optional<NumericProfile> ResolvePrecision(std::string_view precision, int version_code,
-                                               std::string* error = nullptr) noexcept;
+PS1X_API std::optional<NumericProfile> ResolvePrecision(std::string_view precision,
+                                                        int version_code,
+                                                        std::string* error = nullptr) noexcept;
 
 // ---------------------------------------------------------------------------------------------
 // Compiling
@@ -199,7 +201,7 @@ struct InputInfo {
 };
 
 /// What the generated shader reads and writes, and where each resource is bound.
-struct Reflection {
+struct PS1X_API Reflection {
   int version_code = 11;                ///< 10..14
   std::string precision;                ///< the profile's canonical text
   std::vector<StageInfo> stages;        ///< ascending stage number
@@ -250,23 +252,23 @@ struct CompileResult {
 
 /// Compiles ps.1.x assembly. `file_name` names the text in diagnostics. A source larger
 /// than 64 MiB is rejected (E1025) before any of it is copied or read.
-CompileResult Compile(std::string_view source, std::string_view file_name,
-                      const CompileOptions& options = {}) noexcept;
+PS1X_API CompileResult Compile(std::string_view source, std::string_view file_name,
+                               const CompileOptions& options = {}) noexcept;
 
 /// Compiles a Direct3D 8 pixel shader token stream (what an application hands
 /// CreatePixelShader: version token, instructions, end token), with the same result,
 /// diagnostics and reflection as text. Malformed streams get E6xxx diagnostics located by
 /// byte offset (Message::stream_offset).
-CompileResult CompileBytecode(std::span<const uint32_t> tokens, std::string_view file_name,
-                              const CompileOptions& options = {}) noexcept;
+PS1X_API CompileResult CompileBytecode(std::span<const uint32_t> tokens, std::string_view file_name,
+                                       const CompileOptions& options = {}) noexcept;
 /// The same for the stream's little-endian bytes (a length that is not a multiple of 4 is an
 /// error).
-CompileResult CompileBytecode(std::span<const std::byte> bytes, std::string_view file_name,
-                              const CompileOptions& options = {}) noexcept;
+PS1X_API CompileResult CompileBytecode(std::span<const std::byte> bytes, std::string_view file_name,
+                                       const CompileOptions& options = {}) noexcept;
 
 /// SPIR-V assembly text of `words`, or nullopt with `error` set.
-std::optional<std::string> DisassembleSpirv(const std::vector<uint32_t>& words,
-                                            std::string* error = nullptr) noexcept;
+PS1X_API std::optional<std::string> DisassembleSpirv(const std::vector<uint32_t>& words,
+                                                     std::string* error = nullptr) noexcept;
 
 // ---------------------------------------------------------------------------------------------
 // Inputs of a draw (a full-screen quad, pixel (0, 0) at the top left)
@@ -352,10 +354,10 @@ enum class RunStatus : uint8_t {
 };
 
 /// "ok", "invalid-input", "no-device", "device-error", "failed".
-std::string_view RunStatusName(RunStatus status) noexcept;
+PS1X_API std::string_view RunStatusName(RunStatus status) noexcept;
 
 /// One rendered image, row 0 at the top.
-struct Frame {
+struct PS1X_API Frame {
   int width = 0;
   int height = 0;
   std::vector<uint8_t> rgba8;  ///< W x H x 4 (the UNORM8 render target)
@@ -392,15 +394,15 @@ struct ReferenceOptions {
 };
 
 /// Runs `shader` on the reference interpreter.
-RunResult RunReference(const Shader& shader, const DrawInputs& inputs,
-                       const ReferenceOptions& options = {}) noexcept;
+PS1X_API RunResult RunReference(const Shader& shader, const DrawInputs& inputs,
+                                const ReferenceOptions& options = {}) noexcept;
 
 /// A Vulkan device ps1x draws on: created by ps1x (headless, no window-system extension) or
 /// wrapping the application's own handles (<ps1x/ps1x_vulkan.h>). Opaque.
 class Device;
 
 /// Deletes a Device: destroys what ps1x created (a wrapped device is left alone).
-struct DeviceDeleter {
+struct PS1X_API DeviceDeleter {
   void operator()(Device* device) const noexcept;
 };
 using DevicePtr = std::unique_ptr<Device, DeviceDeleter>;
@@ -417,7 +419,7 @@ struct DeviceResult {
 };
 
 /// Creates a Vulkan instance and device. Without a loader, driver or device: kNoDevice.
-DeviceResult CreateDevice(const DeviceOptions& options = {}) noexcept;
+PS1X_API DeviceResult CreateDevice(const DeviceOptions& options = {}) noexcept;
 
 struct DeviceDescription {
   std::string name;
@@ -427,15 +429,15 @@ struct DeviceDescription {
   uint32_t validation_errors = 0;  ///< messages counted so far (created devices only)
   uint32_t validation_warnings = 0;
 };
-DeviceDescription DescribeDevice(const Device& device) noexcept;
+PS1X_API DeviceDescription DescribeDevice(const Device& device) noexcept;
 
 struct VulkanOptions {
   uint32_t repeat = 0;  ///< timed draws after the first; 0 = no timing
 };
 
 /// Runs `shader` (compiled with emit_spirv) on `device`.
-RunResult RunVulkan(Device& device, const Shader& shader, const DrawInputs& inputs,
-                    const VulkanOptions& options = {}) noexcept;
+PS1X_API RunResult RunVulkan(Device& device, const Shader& shader, const DrawInputs& inputs,
+                             const VulkanOptions& options = {}) noexcept;
 
 // ---------------------------------------------------------------------------------------------
 // Scene files (the `ps1x run` / `ps1x check` JSON format)
@@ -478,11 +480,12 @@ struct SceneResult {
 
 /// Loads the scene file at `path` and runs it. `device` is used for Backend::kVulkan; when
 /// null, ps1x creates one for the call.
-SceneResult RunScene(const std::string& path, const SceneOptions& options = {},
-                     Device* device = nullptr) noexcept;
+PS1X_API SceneResult RunScene(const std::string& path, const SceneOptions& options = {},
+                              Device* device = nullptr) noexcept;
 /// The same for scene text in memory; `name` resolves the scene's relative paths.
-SceneResult RunSceneText(const std::string& name, std::string text,
-                         const SceneOptions& options = {}, Device* device = nullptr) noexcept;
+PS1X_API SceneResult RunSceneText(const std::string& name, std::string text,
+                                  const SceneOptions& options = {},
+                                  Device* device = nullptr) noexcept;
 
 /// The GPU-versus-reference cross-check of one scene in one profile.
 struct CheckResult {
@@ -513,7 +516,8 @@ struct CheckOptions {
 
 /// Cross-checks the scene at `path` in each profile, on `device` (or one ps1x creates).
 /// A scene that cannot be loaded gives one result with its diagnostics.
-std::vector<CheckResult> CheckScene(const std::string& path, const CheckOptions& options = {},
-                                    Device* device = nullptr) noexcept;
+PS1X_API std::vector<CheckResult> CheckScene(const std::string& path,
+                                             const CheckOptions& options = {},
+                                             Device* device = nullptr) noexcept;
 
 }  // namespace ps1x

@@ -34,7 +34,7 @@ namespace ps1x {
 /// type and projection of each stage, strict, emit_glsl, emit_spirv, validate_spirv,
 /// skip_validation, the macros and the include folders. An include callback cannot be keyed
 /// by identity: what it returns is checked through the files it read (see above).
-class ShaderKey {
+class PS1X_API ShaderKey {
  public:
   /// The key of `options`.
   static ShaderKey Of(const CompileOptions& options) noexcept;
@@ -70,7 +70,7 @@ struct ShaderCacheOptions {
 
 /// A thread-safe cache of compile results. Threads asking for the same input at the same
 /// time share one compile.
-class ShaderCache {
+class PS1X_API ShaderCache {
  public:
   explicit ShaderCache(ShaderCacheOptions options = {}) noexcept;
   ~ShaderCache();
@@ -109,13 +109,14 @@ class ShaderCache {
 /// A successful compile result as bytes, to be kept by the application and given back to
 /// LoadCompiled (by this ps1x version): its code, SPIR-V, reflection, diagnostics and token
 /// stream. Empty when `result` is not ok().
-std::vector<std::byte> SaveCompiled(const CompileResult& result) noexcept;
+PS1X_API std::vector<std::byte> SaveCompiled(const CompileResult& result) noexcept;
 
 /// A result saved by SaveCompiled, equal to the one saved: the program is read back from its
 /// canonical text and its GLSL regenerated (which must give the saved text), and the saved
 /// SPIR-V is used as it is, so loading costs no glslang compile. On failure the result has one
 /// error, E5020, naming `name` and saying why: not a saved shader, saved by another ps1x
 /// version, or damaged.
-CompileResult LoadCompiled(std::span<const std::byte> data, std::string_view name) noexcept;
+PS1X_API CompileResult LoadCompiled(std::span<const std::byte> data,
+                                    std::string_view name) noexcept;
 
 }  // namespace ps1x

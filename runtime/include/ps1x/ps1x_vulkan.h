@@ -27,9 +27,9 @@ struct VulkanHandles {
 
 /// Wraps the application's device; the handles must outlive the returned Device. Returns
 /// null when a handle is VK_NULL_HANDLE.
-DevicePtr WrapDevice(const VulkanHandles& handles) noexcept;
+PS1X_API DevicePtr WrapDevice(const VulkanHandles& handles) noexcept;
 
 /// The handles a Device draws with (those ps1x created, or the wrapped ones).
-VulkanHandles HandlesOf(const Device& device) noexcept;
+PS1X_API VulkanHandles HandlesOf(const Device& device) noexcept;
 
 }  // namespace ps1x

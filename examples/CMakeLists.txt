@@ -2,4 +2,5 @@
 # They use only the public headers and the targets an installed package provides, so each
 # also builds alone against an install: cmake -S examples/NAME -B build-NAME
 # -DCMAKE_PREFIX_PATH=PREFIX.
+add_subdirectory(vulkan_renderer)
 add_subdirectory(c_compile)

@@ -125,6 +125,8 @@ const char* ps1x_status_name(ps1x_status status) {
       return "out-of-memory";
     case PS1X_ERROR_UNAVAILABLE:
       return "unavailable";
+    case PS1X_STATUS_MAX_ENUM:
+      break;
   }
   return "unknown";
 }
@@ -186,6 +188,8 @@ ps1x_status ps1x_compile_options_set_option(ps1x_compile_options* options, ps1x_
     case PS1X_OPTION_SKIP_VALIDATION:
       o.skip_validation = on != 0;
       return PS1X_OK;
+    case PS1X_OPTION_MAX_ENUM:
+      break;
   }
   return PS1X_ERROR_INVALID_ARGUMENT;
 }

@@ -100,7 +100,15 @@ endif()
 separate_arguments(compile_flags UNIX_COMMAND "${compile_flags}")
 separate_arguments(link_flags UNIX_COMMAND "${PS1X_CONSUMER_LINK_FLAGS}")
 file(GLOB c_sources ${PS1X_C_CONSUMER_DIR}/*.c)
-run_step("compile the C consumer with pkg-config" ${PS1X_C_COMPILER} -std=c99 ${c_sources}
+# A sanitizer build's libraries need the C++ sanitizer runtimes, which only the C++ driver
+# links: the program is then compiled as C and linked by the C++ compiler.
+set(c_linker ${PS1X_C_COMPILER})
+if(PS1X_CONSUMER_LINK_FLAGS)
+  set(c_linker ${PS1X_CXX_COMPILER})
+endif()
+run_step("compile the C consumer" ${PS1X_C_COMPILER} -std=c99 -c ${c_sources}
+         -o ${PS1X_WORK_DIR}/c-consumer.o ${compile_flags})
+run_step("link the C consumer with pkg-config" ${c_linker} ${PS1X_WORK_DIR}/c-consumer.o
          -o ${PS1X_WORK_DIR}/c-consumer-pkgconfig ${compile_flags} ${link_flags})
 run_step("run the pkg-config C consumer" ${run_env} ${PS1X_WORK_DIR}/c-consumer-pkgconfig)
 run_step("pkg-config ps1x" ${pkg_env} pkg-config --cflags --libs ps1x)

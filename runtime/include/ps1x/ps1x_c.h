@@ -13,6 +13,8 @@
  *   - Strings and arrays a result returns stay valid until the result is destroyed. Strings
  *     are NUL-terminated UTF-8 (the GLSL, IR and JSON texts are also returned with a size).
  *   - Every function is re-entrant; a handle may be used by one thread at a time.
+ *   - Each enum ends with a *_MAX_ENUM value that only gives it the size and range of a
+ *     32-bit int (any int a caller passes is a value of its type); it names no option.
  *
  *   ps1x_compile_options* o = ps1x_compile_options_create();
  *   ps1x_compile_options_set_precision(o, "fixed8");
@@ -62,7 +64,8 @@ typedef enum ps1x_status {
   PS1X_OK = 0,
   PS1X_ERROR_INVALID_ARGUMENT = 1, /**< a NULL handle or pointer, an index out of range */
   PS1X_ERROR_OUT_OF_MEMORY = 2,
-  PS1X_ERROR_UNAVAILABLE = 3 /**< the result has no such output (no reflection without GLSL) */
+  PS1X_ERROR_UNAVAILABLE = 3, /**< the result has no such output (no reflection without GLSL) */
+  PS1X_STATUS_MAX_ENUM = 0x7FFFFFFF
 } ps1x_status;
 
 /** "ok", "invalid-argument", "out-of-memory", "unavailable"; "unknown" for other values. */
@@ -76,16 +79,18 @@ typedef enum ps1x_texture_type {
   PS1X_TEXTURE_1D = 0,
   PS1X_TEXTURE_2D = 1,
   PS1X_TEXTURE_3D = 2,
-  PS1X_TEXTURE_CUBE = 3
+  PS1X_TEXTURE_CUBE = 3,
+  PS1X_TEXTURE_MAX_ENUM = 0x7FFFFFFF
 } ps1x_texture_type;
 
 /** The on/off options; their defaults are those of ps1x::CompileOptions. */
 typedef enum ps1x_option {
-  PS1X_OPTION_STRICT = 0,         /**< off: DX8.1-runtime rules as errors, not warnings */
-  PS1X_OPTION_EMIT_GLSL = 1,      /**< on: produce GLSL and reflection */
-  PS1X_OPTION_EMIT_SPIRV = 2,     /**< on: produce SPIR-V (needs EMIT_GLSL) */
-  PS1X_OPTION_VALIDATE_SPIRV = 3, /**< on: validate the SPIR-V (Vulkan 1.0 rules) */
-  PS1X_OPTION_SKIP_VALIDATION = 4 /**< off: read without the per-version rules */
+  PS1X_OPTION_STRICT = 0,          /**< off: DX8.1-runtime rules as errors, not warnings */
+  PS1X_OPTION_EMIT_GLSL = 1,       /**< on: produce GLSL and reflection */
+  PS1X_OPTION_EMIT_SPIRV = 2,      /**< on: produce SPIR-V (needs EMIT_GLSL) */
+  PS1X_OPTION_VALIDATE_SPIRV = 3,  /**< on: validate the SPIR-V (Vulkan 1.0 rules) */
+  PS1X_OPTION_SKIP_VALIDATION = 4, /**< off: read without the per-version rules */
+  PS1X_OPTION_MAX_ENUM = 0x7FFFFFFF
 } ps1x_option;
 
 typedef struct ps1x_compile_options ps1x_compile_options;
@@ -152,7 +157,8 @@ PS1X_API size_t ps1x_result_warning_count(const ps1x_compile_result* result);
 typedef enum ps1x_severity {
   PS1X_SEVERITY_ERROR = 0,
   PS1X_SEVERITY_WARNING = 1,
-  PS1X_SEVERITY_NOTE = 2
+  PS1X_SEVERITY_NOTE = 2,
+  PS1X_SEVERITY_MAX_ENUM = 0x7FFFFFFF
 } ps1x_severity;
 
 /** One diagnostic (ps1x::Message). */
@@ -236,7 +242,11 @@ typedef struct ps1x_constant_info {
   uint32_t offset; /**< byte offset in the uniform block */
 } ps1x_constant_info;
 
-typedef enum ps1x_input_kind { PS1X_INPUT_COLOR = 0, PS1X_INPUT_TEXCOORD = 1 } ps1x_input_kind;
+typedef enum ps1x_input_kind {
+  PS1X_INPUT_COLOR = 0,
+  PS1X_INPUT_TEXCOORD = 1,
+  PS1X_INPUT_MAX_ENUM = 0x7FFFFFFF
+} ps1x_input_kind;
 
 /** One interpolated input. */
 typedef struct ps1x_input_info {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <nlohmann/json.hpp>
+#include <utility>
 
 #include "frontend/ir/analysis.h"
 #include "frontend/ir/program.h"
@@ -18,6 +19,7 @@ constexpr uint8_t kXyz = 0x7;
 struct Collector {
   const ir::Program& program;
   const SamplerVariant& variant;
+  const Layout& layout;
   Reflection r;
   std::array<bool, kMaxConstants> defined{};
   std::array<uint8_t, 2> color_read{};
@@ -68,37 +70,64 @@ struct Collector {
   }
 
   void Finish() {
+    const bool push = layout.push_constants;
+    const bool bump_push = push && layout.bump_in_push_constants;
+    // The block that holds the bump data and its two offsets.
+    const uint32_t env_base = bump_push ? layout.push_offset + kBumpEnvOffset
+                              : push    ? kBumpOnlyEnvOffset
+                                        : kBumpEnvOffset;
+    const uint32_t lum_base = bump_push ? layout.push_offset + kBumpLumOffset
+                              : push    ? kBumpOnlyLumOffset
+                                        : kBumpLumOffset;
     for (int s = 0; s < kMaxStages; ++s) {
       if (!sampled[s] && !bump[s]) continue;
       StageUse use;
       use.stage = s;
       use.sampled = sampled[s];
-      use.binding = uint32_t(s);
+      use.set = layout.textures[size_t(s)].set;
+      use.binding = layout.textures[size_t(s)].binding;
       use.type = variant.type[s];
       use.projected = projected_use[s] ? variant.projected[s] : 0;
       use.bump_matrix = bump[s];
       use.bump_luminance = lum[s];
-      if (bump[s]) use.bump_matrix_offset = kBumpEnvOffset + 16 * uint32_t(s);
-      if (lum[s]) use.bump_luminance_offset = kBumpLumOffset + 16 * uint32_t(s);
+      if (bump[s]) use.bump_matrix_offset = env_base + 16 * uint32_t(s);
+      if (lum[s]) use.bump_luminance_offset = lum_base + 16 * uint32_t(s);
       r.stages.push_back(use);
     }
     bool any_bump = false;
     for (int s = 0; s < kMaxStages; ++s) any_bump |= bump[s];
+    const uint32_t const_base = push ? layout.push_offset : kConstantsOffset;
     for (int i = 0; i < kMaxConstants; ++i)
-      if (const_read[i] && !defined[i])
-        r.constants.push_back({i, kConstantsOffset + 16 * uint32_t(i)});
+      if (const_read[i] && !defined[i]) r.constants.push_back({i, const_base + 16 * uint32_t(i)});
+    const uint32_t base = layout.input_base;
     for (int i = 0; i < 2; ++i)
       if (color_read[i])
-        r.inputs.push_back(
-            {InputUse::Kind::kColor, i, kColorInputLocation + uint32_t(i), 4, color_read[i]});
+        r.inputs.push_back({InputUse::Kind::kColor, i, base + kColorInputLocation + uint32_t(i), 4,
+                            color_read[i], layout.flat_colors});
     for (int i = 0; i < kMaxStages; ++i)
       if (coord_read[i])
-        r.inputs.push_back(
-            {InputUse::Kind::kTexcoord, i, kTexcoordInputLocation + uint32_t(i), 4, coord_read[i]});
-    r.has_uniform_block = any_bump || !r.constants.empty();
-    r.uniform_size = !r.has_uniform_block ? 0
-                     : any_bump           ? kUniformSizeWithBump
-                                          : kUniformSizeConstantsOnly;
+        r.inputs.push_back({InputUse::Kind::kTexcoord, i,
+                            base + kTexcoordInputLocation + uint32_t(i), 4, coord_read[i], false});
+    const bool constants = !r.constants.empty();
+    r.uniform_set = layout.uniforms.set;
+    r.uniform_binding = layout.uniforms.binding;
+    r.output = layout.output;
+    if (!push) {
+      r.has_uniform_block = any_bump || constants;
+      r.uniform_size = !r.has_uniform_block ? 0
+                       : any_bump           ? kUniformSizeWithBump
+                                            : kUniformSizeConstantsOnly;
+      return;
+    }
+    r.constants_in_push = true;
+    r.bump_in_push = bump_push;
+    r.has_push_constants = constants || (bump_push && any_bump);
+    if (r.has_push_constants) {
+      r.push_offset = layout.push_offset;
+      r.push_size = bump_push && any_bump ? kUniformSizeWithBump : kUniformSizeConstantsOnly;
+    }
+    r.has_uniform_block = any_bump && !bump_push;
+    r.uniform_size = r.has_uniform_block ? kUniformSizeBumpOnly : 0;
   }
 };
 
@@ -107,6 +136,18 @@ std::string MaskText(uint8_t mask) {
   for (int i = 0; i < 4; ++i)
     if (mask & (1u << i)) s += "xyzw"[i];
   return s;
+}
+
+const char* OutputFormatName(OutputConversion c) {
+  switch (c) {
+    case OutputConversion::kUnorm8:
+      return "rgba8";
+    case OutputConversion::kSaturate:
+      return "saturate";
+    case OutputConversion::kNone:
+      return "float";
+  }
+  return "rgba8";
 }
 
 std::optional<uint8_t> ParseMask(const std::string& s) {
@@ -143,11 +184,54 @@ bool Reflection::ReadsConstant(int index) const {
 }
 
 Reflection Reflect(const ir::Program& program, const NumericModel& model,
-                   const SamplerVariant& variant) {
-  Collector c{program, variant, {}};
+                   const SamplerVariant& variant, const Layout& layout) {
+  Collector c{program, variant, layout, {}};
   c.Run();
   c.r.precision = Describe(model);
   return c.r;
+}
+
+Status CheckLayout(const Layout& layout, uint32_t max_push_size) {
+  auto fail = [](std::string sentence) { return Error{ErrorKind::kInvalidInput, sentence}; };
+  if (layout.output != OutputConversion::kUnorm8 && layout.output != OutputConversion::kSaturate &&
+      layout.output != OutputConversion::kNone)
+    return fail("output is not an OutputConversion value");
+  if (layout.bump_in_push_constants && !layout.push_constants)
+    return fail("bump_in_push_constants needs push_constants");
+  // Every descriptor a shader could declare: the six stages, and the uniform block unless
+  // everything it would hold is in the push-constant block.
+  std::vector<std::pair<std::string, Slot>> slots;
+  for (int s = 0; s < kMaxStages; ++s)
+    slots.push_back({"texture stage " + std::to_string(s), layout.textures[size_t(s)]});
+  if (!layout.bump_in_push_constants) slots.push_back({"the uniform block", layout.uniforms});
+  for (size_t i = 0; i < slots.size(); ++i)
+    for (size_t k = 0; k < i; ++k)
+      if (slots[i].second == slots[k].second)
+        return fail(slots[k].first + " and " + slots[i].first + " both use set " +
+                    std::to_string(slots[i].second.set) + " binding " +
+                    std::to_string(slots[i].second.binding));
+  if (layout.push_constants) {
+    if (layout.push_offset % 16 != 0)
+      return fail("push_constant_offset " + std::to_string(layout.push_offset) +
+                  " is not a multiple of 16, the alignment of a vec4");
+    const uint64_t end = uint64_t(layout.push_offset) + layout.PushBlockSize();
+    if (end > max_push_size)
+      return fail(
+          "the push-constant block needs bytes " + std::to_string(layout.push_offset) + " to " +
+          std::to_string(end) +
+          (layout.bump_in_push_constants ? " (c0-c7 and the bump-environment data)" : " (c0-c7)") +
+          ", more than the " + std::to_string(max_push_size) + " of max_push_constant_size; " +
+          (layout.bump_in_push_constants ? "keep the bump data in the uniform block or raise"
+                                         : "lower push_constant_offset or raise") +
+          " max_push_constant_size to the device's maxPushConstantsSize");
+  }
+  // t5, the last input, is at input_base + 7; Vulkan guarantees locations 0..15
+  // (maxFragmentInputComponents >= 64).
+  if (layout.input_base > 8)
+    return fail("input_location_base " + std::to_string(layout.input_base) +
+                " puts t5 at location " + std::to_string(uint64_t(layout.input_base) + 7) +
+                ", beyond the 16 locations (0 to 15) Vulkan guarantees");
+  return {};
 }
 
 std::string ReflectionToJson(const Reflection& r) {
@@ -155,11 +239,14 @@ std::string ReflectionToJson(const Reflection& r) {
   j["version"] = "ps.1." + std::to_string(r.version_code - 10);
   j["precision"] = r.precision;
   Json inputs = Json::array();
-  for (const InputUse& in : r.inputs)
-    inputs.push_back({{"name", in.Name()},
-                      {"location", in.location},
-                      {"components", in.components},
-                      {"read", MaskText(in.read_mask)}});
+  for (const InputUse& in : r.inputs) {
+    Json o = {{"name", in.Name()},
+              {"location", in.location},
+              {"components", in.components},
+              {"read", MaskText(in.read_mask)}};
+    if (in.flat) o["flat"] = true;
+    inputs.push_back(std::move(o));
+  }
   j["inputs"] = inputs;
   Json textures = Json::array();
   Json bumpenv = Json::array(), luminance = Json::array();
@@ -184,7 +271,12 @@ std::string ReflectionToJson(const Reflection& r) {
                    {"binding", r.uniform_binding},   {"size", r.uniform_size},
                    {"constants", constants},         {"bumpenv", bumpenv},
                    {"luminance", luminance}};
-  j["output"] = {{"location", r.output_location}, {"format", "rgba8"}};
+  if (r.has_push_constants || r.constants_in_push)
+    j["push_constants"] = {{"offset", r.push_offset},
+                           {"size", r.push_size},
+                           {"constants", r.constants_in_push},
+                           {"bump", r.bump_in_push}};
+  j["output"] = {{"location", r.output_location}, {"format", OutputFormatName(r.output)}};
   j["writes_depth"] = r.writes_depth;
   j["discards"] = r.discards;
   Json variant = Json::array();
@@ -249,6 +341,7 @@ Result<Reflection> ReflectionFromJson(std::string_view text) {
     auto mask = get_string(in, "read", &read) ? ParseMask(read) : std::nullopt;
     if (!mask) return fail("inputs.read");
     u.read_mask = *mask;
+    if (in.contains("flat") && !get_bool(in, "flat", &u.flat)) return fail("inputs.flat");
     r.inputs.push_back(u);
   }
 
@@ -300,6 +393,23 @@ Result<Reflection> ReflectionFromJson(std::string_view text) {
 
   const Json& out = j.contains("output") ? j["output"] : Json();
   if (!get_uint(out, "location", &r.output_location)) return fail("output");
+  std::string format = "rgba8";
+  if (out.contains("format") && !get_string(out, "format", &format)) return fail("output.format");
+  bool known_format = false;
+  for (OutputConversion c :
+       {OutputConversion::kUnorm8, OutputConversion::kSaturate, OutputConversion::kNone})
+    if (format == OutputFormatName(c)) {
+      r.output = c;
+      known_format = true;
+    }
+  if (!known_format) return fail("output.format");
+  if (j.contains("push_constants")) {
+    const Json& p = j["push_constants"];
+    if (!get_uint(p, "offset", &r.push_offset) || !get_uint(p, "size", &r.push_size) ||
+        !get_bool(p, "constants", &r.constants_in_push) || !get_bool(p, "bump", &r.bump_in_push))
+      return fail("push_constants");
+    r.has_push_constants = r.push_size > 0;
+  }
   if (!get_bool(j, "writes_depth", &r.writes_depth)) return fail("writes_depth");
   if (!get_bool(j, "discards", &r.discards)) return fail("discards");
 

@@ -89,6 +89,51 @@ constexpr uint32_t TraceVec4Count(uint32_t instructions) {
 inline constexpr uint32_t kColorInputLocation = 0;     ///< v0; v1 is 1
 inline constexpr uint32_t kTexcoordInputLocation = 2;  ///< t0; t# is 2 + #
 
+/// The uniform block when the constants are push constants and the bump data is not: only the
+/// bump data, bumpenv[s] at 16*s and bumplum[s] at 96 + 16*s.
+inline constexpr uint32_t kBumpOnlyEnvOffset = 0;
+inline constexpr uint32_t kBumpOnlyLumOffset = 96;
+inline constexpr uint32_t kUniformSizeBumpOnly = 192;
+
+/// A descriptor's set and binding.
+struct Slot {
+  uint32_t set = kDescriptorSet;
+  uint32_t binding = 0;
+  bool operator==(const Slot&) const = default;
+};
+
+/// What the shader writes to its colour output (backend/glsl/declarations.cc PrintEpilogue).
+enum class OutputConversion : uint8_t {
+  kUnorm8,    ///< the float nearest Round_even(Saturate(r0) * 255) / 255 (an RGBA8 UNORM target)
+  kSaturate,  ///< Saturate(r0), not rounded: the target's own conversion rounds (sRGB, UNORM16)
+  kNone,      ///< r0 as the register holds it (a float target)
+};
+
+/// Where the generated shader finds its resources. The default is the fixed convention above;
+/// every other layout is checked by CheckLayout before it reaches Reflect.
+struct Layout {
+  std::array<Slot, kMaxStages> textures{Slot{0, 0}, Slot{0, 1}, Slot{0, 2},
+                                        Slot{0, 3}, Slot{0, 4}, Slot{0, 5}};
+  Slot uniforms{kDescriptorSet, kUniformBinding};
+  /// c0..c7 in a push-constant block at push_offset + 16*i instead of the uniform block.
+  bool push_constants = false;
+  /// With push_constants: the bump data follows the constants in the push-constant block
+  /// (bumpenv[s] at push_offset + 128 + 16*s, bumplum[s] at push_offset + 224 + 16*s).
+  bool bump_in_push_constants = false;
+  uint32_t push_offset = 0;
+  uint32_t input_base = 0;   ///< v0 at input_base, v1 at + 1, t# at + 2 + #
+  bool flat_colors = false;  ///< v0, v1 declared `flat` (D3DSHADE_FLAT)
+  OutputConversion output = OutputConversion::kUnorm8;
+
+  bool operator==(const Layout&) const = default;
+  /// The bytes of the push-constant block: 0, 128 (c0..c7) or 320 (with the bump data).
+  uint32_t PushBlockSize() const {
+    return !push_constants          ? 0
+           : bump_in_push_constants ? kUniformSizeWithBump
+                                    : kUniformSizeConstantsOnly;
+  }
+};
+
 /// The variant key: everything about the bound textures that changes the generated code.
 struct SamplerVariant {
   std::array<TextureType, kMaxStages> type{TextureType::k2d, TextureType::k2d, TextureType::k2d,
@@ -131,6 +176,7 @@ struct InputUse {
   uint32_t location = 0;
   uint8_t components = 4;   ///< declared width (always a vec4)
   uint8_t read_mask = 0xF;  ///< components the shader actually reads (bit 0 = x)
+  bool flat = false;        ///< declared `flat` (colours under Layout::flat_colors)
 
   bool operator==(const InputUse&) const = default;
   /// "v0", "v1", "t0" ... "t5".
@@ -162,9 +208,21 @@ struct Reflection {
   bool has_uniform_block = false;  ///< any constant or bump data is read
   uint32_t uniform_set = kDescriptorSet;
   uint32_t uniform_binding = kUniformBinding;
-  uint32_t uniform_size = 0;  ///< 0, kUniformSizeConstantsOnly or kUniformSizeWithBump
+  /// 0, kUniformSizeConstantsOnly or kUniformSizeWithBump; kUniformSizeBumpOnly when the
+  /// constants are push constants and the bump data is not.
+  uint32_t uniform_size = 0;
+
+  /// The push-constant block (Layout::push_constants), fragment stage only: bytes
+  /// [push_offset, push_offset + push_size). Present when the shader reads a constant or, with
+  /// bump_in_push_constants, bump data.
+  bool has_push_constants = false;
+  bool constants_in_push = false;  ///< ConstantUse::offset is in the push-constant block
+  bool bump_in_push = false;       ///< the bump offsets are in the push-constant block
+  uint32_t push_offset = 0;
+  uint32_t push_size = 0;
 
   uint32_t output_location = 0;
+  OutputConversion output = OutputConversion::kUnorm8;
   bool writes_depth = false;  ///< gl_FragDepth (texdepth, texm3x2depth)
   bool discards = false;      ///< texkill
   TraceUse trace;             ///< present only in a traced variant
@@ -179,9 +237,18 @@ struct Reflection {
   bool ReadsConstant(int index) const;
 };
 
-/// What `program` (valid) reads and writes when translated for `variant`.
+/// What `program` (valid) reads and writes when translated for `variant` with `layout`
+/// (one CheckLayout accepts).
 Reflection Reflect(const ir::Program& program, const NumericModel& model,
-                   const SamplerVariant& variant);
+                   const SamplerVariant& variant, const Layout& layout = {});
+
+/// Whether `layout` can be used, given `max_push_size`, the push-constant bytes the caller's
+/// device allows (Vulkan guarantees 128). Checks every slot whatever a shader uses: no two
+/// stages or a stage and the uniform block share a set and binding, the push-constant block
+/// (push_offset a multiple of 16, push_offset + PushBlockSize() within max_push_size), the
+/// input locations (input_base + 8 within the 16 locations Vulkan guarantees) and the enums.
+/// An error is one sentence naming the field (ErrorKind::kInvalidInput).
+Status CheckLayout(const Layout& layout, uint32_t max_push_size);
 
 /// JSON text of a reflection (the `--reflect FILE` format), pretty-printed, ending in '\n':
 ///
@@ -194,6 +261,12 @@ Reflection Reflect(const ir::Program& program, const NumericModel& model,
 ///                 "bumpenv": [{"stage": 2, "offset": 160}], "luminance": []},
 ///    "output": {"location": 0, "format": "rgba8"}, "writes_depth": false, "discards": false,
 ///    "variant": [{"type": "2d", "projected": 0}, ... six stages]}
+///
+/// Only a layout other than the default adds anything: "flat": true on a flat input,
+/// "format": "saturate" or "float" for the other output conversions, and
+/// "push_constants": {"offset": O, "size": S, "constants": B, "bump": B} (the offsets of
+/// "uniforms.constants" or of "bumpenv"/"luminance" are then in the push-constant block when
+/// the respective flag is true).
 ///
 /// A traced variant adds "trace": {"set": 0, "binding": 9, "size": ..., "instructions": N,
 /// "x": X, "y": Y}.

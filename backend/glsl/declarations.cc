@@ -20,6 +20,13 @@ const char* SamplerType(TextureType t) {
   return "sampler2D";
 }
 
+// The instance of the block holding c0..c7: the push-constant block is named kUniformInstance
+// when it also holds bump data (there is then no uniform block).
+const char* ConstantInstance(const backend::Reflection& r) {
+  return r.constants_in_push && r.push_size != backend::kUniformSizeWithBump ? kPushInstance
+                                                                             : kUniformInstance;
+}
+
 std::string Vec4Literal(const std::array<float, 4>& v) {
   return "vec4(" + FloatLiteral(v[0]) + ", " + FloatLiteral(v[1]) + ", " + FloatLiteral(v[2]) +
          ", " + FloatLiteral(v[3]) + ")";
@@ -27,24 +34,64 @@ std::string Vec4Literal(const std::array<float, 4>& v) {
 
 }  // namespace
 
+std::string PrintLayoutComment(const backend::Layout& l) {
+  if (l == backend::Layout{})
+    return "// Bindings: v0, v1 at locations 0, 1; t# at 2 + #; stage s at set 0, binding s;\n"
+           "// uniforms at set 0, binding 8; r0 to location 0.\n";
+  auto slot = [](const backend::Slot& s) {
+    return "(" + std::to_string(s.set) + ", " + std::to_string(s.binding) + ")";
+  };
+  std::string out = "// Bindings: v0, v1 at locations " + std::to_string(l.input_base) + ", " +
+                    std::to_string(l.input_base + 1) + "; t# at " +
+                    std::to_string(l.input_base + 2) + " + #" +
+                    (l.flat_colors ? "; v0, v1 flat" : "") + ";\n// stages 0-5 at (set, binding)";
+  for (const backend::Slot& s : l.textures) out += " " + slot(s);
+  out += ";\n// ";
+  if (l.push_constants)
+    out += "c0-c7 push constants at offset " + std::to_string(l.push_offset) +
+           (l.bump_in_push_constants ? ", bump data after them"
+                                     : "; bump data in the uniforms at " + slot(l.uniforms));
+  else
+    out += "uniforms at " + slot(l.uniforms);
+  const char* output = l.output == backend::OutputConversion::kUnorm8     ? "RGBA8 UNORM"
+                       : l.output == backend::OutputConversion::kSaturate ? "saturated"
+                                                                          : "unconverted";
+  return out + "; r0 " + output + " to location 0.\n";
+}
+
 std::string PrintDeclarations(const backend::Reflection& r) {
   std::string out;
   for (const backend::InputUse& in : r.inputs) {
     const std::string name = in.kind == backend::InputUse::Kind::kColor
                                  ? ColorInputName(in.index)
                                  : TexcoordInputName(in.index);
-    out += "layout(location = " + std::to_string(in.location) + ") in vec4 " + name + ";\n";
+    out += "layout(location = " + std::to_string(in.location) + ") " + (in.flat ? "flat " : "") +
+           "in vec4 " + name + ";\n";
   }
   for (const backend::StageUse& s : r.stages) {
     if (!s.sampled) continue;
     out += "layout(set = " + std::to_string(s.set) + ", binding = " + std::to_string(s.binding) +
            ") uniform " + SamplerType(s.type) + " " + SamplerName(s.stage) + ";\n";
   }
+  if (r.has_push_constants) {
+    // std430 push-constant layout: the vec4 arrays have a 16-byte stride, as in std140.
+    const bool bump = r.push_size == backend::kUniformSizeWithBump;
+    out += "layout(push_constant, std430) uniform Ps1xPushConstants {\n";
+    out += "  layout(offset = " + std::to_string(r.push_offset) +
+           ") vec4 c[8];  // c0..c7 as set by the API (clamped and quantized on load)\n";
+    if (bump) {
+      out += "  vec4 bumpenv[6];  // per stage: M00, M01, M10, M11\n";
+      out += "  vec4 bumplum[6];  // per stage: LSCALE, LOFFSET, unused, unused\n";
+    }
+    // The block holding the bump data is the one the instructions name kUniformInstance.
+    out += std::string("} ") + (bump ? kUniformInstance : kPushInstance) + ";\n";
+  }
   if (r.has_uniform_block) {
     out += "layout(std140, set = " + std::to_string(r.uniform_set) +
            ", binding = " + std::to_string(r.uniform_binding) + ") uniform Ps1xUniforms {\n";
-    out += "  vec4 c[8];        // c0..c7 as set by the API (clamped and quantized on load)\n";
-    if (r.uniform_size == backend::kUniformSizeWithBump) {
+    if (r.uniform_size != backend::kUniformSizeBumpOnly)
+      out += "  vec4 c[8];        // c0..c7 as set by the API (clamped and quantized on load)\n";
+    if (r.uniform_size != backend::kUniformSizeConstantsOnly) {
       out += "  vec4 bumpenv[6];  // per stage: M00, M01, M10, M11\n";
       out += "  vec4 bumplum[6];  // per stage: LSCALE, LOFFSET, unused, unused\n";
     }
@@ -71,7 +118,7 @@ std::string PrintPrologue(const LoweredProgram& l, const backend::Reflection& r,
       out += "  precise vec4 C" + n + " = " + Vec4Literal(*l.defs[i]) + ";  // def, loaded\n";
     else
       out += "  precise vec4 C" + n + " = " +
-             num.LoadConstant(std::string(kUniformInstance) + ".c[" + n + "]") + ";\n";
+             num.LoadConstant(std::string(ConstantInstance(r)) + ".c[" + n + "]") + ";\n";
   }
   for (int i = 0; i < 6; ++i)
     if (l.temps & (1u << i)) out += "  precise vec4 R" + std::to_string(i) + " = vec4(0.0);\n";
@@ -84,14 +131,28 @@ std::string PrintPrologue(const LoweredProgram& l, const backend::Reflection& r,
 std::string PrintEpilogue(const backend::Reflection& r, NumericEmitter& num) {
   std::string out;
   if (r.discards) out += std::string("  if (") + kKilledFlag + ") discard;\n";
-  // The UNORM8 code is Round_even(Saturate(r0) * 255); the shader writes the float nearest
-  // to code / 255 (computed without a division), which a conversion that rounds to nearest
-  // turns back into the code.
-  out += "  // output: r0 to RGBA8 UNORM\n";
-  out += "  precise vec4 o = " + num.Saturate("R0") + ";\n";
-  out += "  precise vec4 k = roundEven(o * 255.0);\n";
-  out += "  precise vec4 u = " + DequantizeExpr(255.0f, "k") + ";\n";
-  out += "  ps1x_out = u;\n";
+  switch (r.output) {
+    case backend::OutputConversion::kUnorm8:
+      // The UNORM8 code is Round_even(Saturate(r0) * 255); the shader writes the float nearest
+      // to code / 255 (computed without a division), which a conversion that rounds to nearest
+      // turns back into the code.
+      out += "  // output: r0 to RGBA8 UNORM\n";
+      out += "  precise vec4 o = " + num.Saturate("R0") + ";\n";
+      out += "  precise vec4 k = roundEven(o * 255.0);\n";
+      out += "  precise vec4 u = " + DequantizeExpr(255.0f, "k") + ";\n";
+      out += "  ps1x_out = u;\n";
+      break;
+    case backend::OutputConversion::kSaturate:
+      // The target's own conversion (sRGB encoding, UNORM of any width) rounds.
+      out += "  // output: Saturate(r0), rounded by the target's conversion\n";
+      out += "  precise vec4 o = " + num.Saturate("R0") + ";\n";
+      out += "  ps1x_out = o;\n";
+      break;
+    case backend::OutputConversion::kNone:
+      out += "  // output: r0 as it is (a float target)\n";
+      out += "  ps1x_out = R0;\n";
+      break;
+  }
   return out;
 }
 

@@ -1,6 +1,6 @@
 // Print: the declarations of a generated shader (inputs, samplers, the uniform block, the
-// output) from its Reflection, and the prologue of main() that loads colours and constants
-// and declares the register variables (semantics.h INPUTS).
+// output, in the layout the Reflection reports), and the prologue of main() that loads colours and
+// constants and declares the register variables (semantics.h INPUTS).
 #pragma once
 
 #include <string>
@@ -10,6 +10,13 @@
 #include "backend/reflection.h"
 
 namespace ps1x::glsl {
+
+/// The instance of the push-constant block when it holds only c0..c7 (with the bump data too
+/// it is named kUniformInstance, as there is then no uniform block).
+inline constexpr const char* kPushInstance = "ps1x_pc";
+
+/// The comment lines after the version line that say where the resources are bound.
+std::string PrintLayoutComment(const backend::Layout& layout);
 
 /// `layout(...)` declarations at global scope, each line ending in '\n'.
 std::string PrintDeclarations(const backend::Reflection& reflection);

@@ -33,6 +33,8 @@ struct TraceOptions {
 struct Options {
   NumericModel model;
   backend::SamplerVariant variant;
+  /// Where the resources are bound (one backend::CheckLayout accepts).
+  backend::Layout layout = {};
   std::optional<TraceOptions> trace = std::nullopt;
   /// Drop the steps of a register write's Store (range clamp, quantization) that provably
   /// cannot change the value (frontend/semantics/value_analysis.h). Off: every write is

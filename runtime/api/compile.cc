@@ -25,6 +25,7 @@ constexpr uint16_t kInvalidPrecision = 5001;
 constexpr uint16_t kInvalidProjection = 5002;
 constexpr uint16_t kSkippedValidation = 5003;
 constexpr uint16_t kInvalidNumericProfile = 5004;
+constexpr uint16_t kInvalidLayout = 5007;
 // E5005 (out of memory) and E5006 (another exception) are the codes of Stopped() below, which
 // builds its message without the Diagnostics machinery.
 
@@ -239,6 +240,14 @@ CompileResult Finish(std::shared_ptr<const SourceFile> file, std::optional<ir::P
     shader->variant.type[size_t(s)] = options.texture_types[size_t(s)];
     shader->variant.projected[size_t(s)] = p;
   }
+  const backend::Layout layout = api::FromPublic(options.layout);
+  if (Status checked = backend::CheckLayout(layout, options.layout.max_push_constant_size);
+      !checked) {
+    diags.AddError(program.version_span, kInvalidLayout,
+                   "invalid CompileOptions::layout: " + checked.error().message);
+    FillDiagnostics(*file, diags, &result);
+    return result;
+  }
   result.numeric = api::ToPublic(shader->model);
   result.ir = ir::Print(program);
 
@@ -246,6 +255,7 @@ CompileResult Finish(std::shared_ptr<const SourceFile> file, std::optional<ir::P
     glsl::Options glsl_options;
     glsl_options.model = shader->model;
     glsl_options.variant = shader->variant;
+    glsl_options.layout = layout;
     std::optional<glsl::Output> generated = glsl::Generate(program, glsl_options, diags);
     if (!generated) {
       FillDiagnostics(*file, diags, &result);
@@ -362,17 +372,43 @@ Reflection ToPublic(const backend::Reflection& r) {
     info.location = i.location;
     info.components = i.components;
     info.read_mask = i.read_mask;
+    info.flat = i.flat;
     p.inputs.push_back(std::move(info));
   }
   p.has_uniform_block = r.has_uniform_block;
   p.uniform_set = r.uniform_set;
   p.uniform_binding = r.uniform_binding;
   p.uniform_size = r.uniform_size;
+  p.has_push_constants = r.has_push_constants;
+  p.constants_in_push_constants = r.constants_in_push;
+  p.bump_in_push_constants = r.bump_in_push;
+  p.push_constant_offset = r.push_offset;
+  p.push_constant_size = r.push_size;
   p.output_location = r.output_location;
+  p.output = static_cast<OutputConversion>(r.output);
   p.writes_depth = r.writes_depth;
   p.discards = r.discards;
   return p;
 }
 
+backend::Layout FromPublic(const ResourceLayout& l) {
+  backend::Layout b;
+  for (int s = 0; s < kNumStages; ++s)
+    b.textures[size_t(s)] = {l.textures[size_t(s)].set, l.textures[size_t(s)].binding};
+  b.uniforms = {l.uniforms.set, l.uniforms.binding};
+  b.push_constants = l.push_constants;
+  b.bump_in_push_constants = l.bump_in_push_constants;
+  b.push_offset = l.push_constant_offset;
+  b.input_base = l.input_location_base;
+  b.flat_colors = l.flat_colors;
+  // Same enumerators in the same order; CheckLayout rejects a value outside them.
+  b.output = static_cast<backend::OutputConversion>(l.output);
+  return b;
+}
+
 }  // namespace api
 }  // namespace ps1x
+
+static_assert(int(ps1x::OutputConversion::kNone) == int(ps1x::backend::OutputConversion::kNone));
+static_assert(int(ps1x::OutputConversion::kSaturate) ==
+              int(ps1x::backend::OutputConversion::kSaturate));

@@ -90,6 +90,7 @@ NumericModel FromPublic(const NumericProfile& p);
 std::optional<NumericModel> CheckedModel(const NumericProfile& p, int version_code,
                                          std::string* error);
 Reflection ToPublic(const backend::Reflection& r);
+backend::Layout FromPublic(const ResourceLayout& l);
 
 /// The status a call reports for a library error: kNoDevice, kInvalidInput for a request or
 /// input the caller can correct, kDeviceError for everything else.

@@ -81,6 +81,13 @@ struct UniformBuffer {
   std::vector<uint8_t> data;  ///< the std140 block's bytes
 };
 
+/// Fragment-stage push constants: `data` at bytes [offset, offset + data.size()) of the range,
+/// pushed before the draw.
+struct PushConstants {
+  uint32_t offset = 0;        ///< a multiple of 4
+  std::vector<uint8_t> data;  ///< a multiple of 4 bytes, at least 4
+};
+
 /// A storage buffer the fragment shader writes (the trace buffer of a traced variant):
 /// created host-visible, zeroed before the draw and read back into DrawResult::storage.
 /// Needs the device feature fragmentStoresAndAtomics (DeviceInfo::fragment_stores).
@@ -108,6 +115,7 @@ struct DrawRequest {
   std::vector<Varying> varyings;         ///< the inputs the fragment shader declares
   std::vector<TextureBinding> textures;
   std::optional<UniformBuffer> uniforms;
+  std::optional<PushConstants> push_constants;
   std::optional<StorageBuffer> storage;
   bool writes_depth = false;  ///< the shader writes gl_FragDepth
   bool discards = false;      ///< the shader may discard

@@ -120,6 +120,15 @@ Status CheckRequest(const Context& ctx, const DrawRequest& req) {
       return Unsupported("the uniform buffer is larger than the device's " +
                          std::to_string(lim.maxUniformBufferRange) + " bytes");
   }
+  if (req.push_constants) {
+    const PushConstants& p = *req.push_constants;
+    if (p.data.empty() || p.data.size() % 4 != 0 || p.offset % 4 != 0)
+      return Invalid("the push constants' offset and size must be non-zero multiples of 4");
+    if (uint64_t(p.offset) + p.data.size() > lim.maxPushConstantsSize)
+      return Unsupported("the push constants end at byte " +
+                         std::to_string(uint64_t(p.offset) + p.data.size()) +
+                         ", beyond the device's " + std::to_string(lim.maxPushConstantsSize));
+  }
   return {};
 }
 

@@ -53,6 +53,13 @@ Status CreateLayouts(const Context& ctx, const DrawRequest& req, MainPass& main_
   auto plci = Info<VkPipelineLayoutCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO);
   plci.setLayoutCount = set_count;
   plci.pSetLayouts = main_pass.raw_set_layouts.data();
+  VkPushConstantRange push{};
+  if (req.push_constants) {
+    push = {VK_SHADER_STAGE_FRAGMENT_BIT, req.push_constants->offset,
+            uint32_t(req.push_constants->data.size())};
+    plci.pushConstantRangeCount = 1;
+    plci.pPushConstantRanges = &push;
+  }
   VkPipelineLayout raw_pl = VK_NULL_HANDLE;
   VkResult r = vkCreatePipelineLayout(dev, &plci, nullptr, &raw_pl);
   if (r != VK_SUCCESS) return VulkanError("vkCreatePipelineLayout", r);

@@ -77,6 +77,10 @@ void RecordMainPass(VkCommandBuffer cmd, const DrawRequest& req, const MainPass&
   if (!res.sets.empty())
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, main_pass.layout.get(), 0,
                             uint32_t(res.sets.size()), res.sets.data(), 0, nullptr);
+  if (req.push_constants)
+    vkCmdPushConstants(cmd, main_pass.layout.get(), VK_SHADER_STAGE_FRAGMENT_BIT,
+                       req.push_constants->offset, uint32_t(req.push_constants->data.size()),
+                       req.push_constants->data.data());
   RecordGeometry(cmd, res);
   vkCmdEndRenderPass(cmd);
 }

@@ -38,6 +38,7 @@ Result<DrawRequest> MakeDrawRequest(const backend::Reflection& reflection,
     Varying v;
     v.name = name;
     v.location = in.location;
+    if (in.flat) v.interpolation = Interpolation::kFlat;
     v.top_left = g->top_left;
     v.top_right = g->top_right;
     v.bottom_left = g->bottom_left;
@@ -60,30 +61,62 @@ Result<DrawRequest> MakeDrawRequest(const backend::Reflection& reflection,
     req.textures.push_back(TextureBinding{s.set, s.binding, st.texture, st.sampler});
   }
 
+  // The API values after D3D's clamp to [-1, 1] (semantics.h LoadConstant: NaN loads as -1,
+  // +-inf as +-1), so no NaN or infinity reaches the device, where min and max of a NaN are
+  // undefined. The shader clamps again (a no-op) and quantizes. Each value goes where the
+  // reflection puts it: the uniform block or the push-constant range.
+  std::vector<uint8_t> block, push;
   if (reflection.has_uniform_block) {
-    if (reflection.uniform_size < backend::kUniformSizeConstantsOnly)
-      return Error{ErrorKind::kInvalidRequest, "the reflection's uniform block is too small"};
-    UniformBuffer ub;
-    ub.set = reflection.uniform_set;
-    ub.binding = reflection.uniform_binding;
-    ub.data.assign(reflection.uniform_size, 0);
-    // The API values after D3D's clamp to [-1, 1] (semantics.h LoadConstant: NaN loads as
-    // -1, +-inf as +-1), so no NaN or infinity reaches the device, where min and max of a NaN
-    // are undefined. The shader clamps again (a no-op) and quantizes.
-    for (int i = 0; i < backend::kMaxConstants; ++i) {
-      Float4 c = bindings.constants[i];
-      for (float& x : c) x = sem::Clamp(x, -1.0f, 1.0f);
-      Put(ub.data, backend::kConstantsOffset + 16 * i, c);
-    }
-    if (reflection.uniform_size >= backend::kUniformSizeWithBump) {
-      for (int s = 0; s < backend::kMaxStages; ++s) {
-        const tex::StageState& st = bindings.stages[s];
-        Put(ub.data, backend::kBumpEnvOffset + 16 * s, st.bumpenv);
-        Put(ub.data, backend::kBumpLumOffset + 16 * s, {st.lscale, st.loffset, 0, 0});
-      }
-    }
-    req.uniforms = std::move(ub);
+    const uint32_t size = reflection.uniform_size;
+    if (size != backend::kUniformSizeConstantsOnly && size != backend::kUniformSizeWithBump &&
+        size != backend::kUniformSizeBumpOnly)
+      return Error{ErrorKind::kInvalidRequest,
+                   "the reflection's uniform block has an unknown size"};
+    block.assign(size, 0);
   }
+  if (reflection.has_push_constants) {
+    if (reflection.push_size == 0 || reflection.push_size % 16 != 0 ||
+        reflection.push_offset % 16 != 0)
+      return Error{ErrorKind::kInvalidRequest, "the reflection's push-constant range is not vec4s"};
+    push.assign(reflection.push_size, 0);
+  }
+  // `offset` in the block `in_push` names (a push offset counts from the range's start).
+  auto put = [&](bool in_push, uint32_t offset, const Float4& v) -> bool {
+    std::vector<uint8_t>& target = in_push ? push : block;
+    const uint32_t base = in_push ? reflection.push_offset : 0;
+    if (offset < base || offset % 4 != 0 || offset - base + sizeof(Float4) > target.size())
+      return false;
+    Put(target, offset - base, v);
+    return true;
+  };
+  for (const backend::ConstantUse& c : reflection.constants) {
+    if (c.index < 0 || c.index >= backend::kMaxConstants)
+      return Error{ErrorKind::kInvalidRequest, "the shader reads a constant that does not exist"};
+    Float4 v = bindings.constants[c.index];
+    for (float& x : v) x = sem::Clamp(x, -1.0f, 1.0f);
+    if (!put(reflection.constants_in_push, c.offset, v))
+      return Error{ErrorKind::kInvalidRequest,
+                   "constant c" + std::to_string(c.index) + " lies outside its block"};
+  }
+  for (const backend::StageUse& s : reflection.stages) {
+    if (s.stage < 0 || s.stage >= tex::kMaxStages)
+      return Error{ErrorKind::kInvalidRequest,
+                   "texture stage " + std::to_string(s.stage) + " does not exist"};
+    const tex::StageState& st = bindings.stages[s.stage];
+    bool fits = true;
+    if (s.bump_matrix) fits &= put(reflection.bump_in_push, s.bump_matrix_offset, st.bumpenv);
+    if (s.bump_luminance)
+      fits &= put(reflection.bump_in_push, s.bump_luminance_offset, {st.lscale, st.loffset, 0, 0});
+    if (!fits)
+      return Error{ErrorKind::kInvalidRequest, "the bump-environment data of stage " +
+                                                   std::to_string(s.stage) +
+                                                   " lies outside its block"};
+  }
+  if (reflection.has_uniform_block)
+    req.uniforms =
+        UniformBuffer{reflection.uniform_set, reflection.uniform_binding, std::move(block)};
+  if (reflection.has_push_constants)
+    req.push_constants = PushConstants{reflection.push_offset, std::move(push)};
   if (reflection.trace.present)
     req.storage =
         StorageBuffer{reflection.trace.set, reflection.trace.binding, reflection.trace.size};

@@ -1,8 +1,8 @@
 // Builds a DrawRequest for a translated ps.1.x shader from its backend::Reflection: one
 // varying per interpolated input the shader reads, one combined image sampler per sampled
-// stage, and the uniform block (c0..c7, bumpenv, bumplum at the reflection's fixed offsets)
-// only when the shader reads it; for a traced variant also the trace buffer (a StorageBuffer
-// at the reflection's trace binding and size).
+// stage, and the uniform block and push constants (each constant and bump value the shader
+// reads, at the offsets the reflection reports) only when the shader reads them; for a traced
+// variant also the trace buffer (a StorageBuffer at the reflection's trace binding and size).
 #pragma once
 
 #include <array>

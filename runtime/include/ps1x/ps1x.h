@@ -13,11 +13,12 @@
 //   - Compile() creates no Vulkan object: reflection and SPIR-V need no device and no driver.
 //   - Every function is re-entrant; a Device may be used by one thread at a time.
 //
-// The resource interface of every generated shader is fixed (see Reflection): colour inputs
-// v0/v1 at locations 0/1, texture coordinates t# at location 2 + #, the colour output at
-// location 0, texture stage s as a combined image sampler at set 0 binding s, and one std140
-// uniform block at set 0 binding 8 holding c0..c7 at offset 16 * i, the bump-environment
-// matrices at 128 + 16 * s and the luminance parameters at 224 + 16 * s.
+// The resource interface of a generated shader is chosen by CompileOptions::layout
+// (ResourceLayout) and reported by Reflection. The default layout: colour inputs v0/v1 at
+// locations 0/1, texture coordinates t# at location 2 + #, the colour output at location 0
+// (rounded to the RGBA8 UNORM grid), texture stage s as a combined image sampler at set 0
+// binding s, and one std140 uniform block at set 0 binding 8 holding c0..c7 at offset 16 * i,
+// the bump-environment matrices at 128 + 16 * s and the luminance parameters at 224 + 16 * s.
 #pragma once
 
 #include <array>
@@ -135,6 +136,62 @@ using IncludeCallback =
     std::function<bool(const std::string& name, bool system, const std::string& includer,
                        std::string* path, std::string* text, std::string* error)>;
 
+/// A descriptor's set and binding.
+struct DescriptorSlot {
+  uint32_t set = 0;
+  uint32_t binding = 0;
+  bool operator==(const DescriptorSlot&) const = default;
+};
+
+/// What the shader writes to its colour output (r0 is the pixel colour).
+enum class OutputConversion : uint8_t {
+  /// Saturate(r0) rounded to the UNORM8 grid in the shader: the float nearest
+  /// Round_even(Saturate(r0) * 255) / 255, which an RGBA8 UNORM target stores as exactly the
+  /// reference's code whatever its own rounding of ties. The default.
+  kUnorm8,
+  /// Saturate(r0), not rounded: the target's conversion rounds (an sRGB target encodes the
+  /// linear value; a UNORM8 target rounds to nearest, its ties its own).
+  kSaturate,
+  /// r0 as the numeric model leaves it, outside [0, 1] too: for a float target.
+  kNone,
+};
+
+/// Where a generated shader finds its resources (docs/embedding.md, "Resource layout").
+/// The default is the fixed layout at the top of this header. Compile checks the layout on its
+/// own, whatever the shader uses, and rejects a bad one with E5007 naming the field.
+struct ResourceLayout {
+  /// The combined image sampler of each texture stage; no two may share a slot, nor share the
+  /// uniform block's.
+  std::array<DescriptorSlot, kNumStages> textures{DescriptorSlot{0, 0}, DescriptorSlot{0, 1},
+                                                  DescriptorSlot{0, 2}, DescriptorSlot{0, 3},
+                                                  DescriptorSlot{0, 4}, DescriptorSlot{0, 5}};
+  /// The std140 uniform block (constants and bump data, or only the bump data with
+  /// push_constants).
+  DescriptorSlot uniforms{0, 8};
+  /// c0..c7 in a fragment-stage push-constant block, c# at push_constant_offset + 16 * #
+  /// (128 bytes). The bump data then stays in the uniform block, which holds only it:
+  /// BUMPENVMAT of stage s at 16 * s, [LSCALE, LOFFSET] at 96 + 16 * s (192 bytes).
+  bool push_constants = false;
+  /// With push_constants: the bump data follows the constants in the push-constant block
+  /// (matrices at push_constant_offset + 128 + 16 * s, luminance at + 224 + 16 * s; 320 bytes,
+  /// more than Vulkan's guaranteed 128) and there is no uniform block.
+  bool bump_in_push_constants = false;
+  /// Byte offset of c0 in the push-constant range; a multiple of 16.
+  uint32_t push_constant_offset = 0;
+  /// The push-constant bytes the target device allows (its maxPushConstantsSize; Vulkan
+  /// guarantees 128): push_constant_offset + the block's size must fit.
+  uint32_t max_push_constant_size = 128;
+  /// Location of v0; v1 is at + 1 and t# at + 2 + #. At most 8, so that t5 fits in the 16
+  /// locations Vulkan guarantees.
+  uint32_t input_location_base = 0;
+  /// D3DSHADE_FLAT: v0 and v1 are declared `flat` (Vulkan's provoking vertex is the first, as
+  /// in Direct3D). Texture coordinates are always interpolated.
+  bool flat_colors = false;
+  OutputConversion output = OutputConversion::kUnorm8;
+
+  bool operator==(const ResourceLayout&) const = default;
+};
+
 struct CompileOptions {
   /// Macros for the C preprocessor, which runs first when the source has a `#` directive
   /// line or when macros are given (docs/assembler-syntax.md).
@@ -163,6 +220,9 @@ struct CompileOptions {
   bool emit_spirv = true;
   /// Validate the SPIR-V with SPIRV-Tools (Vulkan 1.0 rules).
   bool validate_spirv = true;
+  /// Descriptor sets and bindings, push constants, input locations, flat colours and the
+  /// output conversion of the generated shader.
+  ResourceLayout layout;
   /// Read the program without checking the per-version rules (as Microsoft's assembler's
   /// skip-validation flag): only `ir` and `bytecode` are produced, and emit_glsl must be off
   /// (an unvalidated program never reaches the GLSL writer; asking for it is an error).
@@ -177,16 +237,20 @@ struct StageInfo {
   uint32_t binding = 0;
   TextureType type = TextureType::k2d;
   uint8_t projected = 0;
-  bool bump_matrix = false;            ///< reads the stage's BUMPENVMAT (texbem, texbeml, bem)
-  bool bump_luminance = false;         ///< reads BUMPENVLSCALE / LOFFSET (texbeml)
-  uint32_t bump_matrix_offset = 0;     ///< byte offset in the uniform block
-  uint32_t bump_luminance_offset = 0;  ///< byte offset in the uniform block
+  bool bump_matrix = false;     ///< reads the stage's BUMPENVMAT (texbem, texbeml, bem)
+  bool bump_luminance = false;  ///< reads BUMPENVLSCALE / LOFFSET (texbeml)
+  /// Byte offsets in the uniform block, or in the push-constant range when
+  /// Reflection::bump_in_push_constants.
+  uint32_t bump_matrix_offset = 0;
+  uint32_t bump_luminance_offset = 0;
 };
 
 /// One API constant c# the shader reads (one set by `def` is folded into the code).
 struct ConstantInfo {
   int index = 0;
-  uint32_t offset = 0;  ///< byte offset in the uniform block
+  /// Byte offset in the uniform block, or in the push-constant range when
+  /// Reflection::constants_in_push_constants.
+  uint32_t offset = 0;
 };
 
 /// One interpolated input.
@@ -198,6 +262,7 @@ struct InputInfo {
   uint32_t location = 0;
   uint8_t components = 4;   ///< declared width (a vec4)
   uint8_t read_mask = 0xF;  ///< components actually read (bit 0 = x)
+  bool flat = false;        ///< declared `flat` (v0, v1 with ResourceLayout::flat_colors)
 };
 
 /// What the generated shader reads and writes, and where each resource is bound.
@@ -210,8 +275,20 @@ struct PS1X_API Reflection {
   bool has_uniform_block = false;
   uint32_t uniform_set = 0;
   uint32_t uniform_binding = 8;
-  uint32_t uniform_size = 0;  ///< 0, 128 (constants only) or 320 (with bump data)
+  /// 0, 128 (constants only), 320 (with bump data), or 192 (bump data only, when the
+  /// constants are push constants).
+  uint32_t uniform_size = 0;
+  /// The fragment-stage push-constant range the shader declares: bytes
+  /// [push_constant_offset, push_constant_offset + push_constant_size), present when it reads a
+  /// constant (or bump data kept there). A VkPushConstantRange of the pipeline layout must
+  /// cover it.
+  bool has_push_constants = false;
+  bool constants_in_push_constants = false;  ///< ConstantInfo::offset is a push-constant offset
+  bool bump_in_push_constants = false;       ///< so are the StageInfo bump offsets
+  uint32_t push_constant_offset = 0;
+  uint32_t push_constant_size = 0;  ///< 128, or 320 with the bump data
   uint32_t output_location = 0;
+  OutputConversion output = OutputConversion::kUnorm8;
   bool writes_depth = false;  ///< gl_FragDepth (texdepth, texm3x2depth)
   bool discards = false;      ///< texkill
 

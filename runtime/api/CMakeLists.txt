@@ -12,7 +12,8 @@
 # declarations marked PS1X_API (the project builds with hidden visibility, and the static
 # libraries linked in, glslang's included, keep their symbols to themselves). Their public
 # interface is runtime/include alone; the libraries they wrap are private link dependencies.
-add_library(ps1x_compile c_api.cc cache.cc cache_format.cc compile.cc profile.cc saved.cc)
+add_library(ps1x_compile c_api.cc cache.cc cache_format.cc compile.cc profile.cc saved.cc
+                         vertex.cc)
 add_library(ps1x::compile ALIAS ps1x_compile)
 set_target_properties(ps1x_compile PROPERTIES EXPORT_NAME compile)
 target_include_directories(ps1x_compile

@@ -7,6 +7,8 @@ ps1x_add_test(api_cache_test SOURCES cache_test.cc LIBS ps1x::ps1x)
 # CompileOptions::layout: reflection and code per option, and RunVulkan through each layout.
 ps1x_add_test(api_layout_test SOURCES layout_test.cc LIBS ps1x::ps1x)
 ps1x_add_test(api_layout_vulkan_test SOURCES layout_vulkan_test.cc LIBS ps1x::ps1x)
+# MakePassThroughVertexShader; links a pipeline with raw Vulkan calls on a ps1x device.
+ps1x_add_test(api_layout_vertex_test SOURCES layout_vertex_test.cc LIBS ps1x::ps1x Vulkan::Vulkan)
 # Every scene of testdata/scenes through RunScene and CheckScene, against `ps1x check`.
 ps1x_add_test(api_scenes_test SOURCES scenes_test.cc LIBS ps1x::ps1x nlohmann_json::nlohmann_json)
 target_compile_definitions(api_scenes_test PRIVATE PS1X_BINARY="$<TARGET_FILE:ps1x>")

@@ -348,6 +348,74 @@ PS1X_API std::optional<std::string> DisassembleSpirv(const std::vector<uint32_t>
                                                      std::string* error = nullptr) noexcept;
 
 // ---------------------------------------------------------------------------------------------
+// The vertex side: what the fragment shader expects, and a pass-through vertex shader
+
+/// What the application's vertex stage produces, in Direct3D 8 terms (an FVF's D3DFVF_DIFFUSE,
+/// D3DFVF_SPECULAR and D3DFVF_TEXCOORDSIZEn, or a vertex shader's oD0, oD1, oT#), and the
+/// shade mode.
+struct VertexOutputs {
+  bool diffuse = true;    ///< oD0, the source of v0
+  bool specular = false;  ///< oD1, the source of v1
+  /// Per texture-coordinate set: 0 = not produced, else its component count 1..4.
+  std::array<uint8_t, kNumTexcoords> texcoord_components{};
+  /// D3DSHADE_FLAT: the colours of a triangle are its first vertex's. The fragment shader
+  /// must have been compiled with ResourceLayout::flat_colors to match.
+  bool flat_shading = false;
+
+  bool operator==(const VertexOutputs&) const = default;
+};
+
+/// One vertex attribute the pass-through vertex shader reads. Fixed locations, whatever the
+/// fragment shader: position 0, diffuse 1, specular 2, texture-coordinate set k at 3 + k; only
+/// those the fragment shader needs are declared.
+struct VertexAttribute {
+  std::string name;  ///< "position", "diffuse", "specular", "texcoord0" .. "texcoord5"
+  uint32_t location = 0;
+  uint8_t components = 4;  ///< float, vec2, vec3 or vec4 (any format of that many components)
+};
+
+/// One fragment-shader input as the vertex shader writes it.
+struct VertexVarying {
+  std::string name;  ///< "v0", "t3" (Reflection::inputs)
+  uint32_t location = 0;
+  uint8_t components = 4;  ///< always a vec4, as the fragment shader declares it
+  bool flat = false;
+  /// Index into VertexInterface::attributes, or -1 when the vertex outputs lack it and the
+  /// shader writes Direct3D's default `value` instead.
+  int attribute = -1;
+  Float4 value{0, 0, 0, 1};
+};
+
+/// The interface between the vertex stage and a compiled fragment shader, and a vertex shader
+/// that implements it (docs/embedding.md, "The vertex side").
+struct VertexInterface {
+  std::vector<VertexAttribute> attributes;  ///< ascending location, position first
+  std::vector<VertexVarying> varyings;      ///< ascending location, one per fragment input
+  std::string glsl;                         ///< GLSL 450 vertex shader, entry point main
+  std::vector<uint32_t> spirv;              ///< its SPIR-V 1.0 words (when emit_spirv)
+  std::string code;                         ///< "E5008" when the outputs do not fit
+  std::string error;                        ///< one sentence, empty on success
+
+  bool ok() const { return error.empty(); }
+};
+
+struct VertexShaderOptions {
+  bool emit_spirv = true;
+  bool validate_spirv = true;  ///< SPIRV-Tools, Vulkan 1.0 rules
+};
+
+/// The vertex interface of the shader `fragment` describes (CompileResult::reflection) for the
+/// vertex outputs `outputs`, with a pass-through vertex shader: gl_Position is the position
+/// attribute (already in Vulkan clip space), each colour is saturated per vertex (Direct3D
+/// clamps oD0/oD1 before iterating them), each coordinate set is widened to a vec4 with
+/// (y, z, w) defaults (0, 0, 1), and an input the vertex outputs lack gets Direct3D's default:
+/// v0 (1, 1, 1, 1), v1 (0, 0, 0, 0), t# (0, 0, 0, 1). Errors (E5008): a component count above
+/// 4, or a shade mode the fragment shader was not compiled for.
+PS1X_API VertexInterface
+MakePassThroughVertexShader(const Reflection& fragment, const VertexOutputs& outputs,
+                            const VertexShaderOptions& options = {}) noexcept;
+
+// ---------------------------------------------------------------------------------------------
 // Inputs of a draw (a full-screen quad, pixel (0, 0) at the top left)
 
 /// An interpolated input as an affine gradient over the quad: at pixel (x, y) of a W x H

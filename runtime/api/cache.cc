@@ -192,6 +192,20 @@ ShaderKey ShaderKey::Of(const CompileOptions& o) noexcept {
     }
     for (const std::string& dir : o.include_dirs) Field(t, "include_dir", dir);
     Field(t, "include", o.include ? "callback" : "file system");
+    if (o.layout != ResourceLayout{}) {  // the default adds nothing, so its keys stay as they were
+      const ResourceLayout& l = o.layout;
+      std::string slots;
+      for (const DescriptorSlot& d : l.textures)
+        slots += std::to_string(d.set) + ":" + std::to_string(d.binding) + ",";
+      Field(t, "layout",
+            slots + "u=" + std::to_string(l.uniforms.set) + ":" +
+                std::to_string(l.uniforms.binding) + " push=" + std::to_string(l.push_constants) +
+                " bump_push=" + std::to_string(l.bump_in_push_constants) +
+                " push_offset=" + std::to_string(l.push_constant_offset) +
+                " push_max=" + std::to_string(l.max_push_constant_size) + " input_base=" +
+                std::to_string(l.input_location_base) + " flat=" + std::to_string(l.flat_colors) +
+                " output=" + std::to_string(int(l.output)));
+    }
     key.hash_ = api::Hash64(t);
   } catch (...) {
     // Out of memory: an empty key, which no compile result is ever stored under.

@@ -119,6 +119,15 @@ TEST(ShaderKeyTest, EveryFieldThatChangesTheOutputChangesTheKey) {
   add([](auto& o) { o.emit_spirv = false; });
   add([](auto& o) { o.validate_spirv = false; });
   add([](auto& o) { o.skip_validation = true; });
+  add([](auto& o) { o.layout.textures[5] = {1, 5}; });
+  add([](auto& o) { o.layout.uniforms = {0, 9}; });
+  add([](auto& o) { o.layout.push_constants = true; });
+  add([](auto& o) { o.layout.push_constants = o.layout.bump_in_push_constants = true; });
+  add([](auto& o) { o.layout.push_constant_offset = 16; });
+  add([](auto& o) { o.layout.max_push_constant_size = 256; });
+  add([](auto& o) { o.layout.input_location_base = 2; });
+  add([](auto& o) { o.layout.flat_colors = true; });
+  add([](auto& o) { o.layout.output = ps1x::OutputConversion::kNone; });
   add([](auto& o) { o.defines = {{"A", "1"}}; });
   add([](auto& o) { o.defines = {{"A", "2"}}; });
   // Two lists that concatenate to the same characters.
@@ -148,7 +157,7 @@ TEST(ShaderKeyTest, EveryFieldThatChangesTheOutputChangesTheKey) {
 // above); this size is that of the fields keyed today on x86-64 with libstdc++.
 TEST(ShaderKeyTest, KeysEveryCompileOptionsField) {
 #if defined(__x86_64__) && defined(__GLIBCXX__)
-  EXPECT_EQ(sizeof(ps1x::CompileOptions), 200u)
+  EXPECT_EQ(sizeof(ps1x::CompileOptions), 272u)
       << "CompileOptions changed: key the new field in ShaderKey::Of";
 #else
   GTEST_SKIP() << "the size is known for x86-64 libstdc++ only";

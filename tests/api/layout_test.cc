@@ -7,6 +7,7 @@
 #include <string>
 
 #include "ps1x/ps1x.h"
+#include "ps1x/ps1x_cache.h"
 
 namespace {
 
@@ -255,6 +256,17 @@ TEST(Layout, InvalidLayoutsAreRejectedWithOneSentence) {
         << c.what;
     EXPECT_TRUE(Contains(r.diagnostics, "[E5007]")) << c.what;
   }
+}
+
+TEST(Layout, ShaderKeysTellLayoutsApart) {
+  ps1x::CompileOptions a, b;
+  EXPECT_EQ(ps1x::ShaderKey::Of(a), ps1x::ShaderKey::Of(b));
+  EXPECT_EQ(ps1x::ShaderKey::Of(a).text().find("layout"), std::string::npos);
+  b.layout.input_location_base = 1;
+  EXPECT_NE(ps1x::ShaderKey::Of(a), ps1x::ShaderKey::Of(b));
+  ps1x::CompileOptions c;
+  c.layout.flat_colors = true;
+  EXPECT_NE(ps1x::ShaderKey::Of(b), ps1x::ShaderKey::Of(c));
 }
 
 TEST(Layout, LayoutsCompareAsValues) {

@@ -32,8 +32,9 @@ namespace ps1x {
 /// Everything in CompileOptions that can change what Compile() produces, in a canonical,
 /// hashable form: the precision text or the explicit profile with every field, the texture
 /// type and projection of each stage, strict, emit_glsl, emit_spirv, validate_spirv,
-/// skip_validation, the macros and the include folders. An include callback cannot be keyed
-/// by identity: what it returns is checked through the files it read (see above).
+/// skip_validation, the macros, the include folders and a layout other than the default. An
+/// include callback cannot be keyed by identity: what it returns is checked through the files
+/// it read (see above).
 class PS1X_API ShaderKey {
  public:
   /// The key of `options`.

@@ -195,6 +195,7 @@ CompileResult Finish(std::shared_ptr<const SourceFile> file, std::optional<ir::P
     return result;
   }
   auto shader = std::make_shared<Shader>();
+  shader->layout = options.layout;
   shader->source = file;
   shader->program = std::move(*parsed);
   const ir::Program& program = shader->program;

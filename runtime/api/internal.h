@@ -30,6 +30,7 @@ class Shader {
   ir::Program program;
   NumericModel model;
   backend::SamplerVariant variant;
+  ResourceLayout layout;                          ///< CompileOptions::layout (SaveCompiled)
   std::optional<backend::Reflection> reflection;  ///< when GLSL was generated
   std::vector<uint32_t> spirv;                    ///< when SPIR-V was generated
 };

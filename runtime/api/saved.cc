@@ -64,6 +64,40 @@ Message GetMessage(api::ByteReader& r, int depth) {
   return m;
 }
 
+void PutLayout(api::ByteWriter& w, const ResourceLayout& l) {
+  for (const DescriptorSlot& t : l.textures) {
+    w.U32(t.set);
+    w.U32(t.binding);
+  }
+  w.U32(l.uniforms.set);
+  w.U32(l.uniforms.binding);
+  w.U8(l.push_constants);
+  w.U8(l.bump_in_push_constants);
+  w.U32(l.push_constant_offset);
+  w.U32(l.max_push_constant_size);
+  w.U32(l.input_location_base);
+  w.U8(l.flat_colors);
+  w.U8(uint8_t(l.output));
+}
+
+ResourceLayout GetLayout(api::ByteReader& r) {
+  ResourceLayout l;
+  for (DescriptorSlot& t : l.textures) {
+    t.set = r.U32();
+    t.binding = r.U32();
+  }
+  l.uniforms.set = r.U32();
+  l.uniforms.binding = r.U32();
+  l.push_constants = r.U8() != 0;
+  l.bump_in_push_constants = r.U8() != 0;
+  l.push_constant_offset = r.U32();
+  l.max_push_constant_size = r.U32();
+  l.input_location_base = r.U32();
+  l.flat_colors = r.U8() != 0;
+  l.output = OutputConversion(r.U8());  // Compile checks the value when the program is read back
+  return l;
+}
+
 // What a saved result holds besides what re-reading its program gives back.
 struct Saved {
   std::string build;
@@ -71,6 +105,7 @@ struct Saved {
   std::string precision;  // Describe() of the model: every field, filter keys included
   std::array<TextureType, kNumStages> types{};
   std::array<uint8_t, kNumStages> projected{};
+  ResourceLayout layout;
   bool has_glsl = false;
   bool has_spirv = false;
   std::string ir, glsl, reflection_json, diagnostics;
@@ -97,6 +132,7 @@ std::optional<Saved> Read(std::span<const std::byte> data, std::string* why) {
     t = TextureType(v);
   }
   for (uint8_t& p : s.projected) p = r.U8();
+  s.layout = GetLayout(r);
   s.has_glsl = r.U8() != 0;
   s.has_spirv = r.U8() != 0;
   s.ir = r.Str();
@@ -150,6 +186,7 @@ std::vector<std::byte> SaveResult(const CompileResult& result) {
   w.Str(Describe(shader.model));
   for (TextureType t : shader.variant.type) w.U8(uint8_t(t));
   for (uint8_t p : shader.variant.projected) w.U8(p);
+  PutLayout(w, shader.layout);
   w.U8(!result.glsl.empty());
   w.U8(!result.spirv.empty());
   w.Str(result.ir);
@@ -178,6 +215,7 @@ CompileResult LoadResult(std::span<const std::byte> data, std::string_view name,
   options.precision = s->precision;
   options.texture_types = s->types;
   options.projected = s->projected;
+  options.layout = s->layout;
   options.emit_glsl = s->has_glsl;
   options.emit_spirv = false;
   CompileResult r = Compile(s->ir, name, options);

@@ -448,6 +448,25 @@ TEST(SavedShaderTest, LoadGivesBackTheSavedResult) {
       ExpectSameResult(loaded, r);
     }
   }
+  // A layout other than the default: moved descriptors, push constants, inputs from
+  // location 4, flat colours, no output rounding.
+  {
+    ps1x::CompileOptions o;
+    o.precision = "fixed8";
+    o.layout.textures[0] = {2, 7};
+    o.layout.push_constants = true;
+    o.layout.input_location_base = 4;
+    o.layout.flat_colors = true;
+    o.layout.output = ps1x::OutputConversion::kSaturate;
+    ps1x::CompileResult r = ps1x::Compile("ps.1.1\ntex t0\nmad r0, t0, c0, v0\n", "l.psh", o);
+    ASSERT_TRUE(r.ok()) << r.diagnostics;
+    ps1x::CompileResult loaded = ps1x::LoadCompiled(ps1x::SaveCompiled(r), "l.psh");
+    ASSERT_TRUE(loaded.ok()) << loaded.diagnostics;
+    ExpectSameResult(loaded, r);
+    ASSERT_NE(loaded.reflection.FindStage(0), nullptr);
+    EXPECT_EQ(loaded.reflection.FindStage(0)->set, 2u);
+    EXPECT_EQ(loaded.reflection.FindStage(0)->binding, 7u);
+  }
   // Front end only, and a program read without validation.
   ps1x::CompileOptions front;
   front.emit_glsl = false;

@@ -8,7 +8,7 @@
 #include <type_traits>
 #include <utility>
 
-#include "ps1x/ps1x.h"
+#include "ps1x/ps1x_compile.h"
 #include "ps1x/ps1x_c.h"
 
 struct ps1x_compile_options {

@@ -14,7 +14,7 @@
 #include "frontend/ir/printer.h"
 #include "frontend/lexer.h"
 #include "frontend/parser_codes.h"
-#include "ps1x/ps1x.h"
+#include "ps1x/ps1x_compile.h"
 #include "runtime/api/internal.h"
 
 namespace ps1x {

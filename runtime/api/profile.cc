@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <string>
 
-#include "ps1x/ps1x.h"
+#include "ps1x/ps1x_compile.h"
 #include "runtime/api/internal.h"
 
 namespace ps1x {

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "backend/spirv/compiler.h"
-#include "ps1x/ps1x.h"
+#include "ps1x/ps1x_compile.h"
 #include "runtime/api/internal.h"
 
 namespace ps1x {

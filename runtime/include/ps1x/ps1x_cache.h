@@ -25,7 +25,7 @@
 #include <string_view>
 #include <vector>
 
-#include "ps1x.h"
+#include "ps1x_compile.h"
 
 namespace ps1x {
 

@@ -2,6 +2,7 @@
 file(GLOB PS1X_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_executable(ps1x ${PS1X_CLI_SOURCES})
 target_link_libraries(ps1x PRIVATE
+  ps1x::ps1x                            # `run`, `check`, `trade`, `devices`
   ps1x_frontend ps1x_semantics ps1x_io  # `compile`, and `compile --precision`
   ps1x_backend ps1x_spirv               # `compile --emit glsl|spirv|spirv-asm` and `--reflect`
   ps1x_scene ps1x_image                 # `run` on the reference interpreter

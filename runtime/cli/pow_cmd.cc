@@ -12,6 +12,7 @@
 // file that cannot be written).
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -20,15 +21,13 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
-#include "frontend/semantics/numeric_model.h"
+#include "ps1x/ps1x_compile.h"
+#include "ps1x/ps1x_pow.h"
 #include "runtime/cli/commands.h"
 #include "runtime/cli/output.h"
-#include "runtime/pow/emit.h"
-#include "runtime/pow/fit.h"
-#include "runtime/pow/optimize.h"
-#include "runtime/pow/range.h"
 
 namespace ps1x::cli {
 namespace {
@@ -72,8 +71,9 @@ std::string Num(double v, const char* format = "%.9g") {
 }
 
 int RunFit(const PowOptions& o) {
-  Result<pow::PowerFit> fit = pow::FitPower(o.n, o.m);
-  if (!fit) return UsageError(fit.error().message);
+  const PowerFitResult fitted = FitPower(o.n, o.m);
+  if (!fitted.ok()) return UsageError(fitted.error);
+  const PowerFit* fit = &fitted.fit;
   if (o.json) {
     PrintJson({{"n", fit->n},
                {"m", fit->m},
@@ -96,114 +96,117 @@ int RunFit(const PowOptions& o) {
 }
 
 // The table has one entry per instruction: the mad and log2(m) squarings.
-std::optional<std::string> TableLengthError(const pow::MultiplierTable& t, int m) {
-  if (t.m() == m) return std::nullopt;
-  return "--m " + std::to_string(m) + " needs " + std::to_string(pow::SquaringsOf(m) + 1) +
+std::optional<std::string> TableLengthError(const MultiplierTable& t, int m) {
+  if (MultiplierTableM(t) == m) return std::nullopt;
+  return "--m " + std::to_string(m) + " needs " + std::to_string(PowerSquarings(m) + 1) +
          " multipliers (the mad and log2(m) squarings), but the list has " +
          std::to_string(t.shifts.size());
 }
 
 std::string BadM(int m) {
-  return "m must be a power of two from 1 to " + std::to_string(pow::kMaxM) + " (got " +
+  return "m must be a power of two from 1 to " + std::to_string(kMaxPowerM) + " (got " +
          std::to_string(m) + ")";
 }
 
 int RunRange(const PowOptions& o, bool has_m) {
   std::optional<int> version;
   if (!o.version.empty()) {
-    version = pow::ParseVersion(o.version);
+    version = ParseShaderVersion(o.version);
     if (!version) return UsageError("unknown version '" + o.version + "'; use ps.1.0 ... ps.1.4");
   }
-  Result<pow::MultiplierTable> table = pow::ParseMultiplierTable(o.modifiers, version);
-  if (!table) return UsageError(table.error().message);
-  if (has_m && !pow::IsValidM(o.m)) return UsageError(BadM(o.m));
+  const MultiplierTableResult parsed = ParseMultiplierTable(o.modifiers, version.value_or(0));
+  if (!parsed.ok()) return UsageError(parsed.error);
+  const MultiplierTable& table = parsed.table;
+  if (has_m && !IsValidPowerM(o.m)) return UsageError(BadM(o.m));
   if (has_m)
-    if (std::optional<std::string> why = TableLengthError(*table, o.m)) return UsageError(*why);
-  std::optional<double> max_n = pow::LargestExponent(*table);
+    if (std::optional<std::string> why = TableLengthError(table, o.m)) return UsageError(*why);
+  const MultiplierRange range = DescribeMultiplierTable(table);
+  if (!range.ok()) return UsageError(range.error);
+  const std::optional<double>& max_n = range.max_n;
+  const std::string list = MultiplierTableText(table);
   if (o.json) {
     nlohmann::json mods = nlohmann::json::array();
-    std::string list = table->ToString();
     for (size_t p = 0, c; p <= list.size(); p = c + 1) {
       c = list.find(',', p);
       if (c == std::string::npos) c = list.size();
       mods.push_back(list.substr(p, c - p));
     }
-    PrintJson({{"m", table->m()},
+    PrintJson({{"m", range.m},
                {"modifiers", mods},
-               {"K", pow::Factor(*table)},
-               {"ab_range", pow::AbRange(*table)},
+               {"K", range.factor},
+               {"ab_range", range.ab_range},
                {"max_n", max_n ? nlohmann::json(*max_n) : nlohmann::json(nullptr)},
-               {"peak_intermediate", pow::PeakIntermediate(*table)}});
+               {"peak_intermediate", range.peak_intermediate}});
     return kExitOk;
   }
-  PrintTable({{"m", std::to_string(table->m())},
-              {"modifiers", table->ToString()},
-              {"K", Num(pow::Factor(*table))},
-              {"ab_range", Num(pow::AbRange(*table))},
+  PrintTable({{"m", std::to_string(range.m)},
+              {"modifiers", list},
+              {"K", Num(range.factor)},
+              {"ab_range", Num(range.ab_range)},
               {"max_n", max_n ? Num(*max_n) : std::string("none (no exponent fits)")},
-              {"peak_intermediate", Num(pow::PeakIntermediate(*table))}});
+              {"peak_intermediate", Num(range.peak_intermediate)}});
   return kExitOk;
 }
 
 int RunEmit(const PowOptions& o, bool has_n) {
-  pow::EmitRequest req;
-  std::optional<int> version = pow::ParseVersion(o.version);
+  PowerShaderRequest req;
+  std::optional<int> version = ParseShaderVersion(o.version);
   if (!version) return UsageError("unknown version '" + o.version + "'; use ps.1.0 ... ps.1.4");
   req.version_code = *version;
   req.m = o.m;
   if (has_n) req.n = o.n;
-  Result<pow::Operand> input = pow::ParseOperand(o.input, *version);
-  if (!input) return UsageError("--input: " + input.error().message);
-  req.input = *input;
+  const PowerOperandResult input = ParsePowerOperand(o.input, *version);
+  if (!input.ok()) return UsageError("--input: " + input.error);
+  req.input = input.operand;
   if (!o.per_pixel.empty()) {
-    Result<pow::Operand> pp = pow::ParseOperand(o.per_pixel, *version);
-    if (!pp) return UsageError("--per-pixel: " + pp.error().message);
-    req.per_pixel = *pp;
+    const PowerOperandResult pp = ParsePowerOperand(o.per_pixel, *version);
+    if (!pp.ok()) return UsageError("--per-pixel: " + pp.error);
+    req.per_pixel = pp.operand;
   }
-  if (!pow::IsValidM(o.m)) return UsageError(BadM(o.m));
+  if (!IsValidPowerM(o.m)) return UsageError(BadM(o.m));
   if (!o.modifiers.empty()) {
-    Result<pow::MultiplierTable> table = pow::ParseMultiplierTable(o.modifiers, *version);
-    if (!table) return UsageError("--modifiers: " + table.error().message);
-    if (std::optional<std::string> why = TableLengthError(*table, o.m))
+    const MultiplierTableResult table = ParseMultiplierTable(o.modifiers, *version);
+    if (!table.ok()) return UsageError("--modifiers: " + table.error);
+    if (std::optional<std::string> why = TableLengthError(table.table, o.m))
       return UsageError("--modifiers: " + *why);
-    req.table = *table;
+    req.table = table.table;
   }
-  Result<pow::EmittedShader> shader = pow::EmitPowerShader(req);
-  if (!shader) {
-    std::fprintf(stderr, "ps1x: error: %s\n", shader.error().message.c_str());
-    return shader.error().kind == ErrorKind::kLimit ? kExitInvalidInput : kExitUsage;
+  const PowerShader shader = EmitPowerShader(req);
+  if (!shader.ok()) {
+    std::fprintf(stderr, "ps1x: error: %s\n", shader.error.c_str());
+    return shader.status == PowerStatus::kDoesNotFit ? kExitInvalidInput : kExitUsage;
   }
-  return WriteOutput(o.output, shader->text) ? kExitOk : kExitUsage;
+  return WriteOutput(o.output, shader.text) ? kExitOk : kExitUsage;
 }
 
 int RunOptimize(const PowOptions& o) {
-  pow::OptimizeRequest req;
+  PowerOptimizeRequest req;
   req.n = o.n;
   req.m = o.m;
   req.precision = o.precision;
   req.window = o.window;
-  std::optional<int> version = pow::ParseVersion(o.version.empty() ? "ps.1.1" : o.version);
+  std::optional<int> version = ParseShaderVersion(o.version.empty() ? "ps.1.1" : o.version);
   if (!version) return UsageError("unknown version '" + o.version + "'; use ps.1.0 ... ps.1.4");
   req.version_code = *version;
-  if (!pow::IsValidM(o.m)) return UsageError(BadM(o.m));
+  if (!IsValidPowerM(o.m)) return UsageError(BadM(o.m));
   if (!o.modifiers.empty()) {
-    Result<pow::MultiplierTable> table = pow::ParseMultiplierTable(o.modifiers, *version);
-    if (!table) return UsageError("--modifiers: " + table.error().message);
-    if (std::optional<std::string> why = TableLengthError(*table, o.m))
+    const MultiplierTableResult table = ParseMultiplierTable(o.modifiers, *version);
+    if (!table.ok()) return UsageError("--modifiers: " + table.error);
+    if (std::optional<std::string> why = TableLengthError(table.table, o.m))
       return UsageError("--modifiers: " + *why);
-    req.table = *table;
+    req.table = table.table;
   }
-  if (Result<NumericModel> model = ResolveNumericModel(o.precision, *version); !model)
-    return UsageError("invalid --precision '" + o.precision + "': " + model.error().message);
-  if (Result<pow::PowerFit> fit = pow::FitPower(o.n, o.m); !fit)
-    return UsageError(fit.error().message);
-  Result<pow::OptimizeResult> r = pow::OptimizeConstants(req);
-  if (!r) {
-    std::fprintf(stderr, "ps1x: error: %s\n", r.error().message.c_str());
+  if (std::string why; !ResolvePrecision(o.precision, *version, &why))
+    return UsageError("invalid --precision '" + o.precision + "': " + why);
+  if (const PowerFitResult fit = FitPower(o.n, o.m); !fit.ok()) return UsageError(fit.error);
+  const PowerOptimizeResult optimized = OptimizePowerConstants(req);
+  if (!optimized.ok()) {
+    std::fprintf(stderr, "ps1x: error: %s\n", optimized.error.c_str());
     return kExitInvalidInput;
   }
-  auto side = [](const pow::Candidate& c) {
-    return nlohmann::json{{"modifiers", c.table.ToString()},
+  const PowerOptimizeResult* r = &optimized;
+  auto side = [](const PowerCandidate& c) {
+    return nlohmann::json{{"modifiers", MultiplierTableText(c.table)},
                           {"A_prime", c.a_prime},
                           {"B_prime", c.b_prime},
                           {"measured_error", c.measured_error},
@@ -213,7 +216,7 @@ int RunOptimize(const PowOptions& o) {
     PrintJson({{"n", o.n},
                {"m", o.m},
                {"version", "ps.1." + std::to_string(*version - 10)},
-               {"precision", Describe(r->model)},
+               {"precision", r->precision},
                {"fit_error", r->fit.max_error},
                {"grid_step", r->grid_step},
                {"programs_run", r->programs_run},
@@ -225,13 +228,13 @@ int RunOptimize(const PowOptions& o) {
       std::snprintf(buf, sizeof buf, "%-24s %s", a.c_str(), b.c_str());
       return std::string(buf);
     };
-    const pow::Candidate& e = r->emitted;
-    const pow::Candidate& b = r->best;
+    const PowerCandidate& e = r->emitted;
+    const PowerCandidate& b = r->best;
     PrintTable(
-        {{"precision", Describe(r->model) + " (" + std::to_string(r->programs_run) +
+        {{"precision", r->precision + " (" + std::to_string(r->programs_run) +
                            " programs measured, grid " + Num(r->grid_step, "%.6g") + ")"},
          {"", row("real-number constants", "optimized")},
-         {"modifiers", row(e.table.ToString(), b.table.ToString())},
+         {"modifiers", row(MultiplierTableText(e.table), MultiplierTableText(b.table))},
          {"A'", row(Num(e.a_prime, "%.6f"), Num(b.a_prime, "%.6f"))},
          {"B'", row(Num(e.b_prime, "%.6f"), Num(b.b_prime, "%.6f"))},
          {"measured max_error",

@@ -6,4 +6,4 @@ ps1x_add_test(ps1x_pow_test
 ps1x_add_test(ps1x_pow_cli_test
   SOURCES pow_cmd_test.cc ${PROJECT_SOURCE_DIR}/runtime/cli/pow_cmd.cc
           ${PROJECT_SOURCE_DIR}/runtime/cli/output.cc
-  LIBS ps1x_pow ps1x_pow_optimize ps1x_io CLI11::CLI11 nlohmann_json::nlohmann_json)
+  LIBS ps1x::ps1x ps1x_io ps1x_scene CLI11::CLI11 nlohmann_json::nlohmann_json)

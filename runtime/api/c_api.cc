@@ -8,8 +8,8 @@
 #include <type_traits>
 #include <utility>
 
-#include "ps1x/ps1x_compile.h"
 #include "ps1x/ps1x_c.h"
+#include "ps1x/ps1x_compile.h"
 
 struct ps1x_compile_options {
   ps1x::CompileOptions options;
@@ -17,6 +17,10 @@ struct ps1x_compile_options {
 
 struct ps1x_compile_result {
   ps1x::CompileResult result;
+};
+
+struct ps1x_vertex_shader {
+  ps1x::VertexInterface vertex;
 };
 
 namespace {
@@ -29,6 +33,10 @@ static_assert(int(ps1x::TextureType::kCube) == PS1X_TEXTURE_CUBE);
 static_assert(int(ps1x::Message::Severity::kError) == PS1X_SEVERITY_ERROR);
 static_assert(int(ps1x::Message::Severity::kWarning) == PS1X_SEVERITY_WARNING);
 static_assert(int(ps1x::Message::Severity::kNote) == PS1X_SEVERITY_NOTE);
+static_assert(int(ps1x::OutputConversion::kUnorm8) == PS1X_OUTPUT_UNORM8);
+static_assert(int(ps1x::OutputConversion::kSaturate) == PS1X_OUTPUT_SATURATE);
+static_assert(int(ps1x::OutputConversion::kNone) == PS1X_OUTPUT_NONE);
+static_assert(ps1x::kNumStages == 6 && ps1x::kNumTexcoords == 6);
 
 // Copies `full` into the caller's record: at most out->struct_size bytes, then sets
 // struct_size to the number written. A record too small for struct_size itself is refused.
@@ -40,6 +48,50 @@ ps1x_status Deliver(const Record& full, Record* out) {
   std::memcpy(static_cast<void*>(out), &full, n);
   out->struct_size = n;
   return PS1X_OK;
+}
+
+// Reads the caller's record `in` over `*full`: its first in->struct_size bytes (at most the
+// whole record); the rest of `*full` keeps its values. A record too small for struct_size
+// itself is refused.
+template <typename Record>
+bool Receive(const Record* in, Record* full) {
+  static_assert(std::is_trivially_copyable_v<Record>);
+  if (in == nullptr || in->struct_size < sizeof(size_t)) return false;
+  size_t n = std::min(in->struct_size, sizeof(Record));
+  std::memcpy(static_cast<void*>(full), in, n);
+  full->struct_size = sizeof(Record);
+  return true;
+}
+
+ps1x_resource_layout ToRecord(const ps1x::ResourceLayout& l) {
+  ps1x_resource_layout r{};
+  r.struct_size = sizeof(r);
+  for (size_t s = 0; s < l.textures.size(); ++s)
+    r.textures[s] = {l.textures[s].set, l.textures[s].binding};
+  r.uniforms = {l.uniforms.set, l.uniforms.binding};
+  r.push_constants = l.push_constants;
+  r.bump_in_push_constants = l.bump_in_push_constants;
+  r.push_constant_offset = l.push_constant_offset;
+  r.max_push_constant_size = l.max_push_constant_size;
+  r.input_location_base = l.input_location_base;
+  r.flat_colors = l.flat_colors;
+  r.output = ps1x_output_conversion(l.output);
+  return r;
+}
+
+ps1x::ResourceLayout FromRecord(const ps1x_resource_layout& r) {
+  ps1x::ResourceLayout l;
+  for (size_t s = 0; s < l.textures.size(); ++s)
+    l.textures[s] = {r.textures[s].set, r.textures[s].binding};
+  l.uniforms = {r.uniforms.set, r.uniforms.binding};
+  l.push_constants = r.push_constants != 0;
+  l.bump_in_push_constants = r.bump_in_push_constants != 0;
+  l.push_constant_offset = r.push_constant_offset;
+  l.max_push_constant_size = r.max_push_constant_size;
+  l.input_location_base = r.input_location_base;
+  l.flat_colors = r.flat_colors != 0;
+  l.output = ps1x::OutputConversion(r.output);
+  return l;
 }
 
 // Runs a setter body, turning an allocation failure into a status.
@@ -211,6 +263,23 @@ ps1x_status ps1x_compile_options_add_include_dir(ps1x_compile_options* options, 
   });
 }
 
+ps1x_status ps1x_compile_options_set_layout(ps1x_compile_options* options,
+                                            const ps1x_resource_layout* layout) {
+  if (!options) return PS1X_ERROR_INVALID_ARGUMENT;
+  ps1x_resource_layout full = ToRecord(options->options.layout);
+  if (!Receive(layout, &full) || int(full.output) < PS1X_OUTPUT_UNORM8 ||
+      int(full.output) > PS1X_OUTPUT_NONE)
+    return PS1X_ERROR_INVALID_ARGUMENT;
+  options->options.layout = FromRecord(full);
+  return PS1X_OK;
+}
+
+ps1x_status ps1x_compile_options_get_layout(const ps1x_compile_options* options,
+                                            ps1x_resource_layout* out) {
+  if (!options) return PS1X_ERROR_INVALID_ARGUMENT;
+  return Deliver(ToRecord(options->options.layout), out);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Compiling
 
@@ -327,6 +396,12 @@ ps1x_status ps1x_result_reflection(const ps1x_compile_result* result, ps1x_refle
   full.output_location = r.output_location;
   full.writes_depth = r.writes_depth;
   full.discards = r.discards;
+  full.has_push_constants = r.has_push_constants;
+  full.constants_in_push_constants = r.constants_in_push_constants;
+  full.bump_in_push_constants = r.bump_in_push_constants;
+  full.push_constant_offset = r.push_constant_offset;
+  full.push_constant_size = r.push_constant_size;
+  full.output = ps1x_output_conversion(r.output);
   return Deliver(full, out);
 }
 
@@ -380,6 +455,97 @@ ps1x_status ps1x_result_input(const ps1x_compile_result* result, size_t index,
   full.location = i.location;
   full.components = i.components;
   full.read_mask = i.read_mask;
+  full.flat = i.flat;
+  return Deliver(full, out);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The vertex side
+
+ps1x_vertex_shader* ps1x_vertex_shader_create(const ps1x_compile_result* fragment,
+                                              const ps1x_vertex_outputs* outputs,
+                                              const ps1x_compile_options* options) {
+  if (!HasReflection(fragment)) return nullptr;
+  const ps1x::VertexOutputs defaults;
+  ps1x_vertex_outputs full{};
+  full.struct_size = sizeof(full);
+  full.diffuse = defaults.diffuse;
+  full.specular = defaults.specular;
+  full.flat_shading = defaults.flat_shading;
+  if (outputs && !Receive(outputs, &full)) return nullptr;
+  ps1x::VertexOutputs o;
+  o.diffuse = full.diffuse != 0;
+  o.specular = full.specular != 0;
+  o.flat_shading = full.flat_shading != 0;
+  for (size_t k = 0; k < o.texcoord_components.size(); ++k)  // a count above 4 stays one
+    o.texcoord_components[k] = uint8_t(std::min<uint32_t>(full.texcoord_components[k], 255));
+  ps1x::VertexShaderOptions vo;
+  vo.emit_spirv = OptionsOf(options).emit_spirv;
+  vo.validate_spirv = OptionsOf(options).validate_spirv;
+  ps1x::VertexInterface v = ps1x::MakePassThroughVertexShader(fragment->result.reflection, o, vo);
+  return new (std::nothrow) ps1x_vertex_shader{std::move(v)};
+}
+
+void ps1x_vertex_shader_destroy(ps1x_vertex_shader* shader) {
+  delete shader;
+}
+
+int ps1x_vertex_shader_ok(const ps1x_vertex_shader* shader) {
+  return shader && shader->vertex.ok() ? 1 : 0;
+}
+
+const char* ps1x_vertex_shader_error_code(const ps1x_vertex_shader* shader) {
+  return shader ? shader->vertex.code.c_str() : "";
+}
+
+const char* ps1x_vertex_shader_error(const ps1x_vertex_shader* shader) {
+  return shader ? shader->vertex.error.c_str() : "";
+}
+
+const char* ps1x_vertex_shader_glsl(const ps1x_vertex_shader* shader, size_t* size) {
+  return shader ? Text(shader->vertex.glsl, size) : Empty(size);
+}
+
+const uint32_t* ps1x_vertex_shader_spirv(const ps1x_vertex_shader* shader, size_t* count) {
+  if (!shader) {
+    if (count) *count = 0;
+    return nullptr;
+  }
+  return Words(shader->vertex.spirv, count);
+}
+
+size_t ps1x_vertex_shader_attribute_count(const ps1x_vertex_shader* shader) {
+  return shader ? shader->vertex.attributes.size() : 0;
+}
+
+ps1x_status ps1x_vertex_shader_attribute(const ps1x_vertex_shader* shader, size_t index,
+                                         ps1x_vertex_attribute* out) {
+  if (!shader || index >= shader->vertex.attributes.size()) return PS1X_ERROR_INVALID_ARGUMENT;
+  const ps1x::VertexAttribute& a = shader->vertex.attributes[index];
+  ps1x_vertex_attribute full{};
+  full.struct_size = sizeof(full);
+  full.name = a.name.c_str();
+  full.location = a.location;
+  full.components = a.components;
+  return Deliver(full, out);
+}
+
+size_t ps1x_vertex_shader_varying_count(const ps1x_vertex_shader* shader) {
+  return shader ? shader->vertex.varyings.size() : 0;
+}
+
+ps1x_status ps1x_vertex_shader_varying(const ps1x_vertex_shader* shader, size_t index,
+                                       ps1x_vertex_varying* out) {
+  if (!shader || index >= shader->vertex.varyings.size()) return PS1X_ERROR_INVALID_ARGUMENT;
+  const ps1x::VertexVarying& v = shader->vertex.varyings[index];
+  ps1x_vertex_varying full{};
+  full.struct_size = sizeof(full);
+  full.name = v.name.c_str();
+  full.location = v.location;
+  full.components = v.components;
+  full.flat = v.flat;
+  full.attribute = v.attribute;
+  for (size_t c = 0; c < 4; ++c) full.value[c] = v.value[c];
   return Deliver(full, out);
 }
 

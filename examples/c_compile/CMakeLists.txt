@@ -1,4 +1,5 @@
-# ps1x from C: the compile of the vulkan_renderer example's shaders through <ps1x/ps1x_c.h>.
+# ps1x from C: the compile of the vulkan_renderer example's shaders, with its resource layout
+# and vertex shader, through <ps1x/ps1x_c.h>.
 # The C API needs only the compile component (ps1x::compile).
 cmake_minimum_required(VERSION 3.25)
 # Alone (not inside the ps1x build), the example is a project of its own over an install.

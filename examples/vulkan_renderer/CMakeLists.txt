@@ -1,5 +1,7 @@
-# A Vulkan renderer of its own that draws ps1x's SPIR-V with a pipeline built from the
-# reflection and compares the pixels with ps1x::RunReference (exit 77: no Vulkan device).
+# A Vulkan renderer of its own that draws ps1x's SPIR-V behind ps1x's pass-through vertex
+# shader, with a resource layout of its own (textures in set 1, constants in push constants),
+# a pipeline built from the reflection and the vertex interface, and compares the pixels with
+# ps1x::RunReference (exit 77: no Vulkan device).
 cmake_minimum_required(VERSION 3.25)
 # Alone (not inside the ps1x build), the example is a project of its own over an install.
 if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
@@ -7,21 +9,10 @@ if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   find_package(ps1x 0.1 CONFIG REQUIRED)
 endif()
 find_package(Vulkan REQUIRED)
-find_program(PS1X_GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
-# The quad's vertex shader, compiled to a SPIR-V array (kQuadVertexShader) at build time.
-add_custom_command(
-  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/quad_vert.h
-  COMMAND ${PS1X_GLSLANG_VALIDATOR} -V --quiet --vn kQuadVertexShader
-          -o ${CMAKE_CURRENT_BINARY_DIR}/quad_vert.h ${CMAKE_CURRENT_SOURCE_DIR}/quad.vert
-  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/quad.vert
-  COMMENT "Compiling quad.vert to SPIR-V")
-
-add_executable(ps1x_example_vulkan_renderer main.cc renderer.cc
-                                            ${CMAKE_CURRENT_BINARY_DIR}/quad_vert.h)
+add_executable(ps1x_example_vulkan_renderer main.cc gpu.cc renderer.cc)
 set_target_properties(ps1x_example_vulkan_renderer PROPERTIES CXX_STANDARD 20
                                                               CXX_STANDARD_REQUIRED ON)
-target_include_directories(ps1x_example_vulkan_renderer PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(ps1x_example_vulkan_renderer PRIVATE ps1x::ps1x Vulkan::Vulkan)
 if(COMMAND ps1x_target_warnings)
   ps1x_target_warnings(ps1x_example_vulkan_renderer)

@@ -1,140 +1,20 @@
 #include "renderer.h"
 
-#include <array>
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <functional>
+#include <map>
+#include <optional>
 
-#include "quad_vert.h"  // kQuadVertexShader: quad.vert compiled to SPIR-V at build time
+#include "gpu.h"
 
 namespace example {
 namespace {
 
-// An example keeps error handling short: a failed Vulkan call ends the program.
-void Check(VkResult result, const char* what) {
-  if (result != VK_SUCCESS) {
-    std::fprintf(stderr, "%s failed: VkResult %d\n", what, int(result));
-    std::exit(1);
-  }
-}
-
-// A Vulkan info struct of type T, zeroed, with its sType.
-template <typename T>
-T Info(VkStructureType type) {
-  T info{};
-  info.sType = type;
-  return info;
-}
-
-// The objects of one draw, destroyed in reverse order of creation.
-class Cleanup {
- public:
-  ~Cleanup() {
-    for (auto it = steps_.rbegin(); it != steps_.rend(); ++it) (*it)();
-  }
-  void Add(std::function<void()> step) { steps_.push_back(std::move(step)); }
-
- private:
-  std::vector<std::function<void()>> steps_;
-};
-
-uint32_t MemoryType(const Gpu& gpu, uint32_t type_bits, VkMemoryPropertyFlags flags) {
-  VkPhysicalDeviceMemoryProperties props;
-  vkGetPhysicalDeviceMemoryProperties(gpu.physical_device, &props);
-  for (uint32_t i = 0; i < props.memoryTypeCount; ++i)
-    if ((type_bits & (1u << i)) && (props.memoryTypes[i].propertyFlags & flags) == flags) return i;
-  std::fprintf(stderr, "no suitable memory type\n");
+[[noreturn]] void Fail(const std::string& what) {
+  std::fprintf(stderr, "%s\n", what.c_str());
   std::exit(1);
-}
-
-VkDeviceMemory Allocate(const Gpu& gpu, VkMemoryRequirements req, VkMemoryPropertyFlags flags,
-                        Cleanup* cleanup) {
-  auto info = Info<VkMemoryAllocateInfo>(VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO);
-  info.allocationSize = req.size;
-  info.memoryTypeIndex = MemoryType(gpu, req.memoryTypeBits, flags);
-  VkDeviceMemory memory;
-  Check(vkAllocateMemory(gpu.device, &info, nullptr, &memory), "vkAllocateMemory");
-  cleanup->Add([&gpu, memory] { vkFreeMemory(gpu.device, memory, nullptr); });
-  return memory;
-}
-
-// A host-visible buffer holding `size` bytes, `data` copied in when given.
-struct Buffer {
-  VkBuffer buffer;
-  VkDeviceMemory memory;
-};
-Buffer CreateBuffer(const Gpu& gpu, VkDeviceSize size, VkBufferUsageFlags usage, const void* data,
-                    Cleanup* cleanup) {
-  auto info = Info<VkBufferCreateInfo>(VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO);
-  info.size = size;
-  info.usage = usage;
-  info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-  Buffer b;
-  Check(vkCreateBuffer(gpu.device, &info, nullptr, &b.buffer), "vkCreateBuffer");
-  cleanup->Add([&gpu, buffer = b.buffer] { vkDestroyBuffer(gpu.device, buffer, nullptr); });
-  VkMemoryRequirements req;
-  vkGetBufferMemoryRequirements(gpu.device, b.buffer, &req);
-  b.memory =
-      Allocate(gpu, req, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT,
-               cleanup);
-  Check(vkBindBufferMemory(gpu.device, b.buffer, b.memory, 0), "vkBindBufferMemory");
-  if (data) {
-    void* mapped;
-    Check(vkMapMemory(gpu.device, b.memory, 0, size, 0, &mapped), "vkMapMemory");
-    std::memcpy(mapped, data, size_t(size));
-    vkUnmapMemory(gpu.device, b.memory);
-  }
-  return b;
-}
-
-// A 2D RGBA8 image with a view, in device memory.
-struct Image {
-  VkImage image;
-  VkImageView view;
-};
-Image CreateImage(const Gpu& gpu, uint32_t width, uint32_t height, VkImageUsageFlags usage,
-                  Cleanup* cleanup) {
-  auto info = Info<VkImageCreateInfo>(VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO);
-  info.imageType = VK_IMAGE_TYPE_2D;
-  info.format = VK_FORMAT_R8G8B8A8_UNORM;
-  info.extent = {width, height, 1};
-  info.mipLevels = 1;
-  info.arrayLayers = 1;
-  info.samples = VK_SAMPLE_COUNT_1_BIT;
-  info.tiling = VK_IMAGE_TILING_OPTIMAL;
-  info.usage = usage;
-  info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-  Image im;
-  Check(vkCreateImage(gpu.device, &info, nullptr, &im.image), "vkCreateImage");
-  cleanup->Add([&gpu, image = im.image] { vkDestroyImage(gpu.device, image, nullptr); });
-  VkMemoryRequirements req;
-  vkGetImageMemoryRequirements(gpu.device, im.image, &req);
-  VkDeviceMemory memory = Allocate(gpu, req, 0, cleanup);
-  Check(vkBindImageMemory(gpu.device, im.image, memory, 0), "vkBindImageMemory");
-  auto view = Info<VkImageViewCreateInfo>(VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO);
-  view.image = im.image;
-  view.viewType = VK_IMAGE_VIEW_TYPE_2D;
-  view.format = info.format;
-  view.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-  Check(vkCreateImageView(gpu.device, &view, nullptr, &im.view), "vkCreateImageView");
-  cleanup->Add([&gpu, v = im.view] { vkDestroyImageView(gpu.device, v, nullptr); });
-  return im;
-}
-
-void Barrier(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayout to,
-             VkAccessFlags src_access, VkAccessFlags dst_access, VkPipelineStageFlags src,
-             VkPipelineStageFlags dst) {
-  auto b = Info<VkImageMemoryBarrier>(VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER);
-  b.srcAccessMask = src_access;
-  b.dstAccessMask = dst_access;
-  b.oldLayout = from;
-  b.newLayout = to;
-  b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  b.image = image;
-  b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-  vkCmdPipelineBarrier(cmd, src, dst, 0, 0, nullptr, 0, nullptr, 1, &b);
 }
 
 VkSamplerAddressMode AddressMode(ps1x::AddressMode mode) {
@@ -151,162 +31,155 @@ VkSamplerAddressMode AddressMode(ps1x::AddressMode mode) {
   return VK_SAMPLER_ADDRESS_MODE_REPEAT;
 }
 
-// One vertex of the quad: its position and a value for each input location 0..7.
-struct Vertex {
-  float position[2];
-  ps1x::Float4 inputs[8];
+VkFormat AttributeFormat(uint8_t components) {
+  switch (components) {
+    case 1:
+      return VK_FORMAT_R32_SFLOAT;
+    case 2:
+      return VK_FORMAT_R32G32_SFLOAT;
+    case 3:
+      return VK_FORMAT_R32G32B32_SFLOAT;
+    default:
+      return VK_FORMAT_R32G32B32A32_SFLOAT;
+  }
+}
+
+// The value the draw gives the fragment input `name` ("v0", "t3"): the DrawInputs gradient,
+// or Direct3D's default when it is unset, v0 (1, 1, 1, 1), v1 (0, 0, 0, 0), t# (0, 0, 0, 1).
+ps1x::Varying InputNamed(const ps1x::DrawInputs& in, const std::string& name) {
+  const int index = name.size() == 2 ? name[1] - '0' : -1;
+  if (name[0] == 'v' && index >= 0 && index < ps1x::kNumColors) {
+    const std::optional<ps1x::Varying>& v = in.colors[size_t(index)];
+    return v ? *v : ps1x::Varying::Constant(index == 0 ? ps1x::Float4{1, 1, 1, 1} : ps1x::Float4{});
+  }
+  if (name[0] == 't' && index >= 0 && index < ps1x::kNumTexcoords) {
+    const std::optional<ps1x::Varying>& t = in.texcoords[size_t(index)];
+    return t ? *t : ps1x::Varying::Constant({0, 0, 0, 1});
+  }
+  Fail("the vertex interface names an input " + name + " that this example does not know");
+}
+
+// The quad's vertices as the vertex interface wants them: one interleaved float record per
+// vertex with each attribute of VertexInterface::attributes at its own offset, so that the
+// attribute descriptions below are all the pipeline needs.
+struct QuadVertices {
+  std::vector<VkVertexInputAttributeDescription> attributes;
+  uint32_t stride = 0;
+  size_t count = 4;  // a triangle strip: top left, top right, bottom left, bottom right
+  std::vector<float> data;
 };
 
-// What an unset input reads (Direct3D's defaults): v0 (1, 1, 1, 1), v1 (0, 0, 0, 0), and
-// texture coordinates (0, 0, 0, 1).
-ps1x::Varying InputAt(const ps1x::DrawInputs& in, uint32_t location) {
-  if (location < 2) {
-    const auto& v = in.colors[location];
-    return v ? *v
-             : ps1x::Varying::Constant(location == 0 ? ps1x::Float4{1, 1, 1, 1}
-                                                     : ps1x::Float4{0, 0, 0, 0});
+QuadVertices MakeQuadVertices(const ps1x::VertexInterface& vi, const ps1x::DrawInputs& in) {
+  QuadVertices q;
+  std::vector<uint32_t> first_float;  // of each attribute in a vertex's record
+  for (const ps1x::VertexAttribute& a : vi.attributes) {
+    first_float.push_back(q.stride / 4);
+    q.attributes.push_back({a.location, 0, AttributeFormat(a.components), q.stride});
+    q.stride += 4u * a.components;
   }
-  const auto& t = in.texcoords[location - 2];
-  return t ? *t : ps1x::Varying::Constant({0, 0, 0, 1});
-}
-
-// The quad as a triangle strip: top left, top right, bottom left, bottom right (Vulkan's clip
-// space has y pointing down). Each input is an affine gradient, so the bottom-right corner is
-// top_right + bottom_left - top_left.
-std::array<Vertex, 4> QuadVertices(const ps1x::DrawInputs& in) {
-  std::array<Vertex, 4> v{};
-  const float xy[4][2] = {{-1, -1}, {1, -1}, {-1, 1}, {1, 1}};
-  for (int corner = 0; corner < 4; ++corner) {
-    v[corner].position[0] = xy[corner][0];
-    v[corner].position[1] = xy[corner][1];
-    for (uint32_t location = 0; location < 8; ++location) {
-      ps1x::Varying g = InputAt(in, location);
-      for (int c = 0; c < 4; ++c) {
-        float value = corner == 0   ? g.top_left[c]
-                      : corner == 1 ? g.top_right[c]
-                      : corner == 2 ? g.bottom_left[c]
-                                    : g.top_right[c] + g.bottom_left[c] - g.top_left[c];
-        v[corner].inputs[location][c] = value;
-      }
+  q.data.assign(q.count * q.stride / 4, 0.0f);
+  // Each attribute's value at the four corners. The position is in Vulkan's clip space (y
+  // down); the other attributes carry a fragment input, as the varyings say, whose gradient
+  // is affine, so that the bottom-right corner is top_right + bottom_left - top_left.
+  for (size_t i = 0; i < vi.attributes.size(); ++i) {
+    ps1x::Varying g = ps1x::Varying::Gradient({-1, -1, 0, 1}, {1, -1, 0, 1}, {-1, 1, 0, 1});
+    if (vi.attributes[i].name != "position") {
+      auto var = std::find_if(vi.varyings.begin(), vi.varyings.end(),
+                              [&](const ps1x::VertexVarying& v) { return v.attribute == int(i); });
+      if (var == vi.varyings.end()) Fail("no varying reads " + vi.attributes[i].name);
+      g = InputNamed(in, var->name);
     }
+    for (size_t corner = 0; corner < q.count; ++corner)
+      for (size_t c = 0; c < vi.attributes[i].components; ++c)
+        q.data[corner * q.stride / 4 + first_float[i] + c] =
+            corner == 0   ? g.top_left[c]
+            : corner == 1 ? g.top_right[c]
+            : corner == 2 ? g.bottom_left[c]
+                          : g.top_right[c] + g.bottom_left[c] - g.top_left[c];
   }
-  return v;
+  return q;
 }
 
-// The uniform block the reflection describes: c# at its offset, each stage's bump-environment
-// matrix and luminance parameters at theirs.
-std::vector<uint8_t> UniformData(const ps1x::Reflection& r, const ps1x::DrawInputs& in) {
-  std::vector<uint8_t> data(r.uniform_size, 0);
+// The bytes of the uniform block and of the push-constant range the reflection describes: c#
+// at its offset, each stage's bump-environment matrix and luminance parameters at theirs, in
+// the block the reflection names for each (a push-constant offset counts from the range's
+// start, push_constant_offset).
+struct ShaderData {
+  std::vector<uint8_t> uniforms;
+  std::vector<uint8_t> push;
+};
+
+ShaderData MakeShaderData(const ps1x::Reflection& r, const ps1x::DrawInputs& in) {
+  ShaderData d;
+  d.uniforms.assign(r.has_uniform_block ? r.uniform_size : 0, 0);
+  d.push.assign(r.has_push_constants ? r.push_constant_size : 0, 0);
+  auto put = [&](bool in_push, uint32_t offset, const void* bytes, size_t size) {
+    std::vector<uint8_t>& block = in_push ? d.push : d.uniforms;
+    const uint32_t base = in_push ? r.push_constant_offset : 0;
+    if (offset < base || offset - base + size > block.size())
+      Fail("the reflection puts a value outside its block");
+    std::memcpy(&block[offset - base], bytes, size);
+  };
   for (const ps1x::ConstantInfo& c : r.constants)
-    std::memcpy(&data[c.offset], in.constants[size_t(c.index)].data(), 16);
+    put(r.constants_in_push_constants, c.offset, in.constants[size_t(c.index)].data(), 16);
   for (const ps1x::StageInfo& s : r.stages) {
     const ps1x::StageBinding& b = in.stages[size_t(s.stage)];
-    if (s.bump_matrix) std::memcpy(&data[s.bump_matrix_offset], b.bumpenv.data(), 16);
+    if (s.bump_matrix) put(r.bump_in_push_constants, s.bump_matrix_offset, b.bumpenv.data(), 16);
     if (s.bump_luminance) {
       const float lum[2] = {b.lscale, b.loffset};
-      std::memcpy(&data[s.bump_luminance_offset], lum, sizeof(lum));
+      put(r.bump_in_push_constants, s.bump_luminance_offset, lum, sizeof(lum));
     }
   }
-  return data;
+  return d;
 }
 
 }  // namespace
 
-bool CreateGpu(Gpu* gpu, std::string* why) {
-  auto app = Info<VkApplicationInfo>(VK_STRUCTURE_TYPE_APPLICATION_INFO);
-  app.pApplicationName = "ps1x vulkan_renderer example";
-  app.apiVersion = VK_API_VERSION_1_0;
-  auto instance_info = Info<VkInstanceCreateInfo>(VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO);
-  instance_info.pApplicationInfo = &app;
-  if (VkResult r = vkCreateInstance(&instance_info, nullptr, &gpu->instance); r != VK_SUCCESS) {
-    *why = "vkCreateInstance failed (VkResult " + std::to_string(int(r)) + ")";
-    return false;
-  }
-  uint32_t count = 0;
-  vkEnumeratePhysicalDevices(gpu->instance, &count, nullptr);
-  std::vector<VkPhysicalDevice> devices(count);
-  vkEnumeratePhysicalDevices(gpu->instance, &count, devices.data());
-  for (VkPhysicalDevice pd : devices) {
-    uint32_t families = 0;
-    vkGetPhysicalDeviceQueueFamilyProperties(pd, &families, nullptr);
-    std::vector<VkQueueFamilyProperties> props(families);
-    vkGetPhysicalDeviceQueueFamilyProperties(pd, &families, props.data());
-    for (uint32_t f = 0; f < families && gpu->physical_device == VK_NULL_HANDLE; ++f) {
-      if (props[f].queueFlags & VK_QUEUE_GRAPHICS_BIT) {
-        gpu->physical_device = pd;
-        gpu->queue_family = f;
-      }
-    }
-  }
-  if (gpu->physical_device == VK_NULL_HANDLE) {
-    *why = "no Vulkan device with a graphics queue";
-    return false;
-  }
-  VkPhysicalDeviceProperties props;
-  vkGetPhysicalDeviceProperties(gpu->physical_device, &props);
-  gpu->name = props.deviceName;
-
-  const float priority = 1.0f;
-  auto queue = Info<VkDeviceQueueCreateInfo>(VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO);
-  queue.queueFamilyIndex = gpu->queue_family;
-  queue.queueCount = 1;
-  queue.pQueuePriorities = &priority;
-  auto device_info = Info<VkDeviceCreateInfo>(VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO);
-  device_info.queueCreateInfoCount = 1;
-  device_info.pQueueCreateInfos = &queue;
-  Check(vkCreateDevice(gpu->physical_device, &device_info, nullptr, &gpu->device),
-        "vkCreateDevice");
-  vkGetDeviceQueue(gpu->device, gpu->queue_family, 0, &gpu->queue);
-  auto pool = Info<VkCommandPoolCreateInfo>(VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO);
-  pool.queueFamilyIndex = gpu->queue_family;
-  Check(vkCreateCommandPool(gpu->device, &pool, nullptr, &gpu->command_pool),
-        "vkCreateCommandPool");
-  return true;
-}
-
-void DestroyGpu(Gpu* gpu) {
-  if (gpu->device) {
-    vkDestroyCommandPool(gpu->device, gpu->command_pool, nullptr);
-    vkDestroyDevice(gpu->device, nullptr);
-  }
-  if (gpu->instance) vkDestroyInstance(gpu->instance, nullptr);
-  *gpu = Gpu{};
-}
-
 std::vector<uint8_t> DrawQuad(const Gpu& gpu, const ps1x::CompileResult& shader,
-                              const ps1x::DrawInputs& in) {
+                              const ps1x::VertexInterface& vertex, const ps1x::DrawInputs& in) {
   const ps1x::Reflection& refl = shader.reflection;
   const uint32_t width = uint32_t(in.width), height = uint32_t(in.height);
   Cleanup cleanup;
   VkDevice dev = gpu.device;
+  if (refl.output == ps1x::OutputConversion::kNone)
+    Fail("this example draws to an RGBA8 UNORM target: compile with kUnorm8 or kSaturate");
 
-  // 1. The descriptor set layout: one combined image sampler per sampled stage and the
-  //    uniform block, at the (set, binding) the reflection gives. Every ps1x shader uses set 0.
-  std::vector<VkDescriptorSetLayoutBinding> bindings;
+  // 1. The pipeline layout: per descriptor set number the reflection uses, one combined image
+  //    sampler per sampled stage and the uniform block at their bindings (an empty layout for
+  //    a set number in between), and the fragment stage's push-constant range.
+  std::map<uint32_t, std::vector<VkDescriptorSetLayoutBinding>> bindings;
   for (const ps1x::StageInfo& s : refl.stages) {
     if (!s.sampled) continue;
-    if (s.type != ps1x::TextureType::k2d) {
-      std::fprintf(stderr, "this example binds 2D textures only\n");
-      std::exit(1);
-    }
-    bindings.push_back({s.binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
-                        VK_SHADER_STAGE_FRAGMENT_BIT, nullptr});
+    if (s.type != ps1x::TextureType::k2d) Fail("this example binds 2D textures only");
+    bindings[s.set].push_back({s.binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+                               VK_SHADER_STAGE_FRAGMENT_BIT, nullptr});
   }
   if (refl.has_uniform_block)
-    bindings.push_back({refl.uniform_binding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1,
-                        VK_SHADER_STAGE_FRAGMENT_BIT, nullptr});
-  auto set_layout_info =
-      Info<VkDescriptorSetLayoutCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO);
-  set_layout_info.bindingCount = uint32_t(bindings.size());
-  set_layout_info.pBindings = bindings.data();
-  VkDescriptorSetLayout set_layout;
-  Check(vkCreateDescriptorSetLayout(dev, &set_layout_info, nullptr, &set_layout),
-        "vkCreateDescriptorSetLayout");
-  cleanup.Add([=] { vkDestroyDescriptorSetLayout(dev, set_layout, nullptr); });
+    bindings[refl.uniform_set].push_back({refl.uniform_binding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                                          1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr});
+  const uint32_t set_count = bindings.empty() ? 0 : bindings.rbegin()->first + 1;
+  std::vector<VkDescriptorSetLayout> set_layouts(set_count);
+  for (uint32_t number = 0; number < set_count; ++number) {
+    auto it = bindings.find(number);
+    auto info =
+        Info<VkDescriptorSetLayoutCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO);
+    info.bindingCount = it == bindings.end() ? 0 : uint32_t(it->second.size());
+    info.pBindings = it == bindings.end() ? nullptr : it->second.data();
+    Check(vkCreateDescriptorSetLayout(dev, &info, nullptr, &set_layouts[number]),
+          "vkCreateDescriptorSetLayout");
+    cleanup.Add([=, l = set_layouts[number]] { vkDestroyDescriptorSetLayout(dev, l, nullptr); });
+  }
+  if (refl.has_push_constants &&
+      refl.push_constant_offset + refl.push_constant_size > gpu.max_push_constants_size)
+    Fail("the shader's push constants do not fit the device's maxPushConstantsSize");
+  const VkPushConstantRange push_range{VK_SHADER_STAGE_FRAGMENT_BIT, refl.push_constant_offset,
+                                       refl.push_constant_size};
   auto layout_info =
       Info<VkPipelineLayoutCreateInfo>(VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO);
-  layout_info.setLayoutCount = 1;
-  layout_info.pSetLayouts = &set_layout;
+  layout_info.setLayoutCount = set_count;
+  layout_info.pSetLayouts = set_layouts.data();
+  layout_info.pushConstantRangeCount = refl.has_push_constants ? 1 : 0;
+  layout_info.pPushConstantRanges = &push_range;
   VkPipelineLayout pipeline_layout;
   Check(vkCreatePipelineLayout(dev, &layout_info, nullptr, &pipeline_layout),
         "vkCreatePipelineLayout");
@@ -326,13 +199,15 @@ std::vector<uint8_t> DrawQuad(const Gpu& gpu, const ps1x::CompileResult& shader,
   attachment.stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
   attachment.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
   attachment.finalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-  // The shader writes its colour at Reflection::output_location, 0: the pass's first (and only)
-  // colour attachment.
-  VkAttachmentReference color_ref{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+  // The shader writes its colour at Reflection::output_location: that colour attachment of the
+  // subpass (the attachments before it unused).
+  std::vector<VkAttachmentReference> color_refs(
+      refl.output_location + 1, {VK_ATTACHMENT_UNUSED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL});
+  color_refs.back().attachment = 0;
   VkSubpassDescription subpass{};
   subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
-  subpass.colorAttachmentCount = 1;
-  subpass.pColorAttachments = &color_ref;
+  subpass.colorAttachmentCount = uint32_t(color_refs.size());
+  subpass.pColorAttachments = color_refs.data();
   VkSubpassDependency to_copy{};  // the copy to the host buffer waits for the pass's writes
   to_copy.srcSubpass = 0;
   to_copy.dstSubpass = VK_SUBPASS_EXTERNAL;
@@ -361,11 +236,12 @@ std::vector<uint8_t> DrawQuad(const Gpu& gpu, const ps1x::CompileResult& shader,
   Check(vkCreateFramebuffer(dev, &fb_info, nullptr, &framebuffer), "vkCreateFramebuffer");
   cleanup.Add([=] { vkDestroyFramebuffer(dev, framebuffer, nullptr); });
 
-  // 3. The pipeline: the quad's vertex shader, ps1x's SPIR-V as the fragment shader.
-  auto module = [&](const uint32_t* words, size_t count) {
+  // 3. The pipeline: ps1x's pass-through vertex shader, reading the attributes of the vertex
+  //    interface, and ps1x's fragment shader.
+  auto module = [&](const std::vector<uint32_t>& words) {
     auto info = Info<VkShaderModuleCreateInfo>(VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO);
-    info.codeSize = count * sizeof(uint32_t);
-    info.pCode = words;
+    info.codeSize = words.size() * sizeof(uint32_t);
+    info.pCode = words.data();
     VkShaderModule m;
     Check(vkCreateShaderModule(dev, &info, nullptr, &m), "vkCreateShaderModule");
     cleanup.Add([=] { vkDestroyShaderModule(dev, m, nullptr); });
@@ -374,24 +250,20 @@ std::vector<uint8_t> DrawQuad(const Gpu& gpu, const ps1x::CompileResult& shader,
   VkPipelineShaderStageCreateInfo stages[2]{};
   stages[0].sType = stages[1].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
   stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
-  stages[0].module = module(kQuadVertexShader, sizeof(kQuadVertexShader) / sizeof(uint32_t));
+  stages[0].module = module(vertex.spirv);
   stages[0].pName = "main";
   stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
-  stages[1].module = module(shader.spirv.data(), shader.spirv.size());
+  stages[1].module = module(shader.spirv);
   stages[1].pName = "main";
 
-  VkVertexInputBindingDescription vertex_binding{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
-  std::vector<VkVertexInputAttributeDescription> attributes;
-  attributes.push_back({0, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(Vertex, position)});
-  for (uint32_t location = 0; location < 8; ++location)
-    attributes.push_back({location + 1, 0, VK_FORMAT_R32G32B32A32_SFLOAT,
-                          uint32_t(offsetof(Vertex, inputs) + location * sizeof(ps1x::Float4))});
+  QuadVertices vertices = MakeQuadVertices(vertex, in);
+  VkVertexInputBindingDescription vertex_binding{0, vertices.stride, VK_VERTEX_INPUT_RATE_VERTEX};
   auto vertex_input = Info<VkPipelineVertexInputStateCreateInfo>(
       VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO);
   vertex_input.vertexBindingDescriptionCount = 1;
   vertex_input.pVertexBindingDescriptions = &vertex_binding;
-  vertex_input.vertexAttributeDescriptionCount = uint32_t(attributes.size());
-  vertex_input.pVertexAttributeDescriptions = attributes.data();
+  vertex_input.vertexAttributeDescriptionCount = uint32_t(vertices.attributes.size());
+  vertex_input.pVertexAttributeDescriptions = vertices.attributes.data();
   auto assembly = Info<VkPipelineInputAssemblyStateCreateInfo>(
       VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO);
   assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP;
@@ -411,13 +283,14 @@ std::vector<uint8_t> DrawQuad(const Gpu& gpu, const ps1x::CompileResult& shader,
   auto multisample = Info<VkPipelineMultisampleStateCreateInfo>(
       VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO);
   multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
-  VkPipelineColorBlendAttachmentState blend{};
-  blend.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
-                         VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+  std::vector<VkPipelineColorBlendAttachmentState> blend(color_refs.size());
+  for (VkPipelineColorBlendAttachmentState& b : blend)
+    b.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
+                       VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
   auto blend_state = Info<VkPipelineColorBlendStateCreateInfo>(
       VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO);
-  blend_state.attachmentCount = 1;
-  blend_state.pAttachments = &blend;
+  blend_state.attachmentCount = uint32_t(blend.size());
+  blend_state.pAttachments = blend.data();
   auto pipeline_info =
       Info<VkGraphicsPipelineCreateInfo>(VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO);
   pipeline_info.stageCount = 2;
@@ -435,18 +308,20 @@ std::vector<uint8_t> DrawQuad(const Gpu& gpu, const ps1x::CompileResult& shader,
         "vkCreateGraphicsPipelines");
   cleanup.Add([=] { vkDestroyPipeline(dev, pipeline, nullptr); });
 
-  // 4. The resources: the quad's vertices, the uniform block, the textures with their samplers.
-  std::array<Vertex, 4> vertices = QuadVertices(in);
-  Buffer vertex_buffer = CreateBuffer(gpu, sizeof(vertices), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
-                                      vertices.data(), &cleanup);
-  std::vector<uint8_t> uniforms = UniformData(refl, in);
-  Buffer uniform_buffer{VK_NULL_HANDLE, VK_NULL_HANDLE};
+  // 4. The resources: the quad's vertices, the uniform block and push constants, the textures
+  //    with their samplers.
+  Buffer vertex_buffer =
+      CreateBuffer(gpu, vertices.data.size() * sizeof(float), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
+                   vertices.data.data(), &cleanup);
+  const ShaderData data = MakeShaderData(refl, in);
+  const std::vector<uint8_t>& push = data.push;
+  Buffer uniform_buffer;
   if (refl.has_uniform_block)
-    uniform_buffer = CreateBuffer(gpu, uniforms.size(), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
-                                  uniforms.data(), &cleanup);
+    uniform_buffer = CreateBuffer(gpu, data.uniforms.size(), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                                  data.uniforms.data(), &cleanup);
 
   struct Texture {
-    uint32_t binding;
+    uint32_t set, binding;
     Image image;
     Buffer staging;
     uint32_t width, height;
@@ -457,12 +332,12 @@ std::vector<uint8_t> DrawQuad(const Gpu& gpu, const ps1x::CompileResult& shader,
     if (!s.sampled) continue;
     const ps1x::StageBinding& b = in.stages[size_t(s.stage)];
     if (!b.texture || b.texture->format != ps1x::TexelFormat::kRgba8) {
-      std::fprintf(stderr, "stage %d needs an RGBA8 texture in this example\n", s.stage);
-      std::exit(1);
+      Fail("stage " + std::to_string(s.stage) + " needs an RGBA8 texture in this example");
     }
     std::vector<uint8_t> texels(b.texture->codes.size());
     for (size_t i = 0; i < texels.size(); ++i) texels[i] = uint8_t(b.texture->codes[i]);
     Texture t;
+    t.set = s.set;
     t.binding = s.binding;
     t.width = uint32_t(b.texture->width);
     t.height = uint32_t(b.texture->height);
@@ -485,33 +360,36 @@ std::vector<uint8_t> DrawQuad(const Gpu& gpu, const ps1x::CompileResult& shader,
   Buffer readback = CreateBuffer(gpu, VkDeviceSize(width) * height * 4,
                                  VK_BUFFER_USAGE_TRANSFER_DST_BIT, nullptr, &cleanup);
 
-  // 5. The descriptor set.
+  // 5. One descriptor set per set number that has bindings.
   std::vector<VkDescriptorPoolSize> sizes;
   if (!textures.empty())
     sizes.push_back({VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, uint32_t(textures.size())});
   if (refl.has_uniform_block) sizes.push_back({VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1});
-  VkDescriptorSet set = VK_NULL_HANDLE;
-  if (!sizes.empty()) {
+  std::map<uint32_t, VkDescriptorSet> sets;
+  if (!bindings.empty()) {
     auto pool_info =
         Info<VkDescriptorPoolCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO);
-    pool_info.maxSets = 1;
+    pool_info.maxSets = uint32_t(bindings.size());
     pool_info.poolSizeCount = uint32_t(sizes.size());
     pool_info.pPoolSizes = sizes.data();
     VkDescriptorPool pool;
     Check(vkCreateDescriptorPool(dev, &pool_info, nullptr, &pool), "vkCreateDescriptorPool");
     cleanup.Add([=] { vkDestroyDescriptorPool(dev, pool, nullptr); });
-    auto alloc = Info<VkDescriptorSetAllocateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO);
-    alloc.descriptorPool = pool;
-    alloc.descriptorSetCount = 1;
-    alloc.pSetLayouts = &set_layout;
-    Check(vkAllocateDescriptorSets(dev, &alloc, &set), "vkAllocateDescriptorSets");
+    for (const auto& entry : bindings) {
+      auto alloc =
+          Info<VkDescriptorSetAllocateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO);
+      alloc.descriptorPool = pool;
+      alloc.descriptorSetCount = 1;
+      alloc.pSetLayouts = &set_layouts[entry.first];
+      Check(vkAllocateDescriptorSets(dev, &alloc, &sets[entry.first]), "vkAllocateDescriptorSets");
+    }
     std::vector<VkDescriptorImageInfo> image_infos(textures.size());
     std::vector<VkWriteDescriptorSet> writes;
     for (size_t i = 0; i < textures.size(); ++i) {
       image_infos[i] = {textures[i].sampler, textures[i].image.view,
                         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
       auto w = Info<VkWriteDescriptorSet>(VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET);
-      w.dstSet = set;
+      w.dstSet = sets[textures[i].set];
       w.dstBinding = textures[i].binding;
       w.descriptorCount = 1;
       w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
@@ -521,7 +399,7 @@ std::vector<uint8_t> DrawQuad(const Gpu& gpu, const ps1x::CompileResult& shader,
     VkDescriptorBufferInfo buffer_info{uniform_buffer.buffer, 0, refl.uniform_size};
     if (refl.has_uniform_block) {
       auto w = Info<VkWriteDescriptorSet>(VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET);
-      w.dstSet = set;
+      w.dstSet = sets[refl.uniform_set];
       w.dstBinding = refl.uniform_binding;
       w.descriptorCount = 1;
       w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
@@ -566,12 +444,15 @@ std::vector<uint8_t> DrawQuad(const Gpu& gpu, const ps1x::CompileResult& shader,
   pass_begin.pClearValues = &clear;
   vkCmdBeginRenderPass(cmd, &pass_begin, VK_SUBPASS_CONTENTS_INLINE);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-  if (set != VK_NULL_HANDLE)
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout, 0, 1, &set, 0,
-                            nullptr);
+  for (const auto& [number, set] : sets)  // each at its own set number
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout, number, 1, &set,
+                            0, nullptr);
+  if (refl.has_push_constants)
+    vkCmdPushConstants(cmd, pipeline_layout, VK_SHADER_STAGE_FRAGMENT_BIT,
+                       refl.push_constant_offset, refl.push_constant_size, push.data());
   VkDeviceSize offset = 0;
   vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer.buffer, &offset);
-  vkCmdDraw(cmd, 4, 1, 0, 0);
+  vkCmdDraw(cmd, uint32_t(vertices.count), 1, 0, 0);
   vkCmdEndRenderPass(cmd);
   VkBufferImageCopy copy{};
   copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};

@@ -206,6 +206,7 @@ ShaderKey ShaderKey::Of(const CompileOptions& o) noexcept {
                 std::to_string(l.input_location_base) + " flat=" + std::to_string(l.flat_colors) +
                 " output=" + std::to_string(int(l.output)));
     }
+    if (!o.optimize) Field(t, "optimize", "0");  // the default adds nothing
     key.hash_ = api::Hash64(t);
   } catch (...) {
     // Out of memory: an empty key, which no compile result is ever stored under.

@@ -7,6 +7,7 @@
 #include "backend/glsl/writer.h"
 #include "backend/reflection.h"
 #include "backend/spirv/compiler.h"
+#include "frontend/bytecode/input.h"
 #include "frontend/bytecode/reader.h"
 #include "frontend/bytecode/writer.h"
 #include "frontend/diagnostics.h"
@@ -196,11 +197,13 @@ CompileResult Finish(std::shared_ptr<const SourceFile> file, std::optional<ir::P
   }
   auto shader = std::make_shared<Shader>();
   shader->layout = options.layout;
+  shader->optimize = options.optimize;
   shader->source = file;
   shader->program = std::move(*parsed);
   const ir::Program& program = shader->program;
   result.version_code = program.version.code();
-  if (bytecode::EncodingProblem(program).empty()) result.bytecode = bytecode::Write(program);
+  result.bytecode_error = bytecode::EncodingProblem(program);
+  if (result.bytecode_error.empty()) result.bytecode = bytecode::Write(program);
   if (options.skip_validation && options.emit_glsl) {
     diags.AddError(program.version_span, kSkippedValidation,
                    "a program read with skip_validation cannot be translated; turn emit_glsl "
@@ -257,6 +260,7 @@ CompileResult Finish(std::shared_ptr<const SourceFile> file, std::optional<ir::P
     glsl_options.model = shader->model;
     glsl_options.variant = shader->variant;
     glsl_options.layout = layout;
+    glsl_options.optimize = options.optimize;
     std::optional<glsl::Output> generated = glsl::Generate(program, glsl_options, diags);
     if (!generated) {
       FillDiagnostics(*file, diags, &result);
@@ -336,6 +340,51 @@ CompileResult CompileBytecode(std::span<const std::byte> bytes, std::string_view
   });
 }
 
+CompileResult CompileInput(std::string_view contents, std::string_view file_name,
+                           InputFormat format, const CompileOptions& options) noexcept {
+  return GuardCompile(file_name, [&] {
+    bytecode::CompiledInput input =
+        bytecode::CompileInput(std::string(file_name), std::string(contents),
+                               static_cast<bytecode::InputFormat>(format), ToFrontend(options));
+    int version = 0;
+    if (input.program) {
+      version = input.program->version.code();
+    } else if (input.format == bytecode::InputFormat::kText) {
+      version = VersionOfText(*input.file);
+    } else if (input.format == bytecode::InputFormat::kBytecode) {
+      if (contents.size() >= 4 && contents.size() % 4 == 0)
+        version = VersionOfToken(
+            uint32_t(uint8_t(contents[0])) | uint32_t(uint8_t(contents[1])) << 8 |
+            uint32_t(uint8_t(contents[2])) << 16 | uint32_t(uint8_t(contents[3])) << 24);
+    } else {
+      SourceFile hex{std::string(file_name), std::string(contents)};
+      Diagnostics scratch;
+      std::vector<uint32_t> tokens = bytecode::ParseHexList(hex, scratch);
+      if (!tokens.empty()) version = VersionOfToken(tokens[0]);
+    }
+    CompileResult result =
+        Finish(input.file, std::move(input.program), input.diagnostics, options, version);
+    for (bytecode::Comment& c : input.comments) result.comments.push_back(std::move(c.payload));
+    return result;
+  });
+}
+
+std::string BytecodeHex(std::span<const uint32_t> tokens) noexcept {
+  return api::Guard([] { return std::string("printing a token stream"); },
+                    [&] {
+                      return bytecode::ToHex({tokens.begin(), tokens.end()});
+                    },
+                    [](api::Failure) { return std::string(); }, [] { return std::string(); });
+}
+
+std::string BytecodeBytes(std::span<const uint32_t> tokens) noexcept {
+  return api::Guard([] { return std::string("writing a token stream"); },
+                    [&] {
+                      return bytecode::ToBytes({tokens.begin(), tokens.end()});
+                    },
+                    [](api::Failure) { return std::string(); }, [] { return std::string(); });
+}
+
 std::optional<std::string> DisassembleSpirv(const std::vector<uint32_t>& words,
                                             std::string* error) noexcept {
   return api::Guard([] { return std::string("disassembling SPIR-V"); },
@@ -411,5 +460,8 @@ backend::Layout FromPublic(const ResourceLayout& l) {
 }  // namespace ps1x
 
 static_assert(int(ps1x::OutputConversion::kNone) == int(ps1x::backend::OutputConversion::kNone));
+static_assert(int(ps1x::InputFormat::kHex) == int(ps1x::bytecode::InputFormat::kHex) &&
+              int(ps1x::InputFormat::kBytecode) == int(ps1x::bytecode::InputFormat::kBytecode) &&
+              int(ps1x::InputFormat::kText) == int(ps1x::bytecode::InputFormat::kText));
 static_assert(int(ps1x::OutputConversion::kSaturate) ==
               int(ps1x::backend::OutputConversion::kSaturate));

@@ -31,6 +31,7 @@ class Shader {
   NumericModel model;
   backend::SamplerVariant variant;
   ResourceLayout layout;                          ///< CompileOptions::layout (SaveCompiled)
+  bool optimize = true;                           ///< CompileOptions::optimize (SaveCompiled)
   std::optional<backend::Reflection> reflection;  ///< when GLSL was generated
   std::vector<uint32_t> spirv;                    ///< when SPIR-V was generated
 };

@@ -106,6 +106,7 @@ struct Saved {
   std::array<TextureType, kNumStages> types{};
   std::array<uint8_t, kNumStages> projected{};
   ResourceLayout layout;
+  bool optimize = true;
   bool has_glsl = false;
   bool has_spirv = false;
   std::string ir, glsl, reflection_json, diagnostics;
@@ -133,6 +134,7 @@ std::optional<Saved> Read(std::span<const std::byte> data, std::string* why) {
   }
   for (uint8_t& p : s.projected) p = r.U8();
   s.layout = GetLayout(r);
+  s.optimize = r.U8() != 0;
   s.has_glsl = r.U8() != 0;
   s.has_spirv = r.U8() != 0;
   s.ir = r.Str();
@@ -187,6 +189,7 @@ std::vector<std::byte> SaveResult(const CompileResult& result) {
   for (TextureType t : shader.variant.type) w.U8(uint8_t(t));
   for (uint8_t p : shader.variant.projected) w.U8(p);
   PutLayout(w, shader.layout);
+  w.U8(shader.optimize);
   w.U8(!result.glsl.empty());
   w.U8(!result.spirv.empty());
   w.Str(result.ir);
@@ -216,6 +219,7 @@ CompileResult LoadResult(std::span<const std::byte> data, std::string_view name,
   options.texture_types = s->types;
   options.projected = s->projected;
   options.layout = s->layout;
+  options.optimize = s->optimize;
   options.emit_glsl = s->has_glsl;
   options.emit_spirv = false;
   CompileResult r = Compile(s->ir, name, options);

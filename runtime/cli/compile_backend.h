@@ -1,38 +1,29 @@
-// The part of `ps1x compile` that needs the GLSL/SPIR-V backend. The compile command parses
-// and validates the shader, writes `--emit ir` itself, and hands everything else to
-// EmitBackend.
+// The part of `ps1x compile` after the front end: the per-stage options of the GLSL backend
+// (--sampler, --projected) and the outputs that need the backend (--emit glsl|spirv|spirv-asm,
+// --reflect), all through the public API.
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "frontend/ir/program.h"
-#include "frontend/source.h"
+#include "ps1x/ps1x_compile.h"
 
 namespace ps1x::cli {
 
 enum class EmitKind { kIr, kGlsl, kSpirv, kSpirvAsm, kBytecode, kBytecodeHex };
 
-struct CompileBackendRequest {
-  /// What to write to `output_path`. For kIr, kBytecode and kBytecodeHex the compile command
-  /// has already written the output, and only the reflection (if asked for) remains to be done.
-  EmitKind emit = EmitKind::kGlsl;
-  std::string output_path;  ///< empty: standard output
-  /// The `--precision` text as given (empty: the per-version default). The compile command
-  /// has checked that it resolves for the program's version.
-  std::string precision;
-  std::string reflect_path;  ///< empty: no reflection file
-  /// `--sampler STAGE=TYPE` values as given (TYPE 1d, 2d, 3d or cube; default 2d).
-  std::vector<std::string> samplers;
-  /// `--projected STAGE=COUNT` values as given (COUNT 0, 2, 3 or 4; default 0).
-  std::vector<std::string> projected;
-  /// `--no-optimize` turns this off: every register write keeps the model's whole Store.
-  bool optimize = true;
-};
+/// Sets the texture types and projections of `options` from `--sampler STAGE=TYPE` (TYPE 1d,
+/// 2d, 3d or cube) and `--projected STAGE=COUNT` (COUNT 0, 2, 3 or 4) values. Returns "" or
+/// the message (without the "ps1x: error: " prefix) of the first value that is wrong; the
+/// values before it are set.
+std::string ParseStageOptions(const std::vector<std::string>& samplers,
+                              const std::vector<std::string>& projected, CompileOptions* options);
 
-/// Lowers `program` (valid, from `source`) and writes what `request` asks for. Prints any
-/// message to stderr and returns the process exit code (commands.h ExitCode).
-int EmitBackend(const ir::Program& program, const SourceFile& source,
-                const CompileBackendRequest& request);
+/// Writes what needs the backend from `result` (compiled with GLSL, and SPIR-V for kSpirv and
+/// kSpirvAsm): the `emit` output to `output_path` (nothing for kIr, kBytecode and
+/// kBytecodeHex, which the compile command writes) and the reflection to `reflect_path` when
+/// it is not empty. Prints any message to stderr and returns the exit code (commands.h).
+int EmitBackend(const CompileResult& result, EmitKind emit, const std::string& output_path,
+                const std::string& reflect_path);
 
 }  // namespace ps1x::cli

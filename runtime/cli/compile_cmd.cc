@@ -12,20 +12,14 @@
 // (`ps1x: error: cannot read 'X': reason`).
 #include <CLI/CLI.hpp>
 
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
-#include "frontend/bytecode/input.h"
-#include "frontend/bytecode/writer.h"
-#include "frontend/frontend.h"
-#include "frontend/ir/printer.h"
-#include "frontend/semantics/numeric_model.h"
-#include "frontend/source.h"
+#include "ps1x/ps1x_compile.h"
 #include "runtime/cli/commands.h"
 #include "runtime/cli/compile_backend.h"
 #include "runtime/cli/output.h"
@@ -33,7 +27,7 @@
 namespace ps1x::cli {
 namespace {
 
-struct CompileOptions {
+struct CompileCommandOptions {
   std::string shader;
   std::string output;
   EmitKind emit = EmitKind::kIr;
@@ -41,7 +35,7 @@ struct CompileOptions {
   std::string reflect;
   std::vector<std::string> samplers;
   std::vector<std::string> projected;
-  bytecode::InputFormat input_format = bytecode::InputFormat::kAuto;
+  InputFormat input_format = InputFormat::kAuto;
   bool skip_validation = false;
   bool no_optimize = false;
   std::vector<std::string> defines;       // -D NAME[=VALUE]
@@ -49,7 +43,7 @@ struct CompileOptions {
 };
 
 // `NAME[=VALUE]` of -D: NAME alone defines it as 1, as the C preprocessor does.
-bool ParseDefine(const std::string& arg, MacroDefinition* out) {
+bool ParseDefine(const std::string& arg, MacroDefine* out) {
   size_t eq = arg.find('=');
   out->name = arg.substr(0, eq);
   out->value = eq == std::string::npos ? "1" : arg.substr(eq + 1);
@@ -60,72 +54,84 @@ bool ParseDefine(const std::string& arg, MacroDefinition* out) {
   return true;
 }
 
-int RunCompile(const CompileOptions& o) {
+// E5001: the precision text does not resolve for the shader's version.
+bool HasInvalidPrecision(const CompileResult& r) {
+  for (const Message& m : r.messages)
+    if (m.code == "E5001") return true;
+  return false;
+}
+
+int RunCompile(const CompileCommandOptions& o) {
   std::string text;
   if (!ReadCommandLineFile(o.shader, &text)) return kExitUsage;
-  if (o.skip_validation && (o.emit == EmitKind::kGlsl || o.emit == EmitKind::kSpirv ||
-                            o.emit == EmitKind::kSpirvAsm || !o.reflect.empty())) {
+  const bool backend = o.emit == EmitKind::kGlsl || o.emit == EmitKind::kSpirv ||
+                       o.emit == EmitKind::kSpirvAsm || !o.reflect.empty();
+  if (o.skip_validation && backend) {
     std::fprintf(stderr,
                  "ps1x: error: --skip-validation leaves the shader unchecked, so only --emit ir, "
                  "bytecode and bytecode-hex accept it (not glsl, spirv, spirv-asm or --reflect)\n");
     return kExitUsage;
   }
-  FrontendOptions frontend;
-  frontend.skip_validation = o.skip_validation;
+  CompileOptions options;
+  options.skip_validation = o.skip_validation;
   for (const std::string& d : o.defines) {
-    MacroDefinition def;
+    MacroDefine def;
     if (!ParseDefine(d, &def)) {
       std::fprintf(stderr, "ps1x: error: invalid -D '%s': expected NAME or NAME=VALUE\n",
                    d.c_str());
       return kExitUsage;
     }
-    frontend.preprocess.defines.push_back(def);
+    options.defines.push_back(def);
   }
-  frontend.preprocess.include_dirs = o.include_dirs;
-  bytecode::CompiledInput input = bytecode::CompileInput(o.shader == "-" ? "<stdin>" : o.shader,
-                                                         std::move(text), o.input_format, frontend);
-  std::fputs(input.Format().c_str(), stderr);
-  if (!input.program) return kExitInvalidInput;
-  const ir::Program& program = *input.program;
-  const SourceFile& source = *input.file;
+  options.include_dirs = o.include_dirs;
+  if (!o.precision.empty()) options.precision = o.precision;
+  options.optimize = !o.no_optimize;
+  // A bad --sampler or --projected is reported once the shader has been read and the outputs
+  // that need no backend are written.
+  const std::string stage_error = ParseStageOptions(o.samplers, o.projected, &options);
+  options.emit_glsl = backend && stage_error.empty();
+  options.emit_spirv = o.emit == EmitKind::kSpirv || o.emit == EmitKind::kSpirvAsm;
+  const std::string name = o.shader == "-" ? "<stdin>" : o.shader;
+  CompileResult r = CompileInput(text, name, o.input_format, options);
 
-  if (!o.precision.empty()) {
-    if (Result<NumericModel> model = ResolveNumericModel(o.precision, program.version.code());
-        !model) {
-      std::fprintf(stderr, "ps1x: error: invalid --precision '%s': %s\n", o.precision.c_str(),
-                   model.error().message.c_str());
-      return kExitUsage;
-    }
+  if (!r.ok() && HasInvalidPrecision(r)) {
+    // The front end's own messages, then the precision as a usage error.
+    CompileOptions front = options;
+    front.precision = "default";
+    front.emit_glsl = false;
+    std::fputs(CompileInput(text, name, o.input_format, front).diagnostics.c_str(), stderr);
+    std::string why;
+    ResolvePrecision(o.precision, r.version_code, &why);
+    std::fprintf(stderr, "ps1x: error: invalid --precision '%s': %s\n", o.precision.c_str(),
+                 why.c_str());
+    return kExitUsage;
   }
-  if (o.emit == EmitKind::kBytecode || o.emit == EmitKind::kBytecodeHex) {
-    if (std::string why = bytecode::EncodingProblem(program); !why.empty()) {
-      std::fprintf(stderr, "%s: error: %s\n", source.name().c_str(), why.c_str());
-      return kExitInvalidInput;
-    }
+  std::fputs(r.diagnostics.c_str(), stderr);
+  if (!r.ok()) return kExitInvalidInput;
+  if ((o.emit == EmitKind::kBytecode || o.emit == EmitKind::kBytecodeHex) &&
+      !r.bytecode_error.empty()) {
+    std::fprintf(stderr, "%s: error: %s\n", name.c_str(), r.bytecode_error.c_str());
+    return kExitInvalidInput;
   }
   if (o.emit == EmitKind::kIr || o.emit == EmitKind::kBytecode ||
       o.emit == EmitKind::kBytecodeHex) {
-    std::string out = o.emit == EmitKind::kIr         ? ir::Print(program)
-                      : o.emit == EmitKind::kBytecode ? bytecode::ToBytes(bytecode::Write(program))
-                                                      : bytecode::ToHex(bytecode::Write(program));
+    std::string out = o.emit == EmitKind::kIr         ? r.ir
+                      : o.emit == EmitKind::kBytecode ? BytecodeBytes(r.bytecode)
+                                                      : BytecodeHex(r.bytecode);
     if (!WriteOutput(o.output, out)) return kExitUsage;
     if (o.reflect.empty()) return kExitOk;
   }
-  CompileBackendRequest request;
-  request.emit = o.emit;
-  request.output_path = o.output;
-  request.precision = o.precision;
-  request.reflect_path = o.reflect;
-  request.samplers = o.samplers;
-  request.projected = o.projected;
-  request.optimize = !o.no_optimize;
-  return EmitBackend(program, source, request);
+  if (!stage_error.empty()) {
+    std::fprintf(stderr, "ps1x: error: %s\n", stage_error.c_str());
+    return kExitUsage;
+  }
+  return EmitBackend(r, o.emit, o.output, o.reflect);
 }
 
 }  // namespace
 
 Action AddCompileCommand(CLI::App& root) {
-  auto options = std::make_shared<CompileOptions>();
+  auto options = std::make_shared<CompileCommandOptions>();
   CLI::App* cmd = root.add_subcommand(
       "compile", "Parse and validate a ps.1.x shader and print it as IR, GLSL or SPIR-V");
   cmd->add_option("SHADER", options->shader,
@@ -143,10 +149,9 @@ Action AddCompileCommand(CLI::App& root) {
                   "spirv-asm, bytecode (the D3D8 token stream, little-endian binary) or "
                   "bytecode-hex (the tokens as a C array body)")
       ->transform(CLI::CheckedTransformer(kinds, CLI::ignore_case));
-  const std::map<std::string, bytecode::InputFormat> formats = {
-      {"text", bytecode::InputFormat::kText},
-      {"bytecode", bytecode::InputFormat::kBytecode},
-      {"hex", bytecode::InputFormat::kHex}};
+  const std::map<std::string, InputFormat> formats = {{"text", InputFormat::kText},
+                                                      {"bytecode", InputFormat::kBytecode},
+                                                      {"hex", InputFormat::kHex}};
   cmd->add_option("--input-format", options->input_format,
                   "read SHADER as text, bytecode (a binary token stream) or hex (a C-style "
                   "list of 32-bit hex tokens); default: recognised by content")

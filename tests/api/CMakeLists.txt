@@ -4,6 +4,8 @@ ps1x_add_test(api_test SOURCES api_test.cc LIBS ps1x::ps1x)
 ps1x_add_test(api_edges_test SOURCES edges_test.cc LIBS ps1x::ps1x)
 ps1x_add_test(api_no_vulkan_test SOURCES no_vulkan_test.cc LIBS ps1x::ps1x)
 ps1x_add_test(api_cache_test SOURCES cache_test.cc LIBS ps1x::ps1x)
+# CompileInput, the token-stream texts, bytecode_error and CompileOptions::optimize.
+ps1x_add_test(api_compile_input_test SOURCES compile_input_test.cc LIBS ps1x::ps1x)
 # <ps1x/ps1x_pow.h>: the power-function fit, multiplier tables, emission and optimization.
 ps1x_add_test(api_pow_test SOURCES pow_test.cc LIBS ps1x::ps1x)
 # CompileOptions::layout: reflection and code per option, and RunVulkan through each layout.

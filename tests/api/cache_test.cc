@@ -119,6 +119,7 @@ TEST(ShaderKeyTest, EveryFieldThatChangesTheOutputChangesTheKey) {
   add([](auto& o) { o.emit_spirv = false; });
   add([](auto& o) { o.validate_spirv = false; });
   add([](auto& o) { o.skip_validation = true; });
+  add([](auto& o) { o.optimize = false; });
   add([](auto& o) { o.layout.textures[5] = {1, 5}; });
   add([](auto& o) { o.layout.uniforms = {0, 9}; });
   add([](auto& o) { o.layout.push_constants = true; });

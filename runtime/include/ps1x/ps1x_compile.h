@@ -227,6 +227,12 @@ struct CompileOptions {
   /// skip-validation flag): only `ir` and `bytecode` are produced, and emit_glsl must be off
   /// (an unvalidated program never reaches the GLSL writer; asking for it is an error).
   bool skip_validation = false;
+
+  // Code generation
+  /// Leave out a register write's range clamp and quantization where the value analysis
+  /// proves that they cannot change the value (docs/value-analysis.md). Off (`ps1x compile
+  /// --no-optimize`): every write keeps them; the pixels are the same either way.
+  bool optimize = true;
 };
 
 /// One texture stage the shader uses: sampled, or only reading bump-environment data.
@@ -323,6 +329,11 @@ struct CompileResult {
   /// Token-stream input: the payload of each comment token, in stream order (the D3DX tools
   /// keep a constant table there); empty for text.
   std::vector<std::vector<uint32_t>> comments;
+  /// Why `bytecode` is empty although the program was read: a program read with
+  /// skip_validation that breaks the version rules may have no token stream (tex and texld
+  /// share an opcode, as do texcoord and texcrd, and the version decides which it is).
+  /// Empty when there is a token stream or no program.
+  std::string bytecode_error;
 
   bool ok() const { return errors == 0 && shader != nullptr; }
 };
@@ -342,6 +353,34 @@ PS1X_API CompileResult CompileBytecode(std::span<const uint32_t> tokens, std::st
 /// error).
 PS1X_API CompileResult CompileBytecode(std::span<const std::byte> bytes, std::string_view file_name,
                                        const CompileOptions& options = {}) noexcept;
+
+/// The forms of shader input CompileInput reads (docs/bytecode.md).
+enum class InputFormat : uint8_t {
+  kAuto,      ///< recognised by content, as below
+  kText,      ///< ps.1.x assembly (Compile)
+  kBytecode,  ///< a binary token stream, little-endian (CompileBytecode)
+  kHex,       ///< a C-style list of 32-bit hex tokens ("0xffff0101, ..."; a whole declaration
+              ///< `static const DWORD ps[] = { ... };` reads too), E6030 for a bad entry
+};
+
+/// Compiles a shader file's contents in any of its forms, with the diagnostics of the form read
+/// (text: the text; tokens: the stream's disassembly listing, or the hex text for a bad hex
+/// list). kAuto reads a binary token stream when the first little-endian token is a version
+/// token (0xFFFF01xx, and vertex shader or later versions, so that they are named as such), a
+/// hex list when the first thing after white space and comments is `0x` or `{` or a `{` is
+/// followed by `0x`, and text otherwise.
+PS1X_API CompileResult CompileInput(std::string_view contents, std::string_view file_name,
+                                    InputFormat format = InputFormat::kAuto,
+                                    const CompileOptions& options = {}) noexcept;
+
+/// A token stream as the body of a C array (`ps1x compile --emit bytecode-hex`): `0x`-prefixed
+/// lower-case 8-digit numbers separated by ", ", one line per statement (the version token,
+/// each instruction with its parameters, the end token), every line but the last ending in a
+/// comma. Empty for no tokens (or when out of memory).
+PS1X_API std::string BytecodeHex(std::span<const uint32_t> tokens) noexcept;
+
+/// A token stream as its little-endian bytes (`ps1x compile --emit bytecode`).
+PS1X_API std::string BytecodeBytes(std::span<const uint32_t> tokens) noexcept;
 
 /// SPIR-V assembly text of `words`, or nullopt with `error` set.
 PS1X_API std::optional<std::string> DisassembleSpirv(const std::vector<uint32_t>& words,

@@ -6,7 +6,8 @@
 #   among its dependencies.
 # ps1x_api (ps1x::ps1x, the file libps1x): everything else in <ps1x/ps1x.h> and
 #   <ps1x/ps1x_vulkan.h> (the reference interpreter, the Vulkan runner, scene files), and the
-#   power-function toolkit of <ps1x/ps1x_pow.h>, over ps1x_compile.
+#   power-function toolkit of <ps1x/ps1x_pow.h> and the fuzz campaign of <ps1x/ps1x_fuzz.h>,
+#   over ps1x_compile.
 #
 # Both are static libraries, or shared ones with BUILD_SHARED_LIBS, which then export only the
 # declarations marked PS1X_API (the project builds with hidden visibility, and the static
@@ -25,7 +26,7 @@ target_link_libraries(ps1x_compile
 ps1x_target_warnings(ps1x_compile)
 ps1x_no_fp_contract(ps1x_compile)
 
-add_library(ps1x_api pow.cc run.cc scenes.cc)
+add_library(ps1x_api fuzz.cc pow.cc run.cc scenes.cc)
 add_library(ps1x::ps1x ALIAS ps1x_api)
 set_target_properties(ps1x_api PROPERTIES EXPORT_NAME ps1x OUTPUT_NAME ps1x)
 target_include_directories(ps1x_api PRIVATE ${PROJECT_SOURCE_DIR})
@@ -33,7 +34,7 @@ target_link_libraries(ps1x_api
   PUBLIC ps1x_compile Vulkan::Headers
   PRIVATE ps1x_frontend ps1x_semantics ps1x_interp ps1x_scene ps1x_image ps1x_vulkan
           ps1x_vulkan_scene ps1x_compare ps1x_compare_vulkan ps1x_backend ps1x_spirv
-          ps1x_pow ps1x_pow_optimize)
+          ps1x_pow ps1x_pow_optimize ps1x_fuzz)
 ps1x_target_warnings(ps1x_api)
 ps1x_no_fp_contract(ps1x_api)
 

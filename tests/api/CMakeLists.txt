@@ -8,6 +8,8 @@ ps1x_add_test(api_cache_test SOURCES cache_test.cc LIBS ps1x::ps1x)
 ps1x_add_test(api_compile_input_test SOURCES compile_input_test.cc LIBS ps1x::ps1x)
 # <ps1x/ps1x_pow.h>: the power-function fit, multiplier tables, emission and optimization.
 ps1x_add_test(api_pow_test SOURCES pow_test.cc LIBS ps1x::ps1x)
+# <ps1x/ps1x_fuzz.h>: a short campaign on the device, the seed rule and the option checks.
+ps1x_add_test(api_fuzz_test SOURCES fuzz_test.cc LIBS ps1x::ps1x nlohmann_json::nlohmann_json)
 # CompileOptions::layout: reflection and code per option, and RunVulkan through each layout.
 ps1x_add_test(api_layout_test SOURCES layout_test.cc LIBS ps1x::ps1x)
 ps1x_add_test(api_layout_vulkan_test SOURCES layout_vulkan_test.cc LIBS ps1x::ps1x)

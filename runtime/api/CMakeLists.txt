@@ -13,7 +13,7 @@
 # declarations marked PS1X_API (the project builds with hidden visibility, and the static
 # libraries linked in, glslang's included, keep their symbols to themselves). Their public
 # interface is runtime/include alone; the libraries they wrap are private link dependencies.
-add_library(ps1x_compile c_api.cc cache.cc cache_format.cc compile.cc profile.cc saved.cc
+add_library(ps1x_compile c_api.cc cache.cc cache_format.cc compile.cc files.cc profile.cc saved.cc
                          vertex.cc)
 add_library(ps1x::compile ALIAS ps1x_compile)
 set_target_properties(ps1x_compile PROPERTIES EXPORT_NAME compile)
@@ -26,7 +26,7 @@ target_link_libraries(ps1x_compile
 ps1x_target_warnings(ps1x_compile)
 ps1x_no_fp_contract(ps1x_compile)
 
-add_library(ps1x_api fuzz.cc pow.cc run.cc scenes.cc)
+add_library(ps1x_api checks.cc devices.cc fuzz.cc pow.cc run.cc scenes.cc)
 add_library(ps1x::ps1x ALIAS ps1x_api)
 set_target_properties(ps1x_api PROPERTIES EXPORT_NAME ps1x OUTPUT_NAME ps1x)
 target_include_directories(ps1x_api PRIVATE ${PROJECT_SOURCE_DIR})

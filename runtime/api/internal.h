@@ -4,6 +4,7 @@
 
 #include <exception>
 #include <memory>
+#include <mutex>
 #include <new>
 #include <optional>
 #include <string>
@@ -20,6 +21,7 @@
 
 namespace ps1x::vulkan {
 class Context;
+struct DeviceListing;
 }  // namespace ps1x::vulkan
 
 namespace ps1x {
@@ -39,6 +41,7 @@ class Shader {
 class Device {
  public:
   std::unique_ptr<vulkan::Context> context;
+  std::mutex mutex;  ///< held while a call draws on the device (calls from threads serialize)
   ~Device();
 };
 
@@ -105,6 +108,9 @@ bool MakeStages(const Shader& shader, const DrawInputs& inputs, tex::StageArray*
 
 /// The public frame of an interpreter output (rgba8 flattened to 4 bytes a pixel).
 Frame ToFrame(interp::Output&& out);
+
+/// The public listing of a device.
+DeviceListing ToPublic(const vulkan::DeviceListing& d);
 
 /// "<name> (<driver>)" of a context's device.
 std::string DeviceName(const vulkan::Context& context);

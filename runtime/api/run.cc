@@ -2,6 +2,7 @@
 // Vulkan device, and the Device objects.
 #include <cmath>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <utility>
@@ -16,6 +17,7 @@
 #include "runtime/vulkan/context.h"
 #include "runtime/vulkan/draw.h"
 #include "runtime/vulkan/reflection_request.h"
+#include "runtime/vulkan/scene_draw.h"
 
 namespace ps1x {
 namespace {
@@ -306,6 +308,14 @@ DeviceResult CreateDeviceUnguarded(const DeviceOptions& options) {
   vulkan::ContextOptions context_options;
   context_options.validation = options.validation;
   context_options.device_index = options.device_index;
+  if (!options.selection.empty()) {
+    if (Status parsed = vulkan::ParseDeviceSelection(options.selection, &context_options);
+        !parsed) {
+      r.status = RunStatus::kInvalidInput;
+      r.error = parsed.error().message;
+      return r;
+    }
+  }
   auto created = vulkan::Context::Create(context_options);
   if (!created) {
     r.status = api::RunStatusOf(created.error().kind);
@@ -364,6 +374,8 @@ DeviceDescription DescribeDevice(const Device& device) noexcept {
                       d.validation = device.context->validation_enabled();
                       d.validation_errors = device.context->validation_errors();
                       d.validation_warnings = device.context->validation_warnings();
+                      d.listing = api::ToPublic(vulkan::ListingOf(info));
+                      d.summary = vulkan::DescribeDevice(vulkan::ListingOf(info));
                       return d;
                     },
                     [&](api::Failure) { return empty(); }, empty);
@@ -380,6 +392,7 @@ namespace {
 RunResult RunVulkanUnguarded(Device& device, const Shader& shader, const DrawInputs& in,
                              const VulkanOptions& options) {
   std::string error;
+  std::lock_guard<std::mutex> lock(device.mutex);
   if (!device.context) return Fail(RunStatus::kNoDevice, "the device has been destroyed");
   if (!shader.reflection || shader.spirv.empty())
     return Fail(RunStatus::kInvalidInput,
@@ -412,7 +425,8 @@ RunResult RunVulkanUnguarded(Device& device, const Shader& shader, const DrawInp
   r.frame.depth = std::move(d.depth);
   r.notes = std::move(d.notes);
   if (d.timing)
-    r.timing = Timing{d.timing->median_ms, d.timing->min_ms, d.timing->max_ms, d.timing->runs};
+    r.timing = Timing{d.timing->median_ms, d.timing->min_ms, d.timing->max_ms, d.timing->runs,
+                      d.timing->samples_ms};
   return r;
 }
 

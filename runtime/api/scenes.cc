@@ -1,47 +1,103 @@
-// Scene-file convenience: RunScene() (reference or Vulkan) and CheckScene() (the
-// GPU-versus-reference cross-check) on a device ps1x creates or the caller's.
+// Scene files: LoadScene() and RunScene() on the reference or a Vulkan device (ps1x's own or
+// the caller's), and WriteFrameImage(). CheckScene() is in checks.cc.
+#include <algorithm>
+#include <chrono>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "ps1x/ps1x.h"
 #include "runtime/api/internal.h"
-#include "runtime/compare/cross_check.h"
-#include "runtime/compare/report.h"
+#include "runtime/api/scene_handle.h"
 #include "runtime/compare/vulkan_runner.h"
+#include "runtime/io/file_io.h"
 #include "runtime/scene/image_io.h"
 #include "runtime/scene/scene_loader.h"
 #include "runtime/vulkan/context.h"
-#include "runtime/vulkan/draw.h"
 #include "runtime/vulkan/scene_draw.h"
 
 namespace ps1x {
-namespace {
+namespace api {
 
-// Scenes load their image textures through OpenImageIO, as the command line does.
-scene::LoadOptions SceneLoadOptions() {
+scene::LoadOptions ToLoadOptions(const SceneLoadOptions& options) {
   scene::LoadOptions o;
-  o.read_image = &scene::ReadImage;
+  const int64_t max_image_pixels = options.max_image_pixels;
+  o.read_image = [max_image_pixels](const std::string& path) {
+    return scene::ReadImageWithin(path, max_image_pixels);
+  };
+  o.max_frame_pixels = options.max_frame_pixels;
   return o;
 }
 
-// The caller's device, or one created for this call into `owned`.
-vulkan::Context* ObtainContext(Device* device, DeviceResult* owned) {
-  if (device) return device->context.get();
-  *owned = CreateDevice();
-  return owned->device ? owned->device->context.get() : nullptr;
-}
+}  // namespace api
 
-SceneResult RunLoaded(scene::LoadResult loaded, const SceneOptions& options, Device* device) {
-  SceneResult r;
+namespace {
+
+SceneLoad FromLoadResult(const std::string& name, scene::LoadResult loaded) {
+  SceneLoad r;
   r.diagnostics = loaded.messages;
   if (!loaded.scene) {
     r.status = RunStatus::kInvalidInput;
     r.error = loaded.messages;
     return r;
   }
-  const scene::LoadedScene& ls = *loaded.scene;
+  auto s = std::make_shared<Scene>();
+  s->path = name;
+  s->loaded = std::move(*loaded.scene);
+  s->diagnostics = loaded.messages;
+  const scene::Scene& sc = s->loaded.scene;
+  r.info.width = sc.width;
+  r.info.height = sc.height;
+  r.info.version_code = s->loaded.program.version.code();
+  r.info.precisions = scene::ScenePrecisions(sc);
+  r.info.has_geometry = sc.geometry.has_value();
+  r.scene = std::move(s);
+  return r;
+}
+
+// Runs a call through api::Guard (out of memory: kInvalidInput; any other exception:
+// kDeviceError, as in RunReference and RunVulkan).
+template <typename Result, typename Body>
+Result GuardCall(const std::string& what, Body&& body) noexcept {
+  return api::Guard([&] { return what; }, body,
+                    [](api::Failure f) {
+                      Result r;
+                      r.status =
+                          f.out_of_memory ? RunStatus::kInvalidInput : RunStatus::kDeviceError;
+                      r.error = std::move(f.sentence);
+                      return r;
+                    },
+                    [] {
+                      Result r;
+                      r.status = RunStatus::kInvalidInput;
+                      return r;
+                    });
+}
+
+double Milliseconds(std::chrono::steady_clock::duration d) {
+  return std::chrono::duration<double, std::milli>(d).count();
+}
+
+Timing TimingOf(std::vector<double> samples) {
+  Timing t;
+  t.samples_ms = samples;
+  std::sort(samples.begin(), samples.end());
+  t.runs = uint32_t(samples.size());
+  if (samples.empty()) return t;
+  const size_t n = samples.size();
+  t.median_ms = n % 2 ? samples[n / 2] : (samples[n / 2 - 1] + samples[n / 2]) / 2.0;
+  t.min_ms = samples.front();
+  t.max_ms = samples.back();
+  return t;
+}
+
+SceneResult RunLoaded(const Scene& s, const SceneOptions& options, Device* device) {
+  SceneResult r;
+  r.diagnostics = s.diagnostics;
+  const scene::LoadedScene& ls = s.loaded;
   const std::string name =
       options.precision.empty() ? scene::ScenePrecisions(ls.scene).front() : options.precision;
   Result<NumericModel> model = ResolveNumericModel(name, ls.program.version.code());
@@ -55,24 +111,39 @@ SceneResult RunLoaded(scene::LoadResult loaded, const SceneOptions& options, Dev
   std::vector<uint8_t> covered;
   if (options.backend == Backend::kReference) {
     r.device = "reference";
-    if (Status rendered = scene::RenderReference(ls, *model, &out); !rendered) {
-      r.status = RunStatus::kInvalidInput;
-      r.error = rendered.error().message;
-      return r;
+    std::vector<double> samples;
+    for (uint32_t i = 0; i < std::max<uint32_t>(options.repeat, 1); ++i) {
+      auto t0 = std::chrono::steady_clock::now();
+      if (Status rendered = scene::RenderReference(ls, *model, &out); !rendered) {
+        r.status = RunStatus::kInvalidInput;
+        r.error = rendered.error().message;
+        return r;
+      }
+      samples.push_back(Milliseconds(std::chrono::steady_clock::now() - t0));
     }
+    if (options.repeat > 0) r.timing = TimingOf(std::move(samples));
     covered = ls.covered;
   } else {
     DeviceResult owned;
-    vulkan::Context* context = ObtainContext(device, &owned);
-    if (!context) {
-      r.status = device ? RunStatus::kNoDevice : owned.status;
-      r.error = device ? "the device has been destroyed" : owned.error;
+    if (!device) {
+      owned = CreateDevice();
+      if (!owned.device) {
+        r.status = owned.status;
+        r.error = owned.error;
+        return r;
+      }
+      device = owned.device.get();
+    }
+    std::lock_guard<std::mutex> lock(device->mutex);
+    if (!device->context) {
+      r.status = RunStatus::kNoDevice;
+      r.error = "the device has been destroyed";
       return r;
     }
-    r.device = api::DeviceName(*context);
+    r.device = api::DeviceName(*device->context);
     vulkan::SceneDrawOptions draw;
     draw.repeat = options.repeat;
-    auto drawn = vulkan::DrawScene(*context, ls, *model, draw);
+    auto drawn = vulkan::DrawScene(*device->context, ls, *model, draw);
     if (!drawn) {
       r.status = api::RunStatusOf(drawn.error().kind);
       r.error = drawn.error().message;
@@ -80,9 +151,7 @@ SceneResult RunLoaded(scene::LoadResult loaded, const SceneOptions& options, Dev
     }
     out = compare::InterpreterFrame(std::move(drawn->frame));
     covered = std::move(drawn->covered);
-    if (drawn->timing)
-      r.timing = Timing{drawn->timing->median_ms, drawn->timing->min_ms, drawn->timing->max_ms,
-                        drawn->timing->runs};
+    if (drawn->timing) r.timing = TimingOf(drawn->timing->samples_ms);
   }
   // Scenes with a mesh: a probe on a pixel the mesh does not cover fails unless it says so.
   for (scene::ProbeResult& p :
@@ -92,6 +161,7 @@ SceneResult RunLoaded(scene::LoadResult loaded, const SceneOptions& options, Dev
     probe.rgba8 = p.rgba8;
     probe.rgba = p.rgba;
     probe.discarded = p.discarded;
+    probe.covered = p.covered;
     probe.depth = p.depth;
     probe.applies = p.applies;
     probe.passed = p.passed;
@@ -100,6 +170,7 @@ SceneResult RunLoaded(scene::LoadResult loaded, const SceneOptions& options, Dev
     r.probes.push_back(std::move(probe));
   }
   r.frame = api::ToFrame(std::move(out));
+  if (ls.mesh) r.covered = std::move(covered);
   if (r.failed > 0) {
     r.status = RunStatus::kFailed;
     r.error = std::to_string(r.failed) + " expectation(s) failed";
@@ -107,125 +178,75 @@ SceneResult RunLoaded(scene::LoadResult loaded, const SceneOptions& options, Dev
   return r;
 }
 
-// Runs a scene call through api::Guard (out of memory: kInvalidInput; any other exception:
-// kDeviceError, as in RunReference and RunVulkan).
-template <typename Body>
-SceneResult GuardScene(const std::string& name, Body&& body) noexcept {
-  return api::Guard([&] { return "running the scene '" + name + "'"; }, body,
-                    [](api::Failure f) {
-                      SceneResult r;
-                      r.status =
-                          f.out_of_memory ? RunStatus::kInvalidInput : RunStatus::kDeviceError;
-                      r.error = std::move(f.sentence);
-                      return r;
-                    },
-                    [] {
-                      SceneResult r;
-                      r.status = RunStatus::kInvalidInput;
-                      return r;
-                    });
+// A load failure as the SceneResult of RunScene(path).
+SceneResult LoadFailure(SceneLoad&& load) {
+  SceneResult r;
+  r.status = load.status;
+  r.error = std::move(load.error);
+  r.diagnostics = std::move(load.diagnostics);
+  return r;
 }
-
-std::vector<CheckResult> CheckUnguarded(const std::string& path, const CheckOptions& options,
-                                        Device* device);
 
 }  // namespace
 
+SceneLoad LoadScene(const std::string& path, const SceneLoadOptions& options) noexcept {
+  return GuardCall<SceneLoad>("loading the scene '" + path + "'", [&] {
+    return FromLoadResult(path, scene::LoadScene(path, api::ToLoadOptions(options)));
+  });
+}
+
+SceneLoad LoadSceneText(const std::string& name, std::string text,
+                        const SceneLoadOptions& options) noexcept {
+  return GuardCall<SceneLoad>("loading the scene '" + name + "'", [&] {
+    return FromLoadResult(name,
+                          scene::LoadSceneText(name, std::move(text), api::ToLoadOptions(options)));
+  });
+}
+
+SceneResult RunScene(const Scene& scene, const SceneOptions& options, Device* device) noexcept {
+  return GuardCall<SceneResult>("running the scene '" + scene.path + "'",
+                                [&] { return RunLoaded(scene, options, device); });
+}
+
 SceneResult RunScene(const std::string& path, const SceneOptions& options,
                      Device* device) noexcept {
-  return GuardScene(
-      path, [&] { return RunLoaded(scene::LoadScene(path, SceneLoadOptions()), options, device); });
+  return GuardCall<SceneResult>("running the scene '" + path + "'", [&] {
+    SceneLoad load = LoadScene(path);
+    return load.scene ? RunLoaded(*load.scene, options, device) : LoadFailure(std::move(load));
+  });
 }
 
 SceneResult RunSceneText(const std::string& name, std::string text, const SceneOptions& options,
                          Device* device) noexcept {
-  return GuardScene(name, [&] {
-    return RunLoaded(scene::LoadSceneText(name, std::move(text), SceneLoadOptions()), options,
-                     device);
+  return GuardCall<SceneResult>("running the scene '" + name + "'", [&] {
+    SceneLoad load = LoadSceneText(name, std::move(text));
+    return load.scene ? RunLoaded(*load.scene, options, device) : LoadFailure(std::move(load));
   });
 }
 
-std::vector<CheckResult> CheckScene(const std::string& path, const CheckOptions& options,
-                                    Device* device) noexcept {
-  // One failed result carries the sentence; when even that cannot be built, none.
-  return api::Guard([&] { return "checking the scene '" + path + "'"; },
-                    [&] { return CheckUnguarded(path, options, device); },
-                    [&](api::Failure f) {
-                      std::vector<CheckResult> results(1);
-                      results[0].status =
-                          f.out_of_memory ? RunStatus::kInvalidInput : RunStatus::kDeviceError;
-                      results[0].scene = path;
-                      results[0].error = std::move(f.sentence);
-                      return results;
+std::string WriteFrameImage(const std::string& path, const Frame& frame,
+                            AlphaImage alpha) noexcept {
+  return api::Guard([&] { return "writing the image '" + io::ShowPath(path) + "'"; },
+                    [&]() -> std::string {
+                      const int w = frame.width, h = frame.height;
+                      if (frame.rgba8.size() != size_t(w) * size_t(h) * 4)
+                        return "the frame's pixels do not match its size";
+                      if (alpha == AlphaImage::kKeep) {
+                        Status written = scene::WriteRgba8Image(path, w, h, frame.rgba8.data());
+                        return written ? "" : written.error().message;
+                      }
+                      // Colour as an opaque image and alpha as a grey one: shaders often
+                      // write data (an exponent, a mask) to alpha.
+                      std::vector<uint8_t> rgb, a;
+                      scene::SplitAlpha(frame.rgba8.data(), size_t(w) * size_t(h), &rgb, &a);
+                      if (Status written = scene::WriteImage8(path, w, h, 3, rgb.data()); !written)
+                        return written.error().message;
+                      Status written =
+                          scene::WriteImage8(scene::AlphaImagePath(path), w, h, 1, a.data());
+                      return written ? "" : written.error().message;
                     },
-                    [] { return std::vector<CheckResult>(); });
+                    [](api::Failure f) { return std::move(f.sentence); },
+                    [] { return std::string("out of memory"); });
 }
 
-namespace {
-
-std::vector<CheckResult> CheckUnguarded(const std::string& path, const CheckOptions& options,
-                                        Device* device) {
-  std::vector<CheckResult> results;
-  scene::LoadResult loaded = scene::LoadScene(path, SceneLoadOptions());
-  auto fail = [&](RunStatus status, std::string precision, std::string error) {
-    CheckResult c;
-    c.status = status;
-    c.scene = path;
-    c.precision = std::move(precision);
-    c.error = std::move(error);
-    c.diagnostics = loaded.messages;
-    results.push_back(std::move(c));
-  };
-  if (!loaded.scene) {
-    fail(RunStatus::kInvalidInput, "", loaded.messages);
-    return results;
-  }
-  const scene::LoadedScene& ls = *loaded.scene;
-  DeviceResult owned;
-  vulkan::Context* context = ObtainContext(device, &owned);
-  if (!context) {
-    fail(device ? RunStatus::kNoDevice : owned.status, "",
-         device ? "the device has been destroyed" : owned.error);
-    return results;
-  }
-  const compare::GpuRunner runner = compare::VulkanRunner(context);
-  std::vector<std::string> names =
-      options.precisions.empty() ? scene::ScenePrecisions(ls.scene) : options.precisions;
-  for (const std::string& name : names) {
-    Result<NumericModel> model = ResolveNumericModel(name, ls.program.version.code());
-    if (!model) {
-      fail(RunStatus::kInvalidInput, name,
-           "invalid precision '" + name + "': " + model.error().message);
-      continue;
-    }
-    compare::CheckResult r;
-    Status s = compare::CrossCheck(ls, *model, runner, compare::CheckOptions{}, &r);
-    if (!s) {
-      fail(s.error().kind == ErrorKind::kNoDevice ? RunStatus::kNoDevice : RunStatus::kInvalidInput,
-           Describe(*model), s.error().message);
-      continue;
-    }
-    CheckResult c;
-    c.status = r.passed() ? RunStatus::kOk : RunStatus::kFailed;
-    c.diagnostics = loaded.messages;
-    c.scene = r.scene;
-    c.precision = r.precision;
-    c.device = r.device;
-    c.width = r.width;
-    c.height = r.height;
-    c.pixels = r.diff.pixels;
-    c.mismatched = r.diff.mismatched;
-    c.arithmetic = r.arithmetic;
-    c.filtering = r.filtering;
-    c.max_abs_diff_8bit = r.diff.max_abs_diff_8bit;
-    c.tolerance_8bit = r.tolerance_8bit;
-    c.summary = compare::SummaryLine(r);
-    c.json = compare::CheckToJson(r).dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
-    if (!r.passed()) c.error = compare::FailureText(r);
-    results.push_back(std::move(c));
-  }
-  return results;
-}
-
-}  // namespace
 }  // namespace ps1x

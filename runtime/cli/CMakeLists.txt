@@ -1,4 +1,4 @@
-# The ps1x executable: a thin layer over the libraries.
+# The ps1x executable: a thin layer over the public API (runtime/include/ps1x).
 file(GLOB PS1X_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_executable(ps1x ${PS1X_CLI_SOURCES})
 target_link_libraries(ps1x PRIVATE

@@ -23,23 +23,18 @@
 #include <thread>
 #include <vector>
 
-#include "frontend/semantics/numeric_model.h"
-#include "frontend/source.h"
+#include "ps1x/ps1x.h"
+#include "ps1x/ps1x_files.h"
 #include "runtime/cli/commands.h"
 #include "runtime/cli/device_option.h"
 #include "runtime/cli/output.h"
-#include "runtime/compare/cross_check.h"
-#include "runtime/compare/report.h"
-#include "runtime/compare/vulkan_runner.h"
-#include "runtime/scene/image_io.h"
-#include "runtime/scene/scene_loader.h"
 
 namespace ps1x::cli {
 namespace {
 
 using Json = nlohmann::ordered_json;
 
-struct CheckOptions {
+struct CheckCommandOptions {
   std::vector<std::string> scenes;
   std::string precision;
   std::string report;
@@ -47,7 +42,7 @@ struct CheckOptions {
   bool replace = false;
   bool json = false;
   int jobs = 1;
-  int64_t max_image_pixels = scene::kDefaultMaxImagePixels;
+  int64_t max_image_pixels = kDefaultMaxImagePixels;
   int64_t max_frame_pixels = kDefaultMaxFramePixels;
 };
 
@@ -62,7 +57,7 @@ struct SceneOutcome {
   std::string err;  // standard error text
   std::string out;  // summary lines
   std::vector<Json> entries;
-  std::vector<compare::CheckResult> results;
+  std::vector<CheckResult> results;
   int rc = kExitOk;
   bool no_device = false;
   std::string no_device_message;
@@ -79,65 +74,69 @@ struct SceneOutcome {
   }
 };
 
-SceneOutcome CheckScene(const std::string& path, const CheckOptions& o,
-                        const compare::GpuRunner& runner) {
+SceneOutcome CheckOne(const std::string& path, const CheckCommandOptions& o) {
   SceneOutcome r;
-  Result<std::string> text = ReadInputFile(path);
-  if (!text) {
-    const std::string& error = text.error().message;
-    r.err += "ps1x: error: cannot read '" + io::ShowPath(path) + "': " + error + "\n";
-    r.Error(path, "", "cannot read the file: " + error);
+  files::ReadResult text = files::ReadInput(path);
+  if (!text.ok) {
+    r.err += "ps1x: error: cannot read '" + files::ShowPath(path) + "': " + text.error + "\n";
+    r.Error(path, "", "cannot read the file: " + text.error);
     r.Raise(kExitUsage);
     return r;
   }
-  scene::LoadOptions load_options;
-  load_options.read_image = BudgetedImageReader(o.max_image_pixels);
+  SceneLoadOptions load_options;
+  load_options.max_image_pixels = o.max_image_pixels;
   load_options.max_frame_pixels = o.max_frame_pixels;
-  scene::LoadResult loaded = scene::LoadSceneText(path, std::move(*text), load_options);
-  r.err += loaded.messages;
+  SceneLoad loaded = LoadSceneText(path, std::move(text.text), load_options);
+  r.err += loaded.diagnostics;
   if (!loaded.scene) {
     r.Error(path, "", "the scene or its shader is invalid");
     r.Raise(kExitInvalidInput);
     return r;
   }
-  const scene::LoadedScene& ls = *loaded.scene;
-  const int version = ls.program.version.code();
   std::vector<std::string> names;
   if (!o.precision.empty())
     names.push_back(o.precision);
   else
-    names = scene::ScenePrecisions(ls.scene);
+    names = loaded.info.precisions;
   for (const std::string& name : names) {
-    Result<NumericModel> model = ResolveNumericModel(name, version);
-    if (!model) {
-      const std::string& error = model.error().message;
+    std::string error;
+    if (!ResolvePrecision(name, loaded.info.version_code, &error)) {
       r.err += path + ": error: precision '" + name + "': " + error + "\n";
       r.Error(path, name, error);
       r.Raise(o.precision.empty() ? kExitInvalidInput : kExitUsage);
       continue;
     }
-    compare::CheckResult result;
-    Status checked = compare::CrossCheck(ls, *model, runner, compare::CheckOptions{}, &result);
-    if (!checked && checked.error().kind == ErrorKind::kNoDevice) {
+    RunStatus status = RunStatus::kOk;
+    Device* device = ProcessDevice(&status, &error);
+    if (device == nullptr) {
       r.no_device = true;
-      r.no_device_message = checked.error().message;
+      r.no_device_message = error;
       return r;
     }
-    if (!checked) {
-      const std::string& error = checked.error().message;
-      r.err += path + ": " + Describe(*model) + ": error: " + error + "\n";
-      r.Error(path, Describe(*model), error);
-      r.Raise(kExitInvalidInput);
-      continue;
+    CheckOptions options;
+    options.precisions = {name};
+    std::vector<CheckResult> checked = CheckScene(*loaded.scene, options, device);
+    for (CheckResult& result : checked) {
+      if (result.status == RunStatus::kNoDevice) {
+        r.no_device = true;
+        r.no_device_message = result.error;
+        return r;
+      }
+      if (result.status != RunStatus::kOk && result.status != RunStatus::kFailed) {
+        r.err += path + ": " + result.precision + ": error: " + result.error + "\n";
+        r.Error(path, result.precision, result.error);
+        r.Raise(kExitInvalidInput);
+        continue;
+      }
+      if (!result.passed()) {
+        r.err += result.error;
+        r.Raise(kExitCheckFailed);
+        ++r.failed_checks;
+      }
+      if (!o.json) r.out += result.summary + "\n";
+      r.entries.push_back(Json::parse(result.json));
+      r.results.push_back(std::move(result));
     }
-    if (!result.passed()) {
-      r.err += compare::FailureText(result);
-      r.Raise(kExitCheckFailed);
-      ++r.failed_checks;
-    }
-    if (!o.json) r.out += compare::SummaryLine(result) + "\n";
-    r.entries.push_back(compare::CheckToJson(result));
-    r.results.push_back(std::move(result));
   }
   return r;
 }
@@ -176,30 +175,25 @@ class Progress {
   bool shown_ = false;
 };
 
-int CheckCommand(const CheckOptions& o) {
+int CheckCommand(const CheckCommandOptions& o) {
   // A --precision value must be valid for some version; it is resolved per scene below.
   if (!o.precision.empty()) {
-    if (!ResolveNumericModel(o.precision, 11)) {
-      Result<NumericModel> model = ResolveNumericModel(o.precision, 14);
-      if (!model) return Fail(kExitUsage, "--precision: " + model.error().message);
+    if (!ResolvePrecision(o.precision, 11)) {
+      std::string error;
+      if (!ResolvePrecision(o.precision, 14, &error))
+        return Fail(kExitUsage, "--precision: " + error);
     }
   }
-  compare::ReportWriteOptions report_options;
+  ReportOptions report_options;
   report_options.replace = o.replace;
   if (!o.report.empty()) {
     // Refused before any work is done; checked again when the report is moved into place.
-    if (Status usable = compare::CheckReportFolder(o.report, report_options); !usable)
-      return Fail(kExitUsage, usable.error().message);
+    if (std::string refused = CheckReportFolder(o.report, report_options); !refused.empty())
+      return Fail(kExitUsage, refused);
   }
 
   // Scenes are checked in parallel; the draws share the one device and are serialized, while
   // loading, the reference interpreter and the comparison run on every core.
-  const compare::GpuRunner device_runner = compare::VulkanRunner();
-  std::mutex device_mutex;
-  const compare::GpuRunner runner = [&](const compare::GpuRequest& req) {
-    std::lock_guard<std::mutex> lock(device_mutex);
-    return device_runner(req);
-  };
 
   const size_t total = o.scenes.size();
   std::vector<SceneOutcome> outcomes(total);
@@ -214,7 +208,7 @@ int CheckCommand(const CheckOptions& o) {
     for (;;) {
       size_t i = next.fetch_add(1);
       if (i >= total || stop.load()) return;
-      SceneOutcome r = CheckScene(o.scenes[i], o, runner);
+      SceneOutcome r = CheckOne(o.scenes[i], o);
       std::lock_guard<std::mutex> lock(mutex);
       if (r.no_device) stop = true;
       failed += r.failed_checks + (Rank(r.rc) >= Rank(kExitInvalidInput) ? 1 : 0);
@@ -241,24 +235,25 @@ int CheckCommand(const CheckOptions& o) {
   for (const SceneOutcome& r : outcomes)
     if (r.no_device) return Fail(kExitNoDevice, r.no_device_message);
 
-  std::vector<compare::CheckResult> results;
+  std::vector<CheckResult> results;
   Json scenes = Json::array();
   int rc = kExitOk;
   for (SceneOutcome& r : outcomes) {
     if (Rank(r.rc) > Rank(rc)) rc = r.rc;
     for (Json& j : r.entries) scenes.push_back(std::move(j));
-    for (compare::CheckResult& c : r.results) results.push_back(std::move(c));
+    for (CheckResult& c : r.results) results.push_back(std::move(c));
   }
   if (!o.json && !results.empty()) std::printf("device: %s\n", results.front().device.c_str());
   if (!o.report.empty()) {
-    if (Status written = compare::WriteReport(o.report, results, report_options); !written) {
-      Fail(kExitUsage, written.error().message);
+    if (std::string written = WriteCheckReport(o.report, results, report_options);
+        !written.empty()) {
+      Fail(kExitUsage, written);
       rc = kExitUsage;
     }
   }
   if (o.json) {
     size_t failed_checks = 0;
-    for (const compare::CheckResult& r : results) failed_checks += r.passed() ? 0 : 1;
+    for (const CheckResult& r : results) failed_checks += r.passed() ? 0 : 1;
     Json top;
     top["device"] = results.empty() ? "" : results.front().device;
     top["device_info"] = DeviceJson();
@@ -274,7 +269,7 @@ int CheckCommand(const CheckOptions& o) {
 }  // namespace
 
 Action AddCheckCommand(CLI::App& root) {
-  auto o = std::make_shared<CheckOptions>();
+  auto o = std::make_shared<CheckCommandOptions>();
   CLI::App* sub = root.add_subcommand(
       "check", "draw scenes on the GPU and compare every pixel with the reference interpreter");
   sub->add_option("SCENE", o->scenes, "scene files (JSON)")->required();

@@ -2,12 +2,29 @@
 
 #include <CLI/CLI.hpp>
 
-#include "runtime/cli/output.h"
+#include <cstdlib>
+#include <mutex>
 
+#include "runtime/cli/output.h"
 #include "runtime/vulkan/context.h"
 #include "runtime/vulkan/scene_draw.h"
 
 namespace ps1x::cli {
+namespace {
+
+struct ProcessDeviceState {
+  std::mutex mutex;
+  std::string selection;  ///< --device, else PS1X_DEVICE
+  bool tried = false;
+  DeviceResult created;
+};
+
+ProcessDeviceState& State() {
+  static ProcessDeviceState state;
+  return state;
+}
+
+}  // namespace
 
 void AddDeviceOption(CLI::App* sub, std::string* selection) {
   sub->add_option("--device", *selection,
@@ -15,31 +32,75 @@ void AddDeviceOption(CLI::App* sub, std::string* selection) {
                   "(default: $PS1X_DEVICE, else the first usable device)");
 }
 
-Status ApplyDeviceOption(const std::string& selection) {
-  if (!selection.empty()) {
-    vulkan::ContextOptions options;
-    if (Status parsed = vulkan::ParseDeviceSelection(selection, &options); !parsed)
-      return Error{parsed.error().kind, "--device: " + parsed.error().message};
-  }
-  vulkan::SelectProcessDevice(selection);
-  return {};
-}
-
 int ApplyDeviceOptionOrFail(const std::string& selection) {
-  if (Status applied = ApplyDeviceOption(selection); !applied)
-    return Fail(kExitUsage, applied.error().message);
+  if (!selection.empty()) {
+    if (std::string error = DeviceSelectionError(selection); !error.empty())
+      return Fail(kExitUsage, "--device: " + error);
+  }
+  std::lock_guard<std::mutex> lock(State().mutex);
+  State().selection = selection;
+  vulkan::SelectProcessDevice(selection);  // `fuzz` draws on the runtime's process context
   return kExitOk;
 }
 
+Device* ProcessDevice(RunStatus* status, std::string* error) {
+  ProcessDeviceState& state = State();
+  std::lock_guard<std::mutex> lock(state.mutex);
+  if (!state.tried) {
+    state.tried = true;
+    DeviceOptions options;
+    options.selection = state.selection;
+    if (options.selection.empty())
+      if (const char* env = std::getenv("PS1X_DEVICE"); env != nullptr) options.selection = env;
+    // A malformed PS1X_DEVICE leaves the process without a device, as an unknown name does.
+    if (std::string bad = options.selection.empty() ? "" : DeviceSelectionError(options.selection);
+        !bad.empty()) {
+      state.created.status = RunStatus::kNoDevice;
+      state.created.error = bad;
+    } else {
+      state.created = CreateDevice(options);
+    }
+  }
+  if (!state.created.device) {
+    *status = state.created.status;
+    *error = state.created.error;
+    return nullptr;
+  }
+  return state.created.device.get();
+}
+
+namespace {
+
+// The device if the process has created it.
+const Device* CreatedDevice() {
+  std::lock_guard<std::mutex> lock(State().mutex);
+  return State().created.device.get();
+}
+
+}  // namespace
+
 nlohmann::ordered_json DeviceJson() {
+  const Device* device = CreatedDevice();
   const vulkan::Context* context = vulkan::ProcessContextIfCreated();
-  if (context == nullptr) return nullptr;
-  const vulkan::DeviceListing d = vulkan::ListingOf(context->info());
+  if (device == nullptr && context == nullptr) return nullptr;
+  if (device == nullptr) {
+    const vulkan::DeviceListing l = vulkan::ListingOf(context->info());
+    nlohmann::ordered_json j;
+    j["index"] = l.index;
+    j["name"] = l.name;
+    j["vendor"] = l.vendor;
+    j["driver"] = l.driver_name;
+    j["driver_version"] = l.driver_version_text;
+    j["driver_info"] = l.driver_info;
+    j["api_version"] = l.api_version_text;
+    return j;
+  }
+  const DeviceListing d = DescribeDevice(*device).listing;
   nlohmann::ordered_json j;
   j["index"] = d.index;
   j["name"] = d.name;
   j["vendor"] = d.vendor;
-  j["driver"] = d.driver_name;
+  j["driver"] = d.driver;
   j["driver_version"] = d.driver_version_text;
   j["driver_info"] = d.driver_info;
   j["api_version"] = d.api_version_text;
@@ -47,9 +108,10 @@ nlohmann::ordered_json DeviceJson() {
 }
 
 std::string DeviceText() {
+  if (const Device* device = CreatedDevice(); device != nullptr)
+    return DescribeDevice(*device).summary;
   const vulkan::Context* context = vulkan::ProcessContextIfCreated();
-  if (context == nullptr) return "";
-  return vulkan::DescribeDevice(vulkan::ListingOf(context->info()));
+  return context == nullptr ? "" : vulkan::DescribeDevice(vulkan::ListingOf(context->info()));
 }
 
 }  // namespace ps1x::cli

@@ -1,12 +1,13 @@
-// `--device INDEX|NAME` of the commands that draw on Vulkan (run, check, fuzz) and the device
-// fields of their JSON output. The PS1X_DEVICE environment variable is the default selection.
+// `--device INDEX|NAME` of the commands that draw on Vulkan (run, check, fuzz, trade), the
+// process's one device (created on its first draw), and the device fields of their JSON
+// output. The PS1X_DEVICE environment variable is the default selection.
 #pragma once
 
 #include <nlohmann/json.hpp>
 
 #include <string>
 
-#include "frontend/support/result.h"
+#include "ps1x/ps1x.h"
 
 namespace CLI {
 class App;
@@ -17,15 +18,16 @@ namespace ps1x::cli {
 /// Adds `--device` to `sub`, stored in `*selection`.
 void AddDeviceOption(CLI::App* sub, std::string* selection);
 
-/// Makes `selection` (or PS1X_DEVICE when it is empty) the device of this process's draws.
-/// Fails with a one-sentence message for a selection that cannot name a device.
-Status ApplyDeviceOption(const std::string& selection);
-
-/// ApplyDeviceOption for a command: returns kExitOk, or prints "ps1x: error: ..." for a
-/// selection that cannot name a device and returns kExitUsage.
+/// Makes `selection` (or PS1X_DEVICE when it is empty) the device of this process's draws:
+/// returns kExitOk, or prints "ps1x: error: --device: ..." for a selection that cannot name a
+/// device and returns kExitUsage.
 int ApplyDeviceOptionOrFail(const std::string& selection);
 
-/// {"name", "vendor", "driver", "driver_version", "driver_info", "api_version", "index"} of the
+/// The process's device, created on the first call from any thread. When it cannot be
+/// created, null with `status` (kNoDevice, ...) and `error` set; a failure is remembered.
+Device* ProcessDevice(RunStatus* status, std::string* error);
+
+/// {"index", "name", "vendor", "driver", "driver_version", "driver_info", "api_version"} of the
 /// device the process drew on, or null when none was created.
 nlohmann::ordered_json DeviceJson();
 

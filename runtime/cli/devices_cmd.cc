@@ -8,8 +8,8 @@
 #include <memory>
 #include <string>
 
+#include "ps1x/ps1x.h"
 #include "runtime/cli/commands.h"
-#include "runtime/vulkan/context.h"
 
 namespace ps1x::cli {
 namespace {
@@ -19,21 +19,21 @@ struct DevicesOptions {
 };
 
 int DevicesCommand(const DevicesOptions& o) {
-  auto listed = vulkan::ListDevices();
-  if (!listed) {
+  const DeviceList listed = ListDevices();
+  if (listed.status != RunStatus::kOk) {
     if (o.json) {
       nlohmann::ordered_json top;
       top["devices"] = nlohmann::ordered_json::array();
       top["usable"] = 0;
-      top["error"] = listed.error().message;
+      top["error"] = listed.error;
       std::printf("%s\n", top.dump().c_str());
     }
-    std::fprintf(stderr, "ps1x: error: %s\n", listed.error().message.c_str());
+    std::fprintf(stderr, "ps1x: error: %s\n", listed.error.c_str());
     return kExitNoDevice;
   }
   size_t usable = 0;
   nlohmann::ordered_json all = nlohmann::ordered_json::array();
-  for (const vulkan::DeviceListing& d : *listed) {
+  for (const DeviceListing& d : listed.devices) {
     usable += d.usable ? 1 : 0;
     if (o.json) {
       nlohmann::ordered_json j;
@@ -42,7 +42,7 @@ int DevicesCommand(const DevicesOptions& o) {
       j["vendor"] = d.vendor;
       j["vendor_id"] = d.vendor_id;
       j["type"] = d.type;
-      j["driver"] = d.driver_name;
+      j["driver"] = d.driver;
       j["driver_version"] = d.driver_version_text;
       j["driver_version_raw"] = d.driver_version;
       j["driver_info"] = d.driver_info;
@@ -53,9 +53,9 @@ int DevicesCommand(const DevicesOptions& o) {
     } else {
       std::printf("%u: %s\n   vendor %s (0x%04X), %s, driver %s %s%s%s, Vulkan %s, %s\n", d.index,
                   d.name.c_str(), d.vendor.c_str(), d.vendor_id, d.type.c_str(),
-                  d.driver_name.empty() ? "(unnamed)" : d.driver_name.c_str(),
-                  d.driver_version_text.c_str(), d.driver_info.empty() ? "" : " / ",
-                  d.driver_info.c_str(), d.api_version_text.c_str(),
+                  d.driver.empty() ? "(unnamed)" : d.driver.c_str(), d.driver_version_text.c_str(),
+                  d.driver_info.empty() ? "" : " / ", d.driver_info.c_str(),
+                  d.api_version_text.c_str(),
                   d.usable ? "usable" : ("not usable: " + d.unusable_reason).c_str());
     }
   }
@@ -65,7 +65,7 @@ int DevicesCommand(const DevicesOptions& o) {
     top["usable"] = usable;
     std::printf("%s\n",
                 top.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace).c_str());
-  } else if (listed->empty()) {
+  } else if (listed.devices.empty()) {
     std::printf("no Vulkan devices\n");
   }
   if (usable == 0) {

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "ps1x/ps1x_files.h"
 #include "runtime/cli/commands.h"
 #include "runtime/cli/output.h"
 
@@ -46,8 +47,8 @@ int main(int argc, char** argv) {
   // Whatever was printed must have reached standard output: a full disk or a closed pipe
   // there is a failed write (exit code 2) like any other output.
   auto finish = [](int rc) {
-    ps1x::Status flushed = ps1x::io::WriteStream(stdout, "", "standard output");
-    if (!flushed && rc != kExitUsage) return Fail(kExitUsage, flushed.error().message);
+    std::string flushed = ps1x::files::WriteOutput("-", "");
+    if (!flushed.empty() && rc != kExitUsage) return Fail(kExitUsage, flushed);
     return rc;
   };
   try {

@@ -1,5 +1,5 @@
 // What every ps1x subcommand shares for its messages and outputs: one error format
-// ("ps1x: error: ..."), checked and atomic output files (runtime/io/file_io.h), and the
+// ("ps1x: error: ..."), checked and atomic output files (<ps1x/ps1x_files.h>), and the
 // input checks that come before anything is read.
 //
 // The exit-code rule (architecture.md): 0 success; 1 invalid content (a shader, scene or image
@@ -13,9 +13,6 @@
 #include <string_view>
 
 #include "runtime/cli/commands.h"
-#include "runtime/io/file_io.h"
-#include "runtime/scene/image_io.h"
-#include "runtime/scene/scene_loader.h"
 
 namespace CLI {
 class App;
@@ -31,17 +28,15 @@ int Fail(int code, const std::string& message);
 bool WriteOutput(const std::string& path, std::string_view data);
 
 /// Reads the file named on the command line (`-` is standard input) within the input budget
-/// (frontend/source.h kMaxInputBytes), refusing directories, FIFOs and devices before reading.
+/// (ps1x::files::kMaxInputBytes), refusing directories, FIFOs and devices before reading.
 /// On failure prints "ps1x: error: cannot read 'PATH': REASON" and returns false.
 bool ReadCommandLineFile(const std::string& path, std::string* text);
 
 /// The largest framebuffer `run` and `check` accept unless --max-frame-pixels raises it:
 /// 2048 x 2048 (`check` then needs about 800 MB).
 inline constexpr int64_t kDefaultMaxFramePixels = int64_t(2048) * 2048;
-
-/// The image reader of `run` and `check`: scene::ReadImageWithin with the pixel budget
-/// `max_pixels` (--max-image-pixels).
-scene::ImageReader BudgetedImageReader(int64_t max_pixels);
+/// The largest image texture decoded unless --max-image-pixels raises it: 2048 x 2048.
+inline constexpr int64_t kDefaultMaxImagePixels = int64_t(2048) * 2048;
 
 /// Adds --max-frame-pixels and --max-image-pixels, the input budgets of `run` and `check`.
 void AddBudgetOptions(CLI::App* sub, int64_t* max_frame_pixels, int64_t* max_image_pixels);

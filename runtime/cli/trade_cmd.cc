@@ -22,12 +22,10 @@
 #include <string>
 #include <vector>
 
-#include "frontend/semantics/numeric_model.h"
+#include "ps1x/ps1x.h"
 #include "runtime/cli/commands.h"
 #include "runtime/cli/device_option.h"
 #include "runtime/cli/output.h"
-#include "runtime/cli/run_vulkan.h"
-#include "runtime/scene/scene_loader.h"
 
 namespace ps1x::cli {
 namespace {
@@ -63,8 +61,7 @@ struct Summary {
 
 struct ProfileRow {
   std::string name;      // as given
-  std::string resolved;  // Describe(model)
-  NumericModel model;
+  std::string resolved;  // the profile's description (SceneResult::precision)
   std::vector<double> times_ms;
   ErrorStats error;
 };
@@ -77,21 +74,21 @@ double Median(std::vector<double> v) {
 }
 
 // `frame` against `truth`, over the covered pixels (all when `covered` is empty).
-ErrorStats Compare(const interp::Output& frame, const interp::Output& truth,
-                   const std::vector<uint8_t>& covered) {
+ErrorStats Compare(const Frame& frame, const Frame& truth, const std::vector<uint8_t>& covered) {
   ErrorStats e;
   double sum = 0;
-  const size_t n = truth.rgba8.size();
-  for (size_t i = 0; i < n && i < frame.rgba8.size(); ++i) {
+  const size_t n = truth.rgba8.size() / 4;
+  for (size_t i = 0; i < n && i < frame.rgba8.size() / 4; ++i) {
     if (!covered.empty() && !covered[i]) continue;
     ++e.pixels;
     const bool kill_a = !frame.discarded.empty() && frame.discarded[i];
     const bool kill_b = !truth.discarded.empty() && truth.discarded[i];
     int worst = 0;
     for (int c = 0; c < 4; ++c) {
-      int d = kill_a != kill_b
-                  ? 255
-                  : std::abs(int(frame.rgba8[i][size_t(c)]) - int(truth.rgba8[i][size_t(c)]));
+      int d =
+          kill_a != kill_b
+              ? 255
+              : std::abs(int(frame.rgba8[4 * i + size_t(c)]) - int(truth.rgba8[4 * i + size_t(c)]));
       worst = std::max(worst, d);
       sum += d;
     }
@@ -152,48 +149,70 @@ int Trade(const TradeOptions& o) {
         scene_text = j.dump();
       }
     }
-    scene::LoadOptions load;
-    load.read_image = BudgetedImageReader(scene::kDefaultMaxImagePixels);
-    scene::LoadResult loaded = scene::LoadSceneText(path, std::move(scene_text), load);
-    std::fputs(loaded.messages.c_str(), stderr);
+    SceneLoadOptions load;
+    load.max_frame_pixels = int64_t(4096) * 4096;  // the schema's limit; --size checks its own
+    SceneLoad loaded = LoadSceneText(path, std::move(scene_text), load);
+    std::fputs(loaded.diagnostics.c_str(), stderr);
     if (!loaded.scene) return kExitInvalidInput;
-    const scene::LoadedScene& ls = *loaded.scene;
-    const int version = ls.program.version.code();
+    const Scene& scene = *loaded.scene;
+    const int version = loaded.info.version_code;
 
-    auto truth_model = ResolveNumericModel(o.truth, version);
-    if (!truth_model) return Fail(kExitUsage, "--truth: " + truth_model.error().message);
-    interp::Output truth;
-    if (Status r = scene::RenderReference(ls, *truth_model, &truth); !r)
-      return Fail(kExitInvalidInput, path + ": " + r.error().message);
+    // Both frames of a comparison come from the reference interpreter.
+    auto reference = [&](const std::string& precision, SceneResult* r) {
+      SceneOptions options;
+      options.precision = precision;
+      *r = RunScene(scene, options);
+      return r->status == RunStatus::kOk || r->status == RunStatus::kFailed;
+    };
+    std::string error;
+    if (!ResolvePrecision(o.truth, version, &error)) return Fail(kExitUsage, "--truth: " + error);
+    SceneResult truth;
+    if (!reference(o.truth, &truth)) return Fail(kExitInvalidInput, path + ": " + truth.error);
 
     // Frame times are relative to float, which is drawn whether listed or not.
     std::vector<ProfileRow> rows;
-    bool has_float = false;
     for (const std::string& name : names) {
-      auto m = ResolveNumericModel(name, version);
-      if (!m) return Fail(kExitUsage, "--profiles: '" + name + "': " + m.error().message);
-      rows.push_back({name, Describe(*m), *m, {}, {}});
-      has_float = has_float || rows.back().resolved == "float";
+      if (!ResolvePrecision(name, version, &error))
+        return Fail(kExitUsage, "--profiles: '" + name + "': " + error);
+      rows.push_back({name, "", {}, {}});
     }
-    if (!has_float)
-      rows.insert(rows.begin(), {"float", "float", *ResolveNumericModel("float", version), {}, {}});
-
+    auto measure = [&](ProfileRow* row) {
+      SceneResult frame;
+      if (!reference(row->name, &frame)) return Fail(kExitInvalidInput, path + ": " + frame.error);
+      row->resolved = frame.precision;
+      row->error = Compare(frame.frame, truth.frame, truth.covered);
+      return int(kExitOk);
+    };
+    bool has_float = false;
     for (ProfileRow& row : rows) {
-      interp::Output frame;
-      if (Status r = scene::RenderReference(ls, row.model, &frame); !r)
-        return Fail(kExitInvalidInput, path + ": " + r.error().message);
-      row.error = Compare(frame, truth, ls.covered);
+      if (int rc = measure(&row)) return rc;
+      has_float = has_float || row.resolved == "float";
+    }
+    if (!has_float) {
+      rows.insert(rows.begin(), {"float", "", {}, {}});
+      if (int rc = measure(&rows.front())) return rc;
+    }
+
+    RunStatus status = RunStatus::kOk;
+    Device* device = ProcessDevice(&status, &error);
+    if (device == nullptr) {
+      std::fprintf(stderr, "ps1x: error: %s\n", error.c_str());
+      return status == RunStatus::kNoDevice ? kExitNoDevice : kExitInvalidInput;
     }
     for (int round = 0; round < o.rounds; ++round)
       for (ProfileRow& row : rows) {
-        interp::Output drawn;
-        std::vector<double> times;
-        Status s = RunSceneOnVulkan(ls, row.model, o.repeat, &drawn, &times);
-        if (!s) {
-          std::fprintf(stderr, "ps1x: error: %s\n", s.error().message.c_str());
-          return s.error().kind == ErrorKind::kNoDevice ? kExitNoDevice : kExitInvalidInput;
+        SceneOptions options;
+        options.precision = row.name;
+        options.backend = Backend::kVulkan;
+        options.repeat = uint32_t(o.repeat);
+        SceneResult drawn = RunScene(scene, options, device);
+        if (drawn.status != RunStatus::kOk && drawn.status != RunStatus::kFailed) {
+          std::fprintf(stderr, "ps1x: error: %s\n", drawn.error.c_str());
+          return drawn.status == RunStatus::kNoDevice ? kExitNoDevice : kExitInvalidInput;
         }
-        row.times_ms.insert(row.times_ms.end(), times.begin(), times.end());
+        if (drawn.timing)
+          row.times_ms.insert(row.times_ms.end(), drawn.timing->samples_ms.begin(),
+                              drawn.timing->samples_ms.end());
       }
     double float_ms = 0;
     for (const ProfileRow& row : rows)
@@ -205,16 +224,16 @@ int Trade(const TradeOptions& o) {
       device_printed = true;
     }
     text << "\n"
-         << path << " (ps.1." << version % 10 << ", " << ls.scene.width << "x" << ls.scene.height
-         << "): error against " << Describe(*truth_model)
+         << path << " (ps.1." << version % 10 << ", " << loaded.info.width << "x"
+         << loaded.info.height << "): error against " << truth.precision
          << " on the reference interpreter, frame time against float on the device\n\n";
     text << "| profile | frame time / float | median ms | max diff (8-bit) | mean diff | pixels "
             "differing |\n|---|---|---|---|---|---|\n";
     Json sj;
     sj["scene"] = path;
     sj["version"] = "ps.1." + std::to_string(version % 10);
-    sj["size"] = {ls.scene.width, ls.scene.height};
-    sj["truth"] = Describe(*truth_model);
+    sj["size"] = {loaded.info.width, loaded.info.height};
+    sj["truth"] = truth.precision;
     Json pj = Json::array();
     for (const ProfileRow& row : rows) {
       const double ms = Median(row.times_ms);

@@ -10,6 +10,8 @@ ps1x_add_test(api_compile_input_test SOURCES compile_input_test.cc LIBS ps1x::ps
 ps1x_add_test(api_pow_test SOURCES pow_test.cc LIBS ps1x::ps1x)
 # <ps1x/ps1x_fuzz.h>: a short campaign on the device, the seed rule and the option checks.
 ps1x_add_test(api_fuzz_test SOURCES fuzz_test.cc LIBS ps1x::ps1x nlohmann_json::nlohmann_json)
+# LoadScene / RunScene / CheckScene on a loaded Scene, devices, frame images and files.
+ps1x_add_test(api_scene_api_test SOURCES scene_api_test.cc LIBS ps1x::ps1x)
 # CompileOptions::layout: reflection and code per option, and RunVulkan through each layout.
 ps1x_add_test(api_layout_test SOURCES layout_test.cc LIBS ps1x::ps1x)
 ps1x_add_test(api_layout_vulkan_test SOURCES layout_vulkan_test.cc LIBS ps1x::ps1x)

@@ -1,8 +1,9 @@
 // Every scene of testdata/scenes through the embedding API, against the command line: for
-// each scene, ps1x::CheckScene gives the profiles, pixel counts and mismatch counts that one
-// `ps1x check --json` run over the whole directory reports, and ps1x::RunScene passes every
+// each scene, ps1x::CheckScene gives, profile by profile, the very JSON object that one
+// `ps1x check --json` run over the whole directory reports; ps1x::RunScene passes every
 // expectation in each of those profiles on the reference interpreter and on the Vulkan
-// device, as `ps1x check` and `ps1x run` do. Skipped without a Vulkan device.
+// device, and for the scenes with a mesh or an image texture its probes are those
+// `ps1x run --json` prints on both backends. Skipped without a Vulkan device.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -52,7 +53,44 @@ struct CliCheck {
   size_t pixels = 0;
   size_t mismatched = 0;
   bool error = false;
+  nlohmann::json entry;
 };
+
+// The probes of a RunScene result in the fields `ps1x run --json` documents.
+nlohmann::json ProbesJson(const ps1x::SceneResult& r, bool geometry) {
+  nlohmann::json probes = nlohmann::json::array();
+  for (const ps1x::Probe& p : r.probes) {
+    nlohmann::json j;
+    j["pixel"] = {p.pixel[0], p.pixel[1]};
+    j["rgba8"] = {p.rgba8[0], p.rgba8[1], p.rgba8[2], p.rgba8[3]};
+    j["rgba"] = {p.rgba[0], p.rgba[1], p.rgba[2], p.rgba[3]};
+    if (p.depth) j["depth"] = *p.depth;
+    j["discarded"] = p.discarded;
+    if (geometry) j["covered"] = p.covered;
+    j["checked"] = p.applies;
+    if (p.applies) j["passed"] = p.passed;
+    probes.push_back(std::move(j));
+  }
+  return probes;
+}
+
+// Whether the scene file draws a mesh or samples an image file (the cases whose GPU draw has
+// its own path).
+bool HasMeshOrImage(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) return false;
+  std::string text;
+  char buf[4096];
+  size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, n);
+  std::fclose(f);
+  const auto j = nlohmann::json::parse(text, nullptr, false);
+  if (j.is_discarded()) return false;
+  if (j.contains("geometry")) return true;
+  for (const auto& t : j.value("textures", nlohmann::json::array()))
+    if (t.is_object() && t.contains("image")) return true;
+  return false;
+}
 
 TEST(ApiScenesTest, EverySceneGivesTheCommandLinesResults) {
   if (!std::getenv("VK_DRIVER_FILES") && !std::getenv("VK_ICD_FILENAMES"))
@@ -76,6 +114,7 @@ TEST(ApiScenesTest, EverySceneGivesTheCommandLinesResults) {
     c.pixels = e.value("pixels", size_t(0));
     c.mismatched = e.value("mismatched", size_t(0));
     c.error = e.contains("error");
+    c.entry = e;
     expected[e["scene"].get<std::string>()].push_back({e.value("precision", ""), c});
   }
 
@@ -95,8 +134,26 @@ TEST(ApiScenesTest, EverySceneGivesTheCommandLinesResults) {
           << r.precision << ": " << r.error << r.diagnostics;
       EXPECT_EQ(r.pixels, want[i].second.pixels) << r.precision;
       EXPECT_EQ(r.mismatched, want[i].second.mismatched) << r.precision;
+      if (!want[i].second.error) {
+        const auto api = nlohmann::json::parse(r.json, nullptr, false);
+        EXPECT_EQ(api, want[i].second.entry) << r.precision;
+      }
       ++checks;
     }
+
+    const bool vulkan_cli = HasMeshOrImage(path);
+    std::map<std::string, nlohmann::json> cli_probes[2];  // [backend][precision]
+    for (int b = 0; vulkan_cli && b < 2; ++b) {
+      const CliRun run = RunPs1x(std::string("run --json --backend ") +
+                                 (b ? "vulkan" : "reference") + " '" + path + "'");
+      const auto top = nlohmann::json::parse(run.out, nullptr, false);
+      ASSERT_FALSE(top.is_discarded()) << run.out;
+      for (const auto& one : top.contains("runs") ? top["runs"] : nlohmann::json::array({top}))
+        cli_probes[b][one.value("precision", "")] = one["probes"];
+    }
+    const ps1x::SceneLoad load = ps1x::LoadScene(path);
+    ASSERT_TRUE(load.scene) << load.error;
+    const bool geometry = load.info.has_geometry;
 
     for (const auto& [precision, unused] : want) {
       for (ps1x::Backend backend : {ps1x::Backend::kReference, ps1x::Backend::kVulkan}) {
@@ -108,6 +165,10 @@ TEST(ApiScenesTest, EverySceneGivesTheCommandLinesResults) {
                             << ": " << r.error << r.diagnostics;
         EXPECT_EQ(r.failed, 0u) << precision;
         EXPECT_EQ(r.precision, precision);
+        const int b = backend == ps1x::Backend::kVulkan ? 1 : 0;
+        if (cli_probes[b].count(precision)) {
+          EXPECT_EQ(ProbesJson(r, geometry), cli_probes[b][precision]) << precision << " " << b;
+        }
         ++runs;
       }
     }

@@ -3,6 +3,8 @@
 // naming its first mismatching pixel. Skipped when the binary reports no Vulkan device (4).
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -28,7 +30,8 @@ RunResult RunPs1x(const std::string& args) {
 TEST(CheckCommandTest, EveryCorpusSceneAgreesInEveryProfile) {
   std::vector<std::string> scenes = ps1x::test::CorpusScenes();
   ASSERT_FALSE(scenes.empty());
-  std::filesystem::path report = std::filesystem::temp_directory_path() / "ps1x_check_cmd_report";
+  std::filesystem::path report = std::filesystem::temp_directory_path() /
+                                 ("ps1x_check_cmd_report_" + std::to_string(::getpid()));
   std::filesystem::remove_all(report);
   std::string args = "check --json --report '" + report.string() + "'";
   for (const std::string& s : scenes) args += " '" + s + "'";
@@ -64,7 +67,8 @@ TEST(CheckCommandTest, UsageErrors) {
 }
 
 TEST(CheckCommandTest, AnInvalidSceneIsInvalidInput) {
-  std::filesystem::path bad = std::filesystem::temp_directory_path() / "ps1x_check_bad.json";
+  std::filesystem::path bad = std::filesystem::temp_directory_path() /
+                              ("ps1x_check_bad_" + std::to_string(::getpid()) + ".json");
   {
     std::FILE* f = std::fopen(bad.string().c_str(), "wb");
     ASSERT_TRUE(f);
@@ -80,7 +84,8 @@ TEST(CheckCommandTest, AnInvalidSceneIsInvalidInput) {
 // A scene path that is not UTF-8 (file names are bytes) still gives valid JSON: the bad
 // byte becomes U+FFFD instead of aborting the program in the JSON writer.
 TEST(CheckCommandTest, NonUtf8ScenePathGivesValidJson) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "ps1x_check_cmd_utf8";
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("ps1x_check_cmd_utf8_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const std::string name = (dir / "s\xff.json").string();

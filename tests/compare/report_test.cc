@@ -1,6 +1,8 @@
 // JSON, text and HTML output of cross-check results, and the report folder's files.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -95,7 +97,8 @@ TEST(ReportTest, HtmlShowsEachCheckWithEscapedText) {
 }
 
 TEST(ReportTest, WritesTheImagesAndTheIndex) {
-  std::filesystem::path dir = std::filesystem::temp_directory_path() / "ps1x_compare_report_test";
+  std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                              ("ps1x_compare_report_test_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::vector<CheckResult> results = {FailedCheck()};
   ASSERT_EQ(test::ErrorOf(WriteReport((dir / "nested").string(), results)), "");

@@ -5,9 +5,11 @@
 // included, every function is re-entrant, a Device is used by one thread at a time).
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "ps1x_compile.h"
@@ -120,6 +122,7 @@ struct Timing {
   double min_ms = 0;
   double max_ms = 0;
   uint32_t runs = 0;
+  std::vector<double> samples_ms;  ///< each timed run, in order
 };
 
 struct RunResult {
@@ -154,7 +157,41 @@ using DevicePtr = std::unique_ptr<Device, DeviceDeleter>;
 struct DeviceOptions {
   bool validation = false;               ///< enable VK_LAYER_KHRONOS_validation when installed
   std::optional<uint32_t> device_index;  ///< among devices with a graphics queue
+  /// When not empty, chooses the device instead of device_index: an index ("1") or part of a
+  /// name ("llvmpipe", case-insensitive) as ListDevices reports them. An unknown or ambiguous
+  /// name is kNoDevice with a sentence listing the devices.
+  std::string selection;
 };
+
+/// The sentence that rejects a DeviceOptions::selection before any device is created (blank,
+/// or an index of more than nine digits), or "" when it can name a device.
+PS1X_API std::string DeviceSelectionError(std::string_view selection) noexcept;
+
+/// One physical device as the Vulkan loader reports it, whether ps1x can use it or not.
+struct DeviceListing {
+  uint32_t index = 0;  ///< DeviceOptions::device_index of a usable device, else its position
+  std::string name;
+  uint32_t vendor_id = 0;
+  std::string vendor;               ///< "NVIDIA", "AMD", "Intel", "Mesa", ... or the id in hex
+  std::string type;                 ///< "discrete", "integrated", "virtual", "cpu", "other"
+  std::string driver;               ///< the driver's name (Vulkan 1.2), or ""
+  std::string driver_info;          ///< the driver's version text, or ""
+  uint32_t driver_version = 0;      ///< VkPhysicalDeviceProperties::driverVersion (raw)
+  std::string driver_version_text;  ///< decoded by the vendor's scheme ("24.2.8")
+  uint32_t api_version = 0;
+  std::string api_version_text;  ///< "1.3.289"
+  bool usable = false;
+  std::string unusable_reason;  ///< why not, when !usable
+};
+
+struct DeviceList {
+  RunStatus status = RunStatus::kOk;  ///< kNoDevice when there is no Vulkan driver at all
+  std::string error;
+  std::vector<DeviceListing> devices;  ///< usable ones first, numbered 0, 1, ...
+};
+
+/// The devices of a fresh Vulkan instance (none is created).
+PS1X_API DeviceList ListDevices() noexcept;
 
 struct DeviceResult {
   DevicePtr device;  ///< set on success
@@ -172,6 +209,8 @@ struct DeviceDescription {
   bool validation = false;
   uint32_t validation_errors = 0;  ///< messages counted so far (created devices only)
   uint32_t validation_warnings = 0;
+  DeviceListing listing;  ///< the device as ListDevices reports it
+  std::string summary;    ///< "NAME; driver DRIVER INFO; Vulkan 1.3.289", as reports name it
 };
 PS1X_API DeviceDescription DescribeDevice(const Device& device) noexcept;
 
@@ -179,7 +218,8 @@ struct VulkanOptions {
   uint32_t repeat = 0;  ///< timed draws after the first; 0 = no timing
 };
 
-/// Runs `shader` (compiled with emit_spirv) on `device`.
+/// Runs `shader` (compiled with emit_spirv) on `device`. Calls on one Device from several
+/// threads are serialized (this holds for RunScene and CheckScene too).
 PS1X_API RunResult RunVulkan(Device& device, const Shader& shader, const DrawInputs& inputs,
                              const VulkanOptions& options = {}) noexcept;
 
@@ -188,11 +228,46 @@ PS1X_API RunResult RunVulkan(Device& device, const Shader& shader, const DrawInp
 
 enum class Backend : uint8_t { kReference, kVulkan };
 
+/// A loaded scene file: its shader compiled for every profile, its textures decoded, its
+/// geometry built. Immutable; one Scene may be run and checked from several threads.
+class Scene;
+
+/// The budgets a scene must fit before anything large is allocated.
+struct SceneLoadOptions {
+  int64_t max_frame_pixels = int64_t(2048) * 2048;  ///< width * height (the schema's edge: 4096)
+  int64_t max_image_pixels = int64_t(2048) * 2048;  ///< per image texture, from its header
+};
+
+struct SceneInfo {
+  int width = 0;
+  int height = 0;
+  int version_code = 0;                 ///< 10 .. 14
+  std::vector<std::string> precisions;  ///< the scene's list ("default" when it names none)
+  bool has_geometry = false;            ///< a mesh rather than the full-screen quad
+};
+
+struct SceneLoad {
+  std::shared_ptr<const Scene> scene;  ///< set on success
+  RunStatus status = RunStatus::kOk;   ///< kInvalidInput when the scene cannot be loaded
+  std::string error;                   ///< the formatted diagnostics, on failure
+  std::string diagnostics;             ///< scene and shader diagnostics (warnings too)
+  SceneInfo info;
+};
+
+/// Loads the scene file at `path`, or scene text held in memory (`name` resolves the scene's
+/// relative paths and names it in diagnostics).
+PS1X_API SceneLoad LoadScene(const std::string& path,
+                             const SceneLoadOptions& options = {}) noexcept;
+PS1X_API SceneLoad LoadSceneText(const std::string& name, std::string text,
+                                 const SceneLoadOptions& options = {}) noexcept;
+
 struct SceneOptions {
   /// The profile; empty = the scene's first ("default" when it names none).
   std::string precision;
   Backend backend = Backend::kReference;
-  uint32_t repeat = 0;  ///< Vulkan: timed draws after the first
+  /// Vulkan: timed draws after the first. Reference: when not 0, the frame is rendered this
+  /// many times and each rendering is timed.
+  uint32_t repeat = 0;
 };
 
 /// One `expect` entry of the scene and what the run produced there.
@@ -201,6 +276,7 @@ struct Probe {
   std::array<uint8_t, 4> rgba8{};
   Float4 rgba{};
   bool discarded = false;
+  bool covered = true;  ///< scenes with geometry: the mesh covers the pixel
   std::optional<float> depth;
   bool applies = true;  ///< false when restricted to other profiles
   bool passed = true;
@@ -218,6 +294,7 @@ struct SceneResult {
   size_t passed = 0;
   size_t failed = 0;
   std::optional<Timing> timing;
+  std::vector<uint8_t> covered;  ///< scenes with geometry: W x H of 0/1, the mesh's coverage
 
   bool ok() const { return status == RunStatus::kOk; }
 };
@@ -230,6 +307,9 @@ PS1X_API SceneResult RunScene(const std::string& path, const SceneOptions& optio
 PS1X_API SceneResult RunSceneText(const std::string& name, std::string text,
                                   const SceneOptions& options = {},
                                   Device* device = nullptr) noexcept;
+/// Runs a loaded scene.
+PS1X_API SceneResult RunScene(const Scene& scene, const SceneOptions& options = {},
+                              Device* device = nullptr) noexcept;
 
 /// The GPU-versus-reference cross-check of one scene in one profile.
 struct CheckResult {
@@ -249,6 +329,8 @@ struct CheckResult {
   int tolerance_8bit = 0;
   std::string summary;  ///< one line, as `ps1x check` prints it
   std::string json;     ///< the `ps1x check --json` object of this run
+  /// The images and traces behind the result, for WriteCheckReport (null when it failed to run).
+  std::shared_ptr<const struct CheckDetails> details;
 
   bool passed() const { return status == RunStatus::kOk; }
 };
@@ -263,5 +345,32 @@ struct CheckOptions {
 PS1X_API std::vector<CheckResult> CheckScene(const std::string& path,
                                              const CheckOptions& options = {},
                                              Device* device = nullptr) noexcept;
+/// Cross-checks a loaded scene.
+PS1X_API std::vector<CheckResult> CheckScene(const Scene& scene, const CheckOptions& options = {},
+                                             Device* device = nullptr) noexcept;
+
+struct ReportOptions {
+  bool replace = false;  ///< replace a folder that holds an earlier report (else refused)
+};
+
+/// "" when `folder` can receive a report (absent, empty, or an earlier report with
+/// `replace`), else the sentence that refuses it. WriteCheckReport checks again.
+PS1X_API std::string CheckReportFolder(const std::string& folder,
+                                       const ReportOptions& options = {}) noexcept;
+
+/// Writes the reference, GPU and difference images of each result and an index.html into
+/// `folder`, which appears complete or not at all. Returns "" or the sentence that says why not.
+PS1X_API std::string WriteCheckReport(const std::string& folder,
+                                      const std::vector<CheckResult>& results,
+                                      const ReportOptions& options = {}) noexcept;
+
+/// How WriteFrameImage writes alpha: as a grey image beside the colour (IMAGE.alpha.EXT, the
+/// colour then opaque), or kept in one RGBA image.
+enum class AlphaImage : uint8_t { kSeparate, kKeep };
+
+/// Writes frame.rgba8 to `path`, the format from its extension (.png, .tga, .exr, ...), each
+/// file atomically. Returns "" or the sentence that says why not.
+PS1X_API std::string WriteFrameImage(const std::string& path, const Frame& frame,
+                                     AlphaImage alpha = AlphaImage::kSeparate) noexcept;
 
 }  // namespace ps1x

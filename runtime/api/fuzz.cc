@@ -1,5 +1,6 @@
 // <ps1x/ps1x_fuzz.h>: the fuzz campaign of runtime/fuzz on a ps1x::Device.
 #include <cmath>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
@@ -63,7 +64,11 @@ FuzzResult RunCampaignUnguarded(const FuzzOptions& o, Device* device) {
   c.progress = o.progress;
   compare::GpuRunner gpu;
   if (device != nullptr && device->context)
-    gpu = compare::VulkanRunner(device->context.get());
+    gpu = [device,
+           run = compare::VulkanRunner(device->context.get())](const compare::GpuRequest& request) {
+      std::lock_guard<std::mutex> lock(device->mutex);  // other calls on the device wait
+      return run(request);
+    };
   else
     gpu = [](const compare::GpuRequest&) -> Result<compare::GpuRun> {
       return Error{ErrorKind::kNoDevice, "no usable Vulkan device"};

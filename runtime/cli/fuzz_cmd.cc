@@ -6,22 +6,25 @@
 // Vulkan device.
 #include <CLI/CLI.hpp>
 
+#include <cstdint>
 #include <cstdio>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include "frontend/semantics/numeric_model.h"
+#include "ps1x/ps1x_compile.h"
+#include "ps1x/ps1x_fuzz.h"
+#include "ps1x/ps1x_run.h"
 #include "runtime/cli/commands.h"
 #include "runtime/cli/device_option.h"
-#include "runtime/compare/vulkan_runner.h"
-#include "runtime/fuzz/campaign.h"
+#include "runtime/cli/output.h"
 
 namespace ps1x::cli {
 namespace {
 
-struct FuzzOptions {
+struct FuzzCommandOptions {
   uint64_t count = 100;
   uint64_t seed = 1;
   std::string precision = "fixed8,fixed12,clamp,float";
@@ -49,28 +52,27 @@ bool ParseVersions(const std::string& text, int* lo, int* hi) {
   return *lo > 0 && *hi >= *lo;
 }
 
-int FuzzCommand(const FuzzOptions& o) {
-  fuzz::CampaignOptions c;
+int FuzzCommand(const FuzzCommandOptions& o) {
+  FuzzOptions c;
   c.count = o.count;
   c.seed = o.seed;
-  c.profiles.clear();
+  c.precisions.clear();
   std::stringstream list(o.precision);
   for (std::string p; std::getline(list, p, ',');) {
     if (p.empty()) continue;
-    if (!ResolveNumericModel(p, 11)) {
-      if (Result<NumericModel> model = ResolveNumericModel(p, 14); !model) {
-        std::fprintf(stderr, "ps1x: error: --precision: '%s': %s\n", p.c_str(),
-                     model.error().message.c_str());
+    if (!ResolvePrecision(p, 11)) {
+      if (std::string why; !ResolvePrecision(p, 14, &why)) {
+        std::fprintf(stderr, "ps1x: error: --precision: '%s': %s\n", p.c_str(), why.c_str());
         return kExitUsage;
       }
     }
-    c.profiles.push_back(p);
+    c.precisions.push_back(p);
   }
-  if (c.profiles.empty()) {
+  if (c.precisions.empty()) {
     std::fprintf(stderr, "ps1x: error: --precision: give at least one profile\n");
     return kExitUsage;
   }
-  if (!ParseVersions(o.versions, &c.generator.min_version, &c.generator.max_version)) {
+  if (!ParseVersions(o.versions, &c.min_version, &c.max_version)) {
     std::fprintf(stderr,
                  "ps1x: error: --versions: expected 1.X or 1.X-1.Y with X, Y in 0..4, got '%s'\n",
                  o.versions.c_str());
@@ -81,13 +83,21 @@ int FuzzCommand(const FuzzOptions& o) {
   c.time_limit_s = o.time_limit;
   c.variants = o.variants;
   c.reduce = !o.no_reduce;
-  c.generator.width = c.generator.height = o.size;
-  c.generator.linear_percent = o.linear_percent;
+  c.width = c.height = o.size;
+  c.linear_percent = o.linear_percent;
   if (!o.quiet)
     c.progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
   if (int rc = ApplyDeviceOptionOrFail(o.device)) return rc;
-  int rc = kExitOk;
-  nlohmann::ordered_json summary = fuzz::RunCampaign(c, compare::VulkanRunner(), &rc);
+  // Without a usable device the campaign stops at its first check with kNoDevice.
+  RunStatus device_status = RunStatus::kOk;
+  std::string device_error;
+  Device* device = ProcessDevice(&device_status, &device_error);
+  const FuzzResult result = RunFuzzCampaign(c, device);
+  if (result.status == RunStatus::kInvalidInput) return Fail(kExitUsage, result.error);
+  const int rc = result.status == RunStatus::kOk         ? kExitOk
+                 : result.status == RunStatus::kNoDevice ? kExitNoDevice
+                                                         : kExitCheckFailed;
+  nlohmann::ordered_json summary = nlohmann::ordered_json::parse(result.summary_json);
   summary["device_info"] = DeviceJson();
   if (summary.contains("device") && summary["device"].get<std::string>().empty())
     summary["device"] = DeviceText();
@@ -110,7 +120,7 @@ int FuzzCommand(const FuzzOptions& o) {
 }  // namespace
 
 Action AddFuzzCommand(CLI::App& root) {
-  auto o = std::make_shared<FuzzOptions>();
+  auto o = std::make_shared<FuzzCommandOptions>();
   CLI::App* sub = root.add_subcommand(
       "fuzz", "cross-check random valid ps.1.x programs on the device and reduce each failure");
   sub->add_option("--count", o->count, "number of programs (default 100)")

@@ -13,6 +13,16 @@
 # declarations marked PS1X_API (the project builds with hidden visibility, and the static
 # libraries linked in, glslang's included, keep their symbols to themselves). Their public
 # interface is runtime/include alone; the libraries they wrap are private link dependencies.
+#
+# ps1x_api_numeric: the NumericProfile <-> NumericModel conversions both libraries use, static
+#   and linked into each (in a shared build each library keeps its own hidden copy).
+add_library(ps1x_api_numeric STATIC numeric.cc)
+target_include_directories(ps1x_api_numeric
+  PRIVATE ${PROJECT_SOURCE_DIR}/runtime/include ${PROJECT_SOURCE_DIR})
+target_link_libraries(ps1x_api_numeric PRIVATE ps1x_semantics)
+ps1x_target_warnings(ps1x_api_numeric)
+ps1x_no_fp_contract(ps1x_api_numeric)
+
 add_library(ps1x_compile c_api.cc cache.cc cache_format.cc compile.cc files.cc profile.cc saved.cc
                          vertex.cc)
 add_library(ps1x::compile ALIAS ps1x_compile)
@@ -22,7 +32,7 @@ target_include_directories(ps1x_compile
   PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_features(ps1x_compile PUBLIC cxx_std_20)
 target_link_libraries(ps1x_compile
-  PRIVATE ps1x_frontend ps1x_semantics ps1x_backend ps1x_spirv ps1x_io)
+  PRIVATE ps1x_api_numeric ps1x_frontend ps1x_semantics ps1x_backend ps1x_spirv ps1x_io)
 ps1x_target_warnings(ps1x_compile)
 ps1x_no_fp_contract(ps1x_compile)
 
@@ -32,8 +42,8 @@ set_target_properties(ps1x_api PROPERTIES EXPORT_NAME ps1x OUTPUT_NAME ps1x)
 target_include_directories(ps1x_api PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(ps1x_api
   PUBLIC ps1x_compile Vulkan::Headers
-  PRIVATE ps1x_frontend ps1x_semantics ps1x_interp ps1x_scene ps1x_image ps1x_vulkan
-          ps1x_vulkan_scene ps1x_compare ps1x_compare_vulkan ps1x_backend ps1x_spirv
+  PRIVATE ps1x_api_numeric ps1x_frontend ps1x_semantics ps1x_interp ps1x_scene ps1x_image
+          ps1x_vulkan ps1x_vulkan_scene ps1x_compare ps1x_compare_vulkan ps1x_backend ps1x_spirv
           ps1x_pow ps1x_pow_optimize ps1x_fuzz)
 ps1x_target_warnings(ps1x_api)
 ps1x_no_fp_contract(ps1x_api)

@@ -1,5 +1,5 @@
-// The numeric profile of the public header: conversions to and from the libraries'
-// NumericModel, ResolvePrecision(), and the check of an explicit profile's fields.
+// The numeric profile of the public header: ResolvePrecision() and the check of an explicit
+// profile's fields (the conversions to and from NumericModel are in numeric.cc).
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -86,42 +86,6 @@ std::optional<NumericProfile> ResolvePrecision(std::string_view precision, int v
 }
 
 namespace api {
-
-NumericProfile ToPublic(const NumericModel& m) {
-  NumericProfile p;
-  p.name = m.name;
-  p.clamp_range = m.clamp_range;
-  p.range_min = m.range_min;
-  p.range_max = m.range_max;
-  p.scale = m.scale;
-  p.rounding = static_cast<RoundingMode>(m.rounding);
-  p.quantize_register_writes = m.quantize_register_writes;
-  p.quantize_constants = m.quantize_constants;
-  p.quantize_color_inputs = m.quantize_color_inputs;
-  p.quantize_texture_fetches = m.quantize_texture_fetches;
-  p.quantize_texcoords = m.quantize_texcoords;
-  p.quirk_coissued_cnd_selects_src1 = m.quirk_coissued_cnd_selects_src1;
-  p.quirk_texbeml_clamp_luminance = m.quirk_texbeml_clamp_luminance;
-  return p;
-}
-
-NumericModel FromPublic(const NumericProfile& p) {
-  NumericModel m;
-  m.name = p.name;
-  m.clamp_range = p.clamp_range;
-  m.range_min = p.range_min;
-  m.range_max = p.range_max;
-  m.scale = p.scale;
-  m.rounding = static_cast<Rounding>(p.rounding);
-  m.quantize_register_writes = p.quantize_register_writes;
-  m.quantize_constants = p.quantize_constants;
-  m.quantize_color_inputs = p.quantize_color_inputs;
-  m.quantize_texture_fetches = p.quantize_texture_fetches;
-  m.quantize_texcoords = p.quantize_texcoords;
-  m.quirk_coissued_cnd_selects_src1 = p.quirk_coissued_cnd_selects_src1;
-  m.quirk_texbeml_clamp_luminance = p.quirk_texbeml_clamp_luminance;
-  return m;
-}
 
 std::optional<NumericModel> CheckedModel(const NumericProfile& p, int version_code,
                                          std::string* error) {

@@ -3,6 +3,8 @@
 // executable's definition interposes) is counted and refused. Compiling, reflecting and
 // producing SPIR-V must not call it; CreateDevice must (which shows the interposition works)
 // and must then report kNoDevice. VK_DRIVER_FILES also points at a file that does not exist.
+// The definition has default visibility: a shared build compiles with hidden visibility, and a
+// hidden definition would not be exported to take the place of the loader's for libps1x.so.
 #include <gtest/gtest.h>
 #include <vulkan/vulkan_core.h>
 
@@ -15,9 +17,8 @@ namespace {
 std::atomic<int> g_create_instance_calls{0};
 }  // namespace
 
-extern "C" VKAPI_ATTR VkResult VKAPI_CALL vkCreateInstance(const VkInstanceCreateInfo*,
-                                                           const VkAllocationCallbacks*,
-                                                           VkInstance*) {
+extern "C" __attribute__((visibility("default"))) VKAPI_ATTR VkResult VKAPI_CALL
+vkCreateInstance(const VkInstanceCreateInfo*, const VkAllocationCallbacks*, VkInstance*) {
   ++g_create_instance_calls;
   return VK_ERROR_INITIALIZATION_FAILED;
 }

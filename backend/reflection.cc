@@ -184,11 +184,52 @@ bool Reflection::ReadsConstant(int index) const {
 }
 
 Reflection Reflect(const ir::Program& program, const NumericModel& model,
-                   const SamplerVariant& variant, const Layout& layout) {
+                   const SamplerVariant& variant, const Layout& layout, const PostShader& post) {
   Collector c{program, variant, layout, {}};
   c.Run();
   c.r.precision = Describe(model);
-  return c.r;
+  // The post-shader uniforms follow the block's other members (creating the block when there
+  // are none); the fog input follows t5.
+  Reflection& r = c.r;
+  r.post.modes = post;
+  uint32_t end = r.has_uniform_block ? r.uniform_size : 0;
+  if (post.ReadsAlphaRef()) r.post.alpha_ref_offset = std::exchange(end, end + 16);
+  if (post.fog != FogMode::kOff) {
+    r.post.fog_color_offset = std::exchange(end, end + 16);
+    r.post.fog_location = layout.input_base + kFogInputLocation;
+  }
+  if (post.ReadsFogParams()) r.post.fog_params_offset = std::exchange(end, end + 16);
+  if (end != 0) {
+    r.has_uniform_block = true;
+    r.uniform_size = end;
+  }
+  return r;
+}
+
+Status CheckPostShader(const Layout& layout, const PostShader& post) {
+  auto fail = [](std::string sentence) { return Error{ErrorKind::kInvalidInput, sentence}; };
+  if (uint8_t(post.alpha) > uint8_t(AlphaFunc::kAlways))
+    return fail("alpha_func " + std::to_string(int(post.alpha)) +
+                " is not a D3DCMPFUNC value (1 to 8) or off (0)");
+  if (uint8_t(post.fog) > uint8_t(FogMode::kFactor))
+    return fail("fog " + std::to_string(int(post.fog)) + " is not a FogMode value (0 to 4)");
+  if (post.fog != FogMode::kOff && layout.output != OutputConversion::kUnorm8)
+    return fail("fog blends on the RGBA8 UNORM grid and needs the layout's kUnorm8 output");
+  if (post.fog != FogMode::kOff && layout.input_base + kFogInputLocation > 15)
+    return fail("the fog input follows t5 at location " +
+                std::to_string(uint64_t(layout.input_base) + kFogInputLocation) +
+                ", beyond the 16 locations (0 to 15) Vulkan guarantees; lower input_location_base");
+  // With the bump data in push constants there is otherwise no uniform block, so CheckLayout
+  // did not check its slot.
+  const bool uniforms = post.ReadsAlphaRef() || post.fog != FogMode::kOff;
+  if (uniforms && layout.bump_in_push_constants)
+    for (int s = 0; s < kMaxStages; ++s)
+      if (layout.textures[size_t(s)] == layout.uniforms)
+        return fail("texture stage " + std::to_string(s) +
+                    " and the uniform block of the alpha-test and fog values both use set " +
+                    std::to_string(layout.uniforms.set) + " binding " +
+                    std::to_string(layout.uniforms.binding));
+  return {};
 }
 
 Status CheckLayout(const Layout& layout, uint32_t max_push_size) {
@@ -284,6 +325,17 @@ std::string ReflectionToJson(const Reflection& r) {
     variant.push_back({{"type", std::string(TextureTypeName(r.variant.type[s]))},
                        {"projected", r.variant.projected[s]}});
   j["variant"] = variant;
+  const PostShader& post = r.post.modes;
+  if (post.alpha != AlphaFunc::kOff) {
+    j["alpha_test"] = {{"func", std::string(AlphaFuncName(post.alpha))}};
+    if (post.ReadsAlphaRef()) j["alpha_test"]["ref_offset"] = r.post.alpha_ref_offset;
+  }
+  if (post.fog != FogMode::kOff) {
+    j["fog"] = {{"mode", std::string(FogModeName(post.fog))},
+                {"location", r.post.fog_location},
+                {"color_offset", r.post.fog_color_offset}};
+    if (post.ReadsFogParams()) j["fog"]["params_offset"] = r.post.fog_params_offset;
+  }
   if (r.trace.present)
     j["trace"] = {{"set", r.trace.set},   {"binding", r.trace.binding},
                   {"size", r.trace.size}, {"instructions", r.trace.instructions},
@@ -423,6 +475,27 @@ Result<Reflection> ReflectionFromJson(std::string_view text) {
     if (!parsed || !get_uint(v, "projected", &projected) || projected > 4) return fail("variant");
     r.variant.type[s] = *parsed;
     r.variant.projected[s] = uint8_t(projected);
+  }
+  if (j.contains("alpha_test")) {
+    const Json& a = j["alpha_test"];
+    std::string func;
+    auto parsed = get_string(a, "func", &func) ? ParseAlphaFunc(func) : std::nullopt;
+    if (!parsed || *parsed == AlphaFunc::kOff) return fail("alpha_test.func");
+    r.post.modes.alpha = *parsed;
+    if (r.post.modes.ReadsAlphaRef() && !get_uint(a, "ref_offset", &r.post.alpha_ref_offset))
+      return fail("alpha_test.ref_offset");
+  }
+  if (j.contains("fog")) {
+    const Json& f = j["fog"];
+    std::string mode;
+    auto parsed = get_string(f, "mode", &mode) ? ParseFogMode(mode) : std::nullopt;
+    if (!parsed || *parsed == FogMode::kOff) return fail("fog.mode");
+    r.post.modes.fog = *parsed;
+    if (!get_uint(f, "location", &r.post.fog_location) ||
+        !get_uint(f, "color_offset", &r.post.fog_color_offset))
+      return fail("fog");
+    if (r.post.modes.ReadsFogParams() && !get_uint(f, "params_offset", &r.post.fog_params_offset))
+      return fail("fog.params_offset");
   }
   if (j.contains("trace")) {
     const Json& t = j["trace"];

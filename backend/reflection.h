@@ -32,6 +32,7 @@
 #include <string_view>
 #include <vector>
 
+#include "backend/post_shader.h"
 #include "frontend/support/result.h"
 #include "runtime/include/ps1x/texture_type.h"
 
@@ -183,6 +184,30 @@ struct InputUse {
   std::string Name() const;
 };
 
+/// The post-shader steps of the variant (backend/post_shader.h) and where their values are.
+/// Their uniforms follow whatever else the uniform block holds (its size without them is
+/// BaseUniformSize()), in this order, each present only when the mode reads it:
+///   vec4 alpharef    (ALPHAREF 0..255, 0, 0, 0)                      alpha test but never/always
+///   vec4 fogcolor    (R, G, B codes 0..255, 0)                       fog
+///   vec4 fogparams   (FOGSTART, FOGEND, FOGDENSITY, 0)               linear, exp, exp2
+/// The fog input is a vec4 at input location Layout::input_base + 8 (read: x).
+struct PostShaderUse {
+  PostShader modes;
+  uint32_t alpha_ref_offset = 0;   ///< uniform-block offset, when modes.ReadsAlphaRef()
+  uint32_t fog_color_offset = 0;   ///< when fog is on
+  uint32_t fog_params_offset = 0;  ///< when modes.ReadsFogParams()
+  uint32_t fog_location = 0;       ///< when fog is on
+  /// Bytes the post-shader uniforms add to the uniform block: 0, 16, 32 or 48.
+  uint32_t UniformBytes() const {
+    return (modes.ReadsAlphaRef() ? 16u : 0u) + (modes.fog != FogMode::kOff ? 16u : 0u) +
+           (modes.ReadsFogParams() ? 16u : 0u);
+  }
+  bool operator==(const PostShaderUse&) const = default;
+};
+
+/// Location of the fog input relative to Layout::input_base (after t5).
+inline constexpr uint32_t kFogInputLocation = 8;
+
 /// The trace buffer of a traced variant.
 struct TraceUse {
   bool present = false;
@@ -224,7 +249,8 @@ struct Reflection {
   uint32_t output_location = 0;
   OutputConversion output = OutputConversion::kUnorm8;
   bool writes_depth = false;  ///< gl_FragDepth (texdepth, texm3x2depth)
-  bool discards = false;      ///< texkill
+  bool discards = false;      ///< texkill (MayDiscard() also counts the alpha test)
+  PostShaderUse post;         ///< alpha test and fog (both off by default)
   TraceUse trace;             ///< present only in a traced variant
 
   bool operator==(const Reflection&) const = default;
@@ -235,12 +261,20 @@ struct Reflection {
   const InputUse* FindInput(InputUse::Kind kind, int index) const;
   /// Whether API constant c# is read.
   bool ReadsConstant(int index) const;
+  /// Whether a fragment may be discarded: texkill, or an alpha test that can fail.
+  bool MayDiscard() const { return discards || post.modes.AlphaDiscards(); }
+  /// The uniform block's size without the post-shader uniforms (0, 128, 192 or 320).
+  uint32_t BaseUniformSize() const {
+    return has_uniform_block ? uniform_size - post.UniformBytes() : 0;
+  }
 };
 
 /// What `program` (valid) reads and writes when translated for `variant` with `layout`
 /// (one CheckLayout accepts).
+/// `post` (one whose Valid() holds) adds the post-shader uniforms and the fog input.
 Reflection Reflect(const ir::Program& program, const NumericModel& model,
-                   const SamplerVariant& variant, const Layout& layout = {});
+                   const SamplerVariant& variant, const Layout& layout = {},
+                   const PostShader& post = {});
 
 /// Whether `layout` can be used, given `max_push_size`, the push-constant bytes the caller's
 /// device allows (Vulkan guarantees 128). Checks every slot whatever a shader uses: no two
@@ -249,6 +283,12 @@ Reflection Reflect(const ir::Program& program, const NumericModel& model,
 /// input locations (input_base + 8 within the 16 locations Vulkan guarantees) and the enums.
 /// An error is one sentence naming the field (ErrorKind::kInvalidInput).
 Status CheckLayout(const Layout& layout, uint32_t max_push_size);
+
+/// Whether the post-shader modes `post` can be used with `layout`: both enumerations in range,
+/// fog only with the kUnorm8 output and with its input location (input_base + 8) within the
+/// 16 Vulkan guarantees, and the uniform block's slot free of the stages when the block holds
+/// only the post-shader values. An error is one sentence (ErrorKind::kInvalidInput).
+Status CheckPostShader(const Layout& layout, const PostShader& post);
 
 /// JSON text of a reflection (the `--reflect FILE` format), pretty-printed, ending in '\n':
 ///
@@ -267,6 +307,12 @@ Status CheckLayout(const Layout& layout, uint32_t max_push_size);
 /// "push_constants": {"offset": O, "size": S, "constants": B, "bump": B} (the offsets of
 /// "uniforms.constants" or of "bumpenv"/"luminance" are then in the push-constant block when
 /// the respective flag is true).
+///
+/// "discards" is texkill's; an alpha test that can fail is told by "alpha_test".
+/// Only post-shader modes add "alpha_test": {"func": "greater", "ref_offset": O} (ref_offset
+/// only for a function that compares) and "fog": {"mode": "linear", "location": L,
+/// "color_offset": O, "params_offset": O} (params_offset only for linear, exp and exp2); the
+/// offsets are in the uniform block.
 ///
 /// A traced variant adds "trace": {"set": 0, "binding": 9, "size": ..., "instructions": N,
 /// "x": X, "y": Y}.

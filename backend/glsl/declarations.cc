@@ -2,6 +2,7 @@
 
 #include "backend/glsl/instructions.h"
 #include "backend/glsl/operands.h"
+#include "backend/glsl/post_shader.h"
 
 namespace ps1x::glsl {
 namespace {
@@ -68,6 +69,9 @@ std::string PrintDeclarations(const backend::Reflection& r) {
     out += "layout(location = " + std::to_string(in.location) + ") " + (in.flat ? "flat " : "") +
            "in vec4 " + name + ";\n";
   }
+  if (r.post.modes.fog != backend::FogMode::kOff)
+    out += "layout(location = " + std::to_string(r.post.fog_location) + ") in vec4 " + kFogInput +
+           ";  // the fog input (x)\n";
   for (const backend::StageUse& s : r.stages) {
     if (!s.sampled) continue;
     out += "layout(set = " + std::to_string(s.set) + ", binding = " + std::to_string(s.binding) +
@@ -89,13 +93,15 @@ std::string PrintDeclarations(const backend::Reflection& r) {
   if (r.has_uniform_block) {
     out += "layout(std140, set = " + std::to_string(r.uniform_set) +
            ", binding = " + std::to_string(r.uniform_binding) + ") uniform Ps1xUniforms {\n";
-    if (r.uniform_size != backend::kUniformSizeBumpOnly)
+    const uint32_t base = r.BaseUniformSize();
+    if (base != 0 && base != backend::kUniformSizeBumpOnly)
       out += "  vec4 c[8];        // c0..c7 as set by the API (clamped and quantized on load)\n";
-    if (r.uniform_size != backend::kUniformSizeConstantsOnly) {
+    if (base != 0 && base != backend::kUniformSizeConstantsOnly) {
       out += "  vec4 bumpenv[6];  // per stage: M00, M01, M10, M11\n";
       out += "  vec4 bumplum[6];  // per stage: LSCALE, LOFFSET, unused, unused\n";
     }
-    out += std::string("} ") + kUniformInstance + ";\n";
+    out += PrintPostShaderUniforms(r);
+    out += std::string("} ") + UniformBlockInstance(r) + ";\n";
   }
   out += "layout(location = " + std::to_string(r.output_location) + ") out vec4 ps1x_out;\n";
   return out;
@@ -139,6 +145,8 @@ std::string PrintEpilogue(const backend::Reflection& r, NumericEmitter& num) {
       out += "  // output: r0 to RGBA8 UNORM\n";
       out += "  precise vec4 o = " + num.Saturate("R0") + ";\n";
       out += "  precise vec4 k = roundEven(o * 255.0);\n";
+      out += PrintFog(r, "k");
+      out += PrintAlphaTest(r, "k.a");
       out += "  precise vec4 u = " + DequantizeExpr(255.0f, "k") + ";\n";
       out += "  ps1x_out = u;\n";
       break;
@@ -146,10 +154,19 @@ std::string PrintEpilogue(const backend::Reflection& r, NumericEmitter& num) {
       // The target's own conversion (sRGB encoding, UNORM of any width) rounds.
       out += "  // output: Saturate(r0), rounded by the target's conversion\n";
       out += "  precise vec4 o = " + num.Saturate("R0") + ";\n";
+      if (r.post.modes.alpha != backend::AlphaFunc::kOff) {
+        out += "  precise float ps1x_ak = roundEven(o.a * 255.0);\n";
+        out += PrintAlphaTest(r, "ps1x_ak");
+      }
       out += "  ps1x_out = o;\n";
       break;
     case backend::OutputConversion::kNone:
       out += "  // output: r0 as it is (a float target)\n";
+      if (r.post.modes.alpha != backend::AlphaFunc::kOff) {
+        out += "  precise vec4 ps1x_ao = " + num.Saturate("R0") + ";\n";
+        out += "  precise float ps1x_ak = roundEven(ps1x_ao.a * 255.0);\n";
+        out += PrintAlphaTest(r, "ps1x_ak");
+      }
       out += "  ps1x_out = R0;\n";
       break;
   }

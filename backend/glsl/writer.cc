@@ -15,9 +15,13 @@ namespace {
 // texture can have, and a program breaking what an executable program guarantees
 // (ir::Verify; the writer takes validated programs, so such a program was not validated).
 // Each problem is an E30xx error; returns whether there was none.
-bool CanGenerate(const ir::Program& program, const backend::SamplerVariant& variant,
-                 Diagnostics& diags) {
+bool CanGenerate(const ir::Program& program, const Options& options, Diagnostics& diags) {
+  const backend::SamplerVariant& variant = options.variant;
   bool ok = true;
+  if (Status post = backend::CheckPostShader(options.layout, options.post); !post) {
+    diags.AddError({}, kInvalidVariant, post.error().message);
+    ok = false;
+  }
   for (int s = 0; s < backend::kMaxStages; ++s) {
     const uint8_t p = variant.projected[s];
     if (p != 0 && p != 2 && p != 3 && p != 4) {
@@ -44,11 +48,12 @@ bool CanGenerate(const ir::Program& program, const backend::SamplerVariant& vari
 
 std::optional<Output> Generate(const ir::Program& program, const Options& options,
                                Diagnostics& diags) {
-  if (!CanGenerate(program, options.variant, diags)) return std::nullopt;
+  if (!CanGenerate(program, options, diags)) return std::nullopt;
   const LoweredProgram lowered = Lower(program, options.model, options.optimize);
 
   Output result;
-  result.reflection = backend::Reflect(program, options.model, options.variant, options.layout);
+  result.reflection =
+      backend::Reflect(program, options.model, options.variant, options.layout, options.post);
   if (options.trace) result.reflection.trace = TraceUseFor(program, *options.trace);
   std::optional<TraceWriter> trace;
   if (options.trace) trace.emplace(program, lowered, result.reflection, *options.trace);

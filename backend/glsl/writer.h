@@ -35,6 +35,8 @@ struct Options {
   backend::SamplerVariant variant;
   /// Where the resources are bound (one backend::CheckLayout accepts).
   backend::Layout layout = {};
+  /// The alpha test and fog after the shader (backend::CheckPostShader accepts them).
+  backend::PostShader post = {};
   std::optional<TraceOptions> trace = std::nullopt;
   /// Drop the steps of a register write's Store (range clamp, quantization) that provably
   /// cannot change the value (frontend/semantics/value_analysis.h). Off: every write is

@@ -207,6 +207,10 @@ ShaderKey ShaderKey::Of(const CompileOptions& o) noexcept {
                 " output=" + std::to_string(int(l.output)));
     }
     if (!o.optimize) Field(t, "optimize", "0");  // the default adds nothing
+    // Off adds nothing, so the keys of shaders without them stay as they were. The values
+    // (DrawInputs::alpha_ref, fog_*) are uniforms and key nothing.
+    if (o.alpha_func != AlphaFunc::kOff) Field(t, "alpha_func", std::to_string(int(o.alpha_func)));
+    if (o.fog != FogMode::kOff) Field(t, "fog", std::to_string(int(o.fog)));
     key.hash_ = api::Hash64(t);
   } catch (...) {
     // Out of memory: an empty key, which no compile result is ever stored under.

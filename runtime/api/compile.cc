@@ -27,6 +27,7 @@ constexpr uint16_t kInvalidProjection = 5002;
 constexpr uint16_t kSkippedValidation = 5003;
 constexpr uint16_t kInvalidNumericProfile = 5004;
 constexpr uint16_t kInvalidLayout = 5007;
+constexpr uint16_t kInvalidPostShader = 5009;
 // E5005 (out of memory) and E5006 (another exception) are the codes of Stopped() below, which
 // builds its message without the Diagnostics machinery.
 
@@ -252,6 +253,15 @@ CompileResult Finish(std::shared_ptr<const SourceFile> file, std::optional<ir::P
     FillDiagnostics(*file, diags, &result);
     return result;
   }
+  const backend::PostShader post{static_cast<backend::AlphaFunc>(options.alpha_func),
+                                 static_cast<backend::FogMode>(options.fog)};
+  if (Status checked = backend::CheckPostShader(layout, post); !checked) {
+    diags.AddError(program.version_span, kInvalidPostShader,
+                   "invalid CompileOptions alpha test or fog: " + checked.error().message);
+    FillDiagnostics(*file, diags, &result);
+    return result;
+  }
+  shader->post = post;
   result.numeric = api::ToPublic(shader->model);
   result.ir = ir::Print(program);
 
@@ -261,6 +271,7 @@ CompileResult Finish(std::shared_ptr<const SourceFile> file, std::optional<ir::P
     glsl_options.variant = shader->variant;
     glsl_options.layout = layout;
     glsl_options.optimize = options.optimize;
+    glsl_options.post = post;
     std::optional<glsl::Output> generated = glsl::Generate(program, glsl_options, diags);
     if (!generated) {
       FillDiagnostics(*file, diags, &result);
@@ -437,7 +448,13 @@ Reflection ToPublic(const backend::Reflection& r) {
   p.output_location = r.output_location;
   p.output = static_cast<OutputConversion>(r.output);
   p.writes_depth = r.writes_depth;
-  p.discards = r.discards;
+  p.discards = r.MayDiscard();
+  p.alpha_func = static_cast<AlphaFunc>(r.post.modes.alpha);
+  p.fog = static_cast<FogMode>(r.post.modes.fog);
+  p.alpha_ref_offset = r.post.alpha_ref_offset;
+  p.fog_color_offset = r.post.fog_color_offset;
+  p.fog_params_offset = r.post.fog_params_offset;
+  p.fog_location = r.post.fog_location;
   return p;
 }
 
@@ -465,3 +482,7 @@ static_assert(int(ps1x::InputFormat::kHex) == int(ps1x::bytecode::InputFormat::k
               int(ps1x::InputFormat::kText) == int(ps1x::bytecode::InputFormat::kText));
 static_assert(int(ps1x::OutputConversion::kSaturate) ==
               int(ps1x::backend::OutputConversion::kSaturate));
+static_assert(int(ps1x::AlphaFunc::kAlways) == int(ps1x::backend::AlphaFunc::kAlways));
+static_assert(int(ps1x::AlphaFunc::kNever) == int(ps1x::backend::AlphaFunc::kNever));
+static_assert(int(ps1x::FogMode::kLinear) == int(ps1x::backend::FogMode::kLinear));
+static_assert(int(ps1x::FogMode::kFactor) == int(ps1x::backend::FogMode::kFactor));

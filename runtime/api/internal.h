@@ -34,6 +34,7 @@ class Shader {
   backend::SamplerVariant variant;
   ResourceLayout layout;                          ///< CompileOptions::layout (SaveCompiled)
   bool optimize = true;                           ///< CompileOptions::optimize (SaveCompiled)
+  backend::PostShader post;                       ///< CompileOptions::alpha_func, fog
   std::optional<backend::Reflection> reflection;  ///< when GLSL was generated
   std::vector<uint32_t> spirv;                    ///< when SPIR-V was generated
 };

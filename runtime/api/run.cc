@@ -11,6 +11,7 @@
 #include "ps1x/ps1x.h"
 #include "ps1x/ps1x_vulkan.h"
 #include "runtime/api/internal.h"
+#include "runtime/interpreter/post_shader.h"
 #include "runtime/scene/scene.h"
 #include "runtime/scene/scene_loader.h"
 #include "runtime/texture/texture.h"
@@ -87,6 +88,28 @@ void Fill(const Varying& v, int w, int h, std::vector<tex::Float4>* pixels,
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) (*pixels)[size_t(y) * size_t(w) + size_t(x)] = in.At(x, y, w, h);
   input->pixels = *pixels;
+}
+
+backend::PostValues PostValuesOf(const DrawInputs& in) {
+  backend::PostValues v;
+  v.alpha_ref = in.alpha_ref;
+  v.fog_color = in.fog_color;
+  v.fog_start = in.fog_start;
+  v.fog_end = in.fog_end;
+  v.fog_density = in.fog_density;
+  return v;
+}
+
+// The post-shader inputs of a draw of `shader`: the values the reference checks (the same
+// sentence for both backends) and the fog input.
+bool CheckPostInputs(const Shader& shader, const DrawInputs& in, std::string* error) {
+  interp::Inputs probe;
+  probe.post = shader.post;
+  probe.post_values = PostValuesOf(in);
+  *error = interp::CheckPostShader(probe);
+  if (error->empty() && shader.post.fog != backend::FogMode::kOff && !in.fog)
+    *error = "the shader was compiled with fog, and DrawInputs::fog (the fog input) is not set";
+  return error->empty();
 }
 
 RunResult Fail(RunStatus status, std::string error) {
@@ -267,6 +290,11 @@ RunResult RunReferenceUnguarded(const Shader& shader, const DrawInputs& in,
   inputs.clear = in.clear;
   if (!api::MakeStages(shader, in, &inputs.stages, &error))
     return Fail(RunStatus::kInvalidInput, error);
+  if (!CheckPostInputs(shader, in, &error)) return Fail(RunStatus::kInvalidInput, error);
+  inputs.post = shader.post;
+  inputs.post_values = PostValuesOf(in);
+  std::vector<tex::Float4> fog_pixels;
+  if (in.fog) Fill(*in.fog, in.width, in.height, &fog_pixels, &inputs.fog);
 
   interp::Options run_options;
   run_options.threads = options.threads;
@@ -406,6 +434,9 @@ RunResult RunVulkanUnguarded(Device& device, const Shader& shader, const DrawInp
   bindings.constants = in.constants;
   if (!api::MakeStages(shader, in, &bindings.stages, &error))
     return Fail(RunStatus::kInvalidInput, error);
+  if (!CheckPostInputs(shader, in, &error)) return Fail(RunStatus::kInvalidInput, error);
+  bindings.post = PostValuesOf(in);
+  if (in.fog) bindings.fog = ToGradient(*in.fog);
   BindUnboundStages(*shader.reflection, &bindings.stages);
   auto request = vulkan::MakeDrawRequest(*shader.reflection, shader.spirv, bindings,
                                          uint32_t(in.width), uint32_t(in.height));

@@ -101,6 +101,7 @@ interp::Inputs InputsFromCapture(const scene::LoadedScene& scene,
   interp::Inputs in = scene.MakeInputs();
   const size_t n = size_t(scene.scene.width) * size_t(scene.scene.height);
   for (const CapturedInput& c : captured) {
+    if (c.values.size() == n && c.name == "fog") in.fog.pixels = c.values;
     if (c.values.size() != n || c.name.size() != 2) continue;
     const int index = c.name[1] - '0';
     if (c.name[0] == 'v' && index >= 0 && index < interp::kNumColors)

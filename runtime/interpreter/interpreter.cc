@@ -4,6 +4,7 @@
 #include "frontend/ir/verify.h"
 #include "frontend/semantics/semantics.h"
 #include "runtime/interpreter/internal.h"
+#include "runtime/interpreter/post_shader.h"
 
 namespace ps1x::interp {
 namespace detail {
@@ -25,6 +26,10 @@ std::string Prepare(const ir::Program& program, const NumericModel& model, const
     if (!p.pixels.empty() && p.pixels.size() != count)
       return "a texture-coordinate input has " + std::to_string(p.pixels.size()) + " values for " +
              std::to_string(count) + " pixels";
+  if (!in.fog.pixels.empty() && in.fog.pixels.size() != count)
+    return "the fog input has " + std::to_string(in.fog.pixels.size()) + " values for " +
+           std::to_string(count) + " pixels";
+  if (std::string post = CheckPostShader(in); !post.empty()) return post;
   prep->program = &program;
   prep->model = &model;
   prep->inputs = &in;
@@ -68,6 +73,7 @@ std::string Run(const ir::Program& program, const NumericModel& model, const Inp
     detail::RunSimple(prep, out, options.threads);
   else
     detail::RunTiled(prep, out, options.threads, options.baseline_simd);
+  detail::ApplyPostShader(inputs, out);
   return {};
 }
 
@@ -78,7 +84,11 @@ std::string TracePixel(const ir::Program& program, const NumericModel& model, co
   if (std::string err = detail::Prepare(program, model, inputs, &prep); !err.empty()) return err;
   if (x < 0 || y < 0 || x >= inputs.width || y >= inputs.height)
     return "the traced pixel lies outside the image";
-  detail::TraceSimple(prep, size_t(y) * inputs.width + x, trace);
+  const size_t pixel = size_t(y) * size_t(inputs.width) + size_t(x);
+  detail::TraceSimple(prep, pixel, trace);
+  uint8_t discarded = trace->discarded;
+  detail::ApplyPostShader(inputs, pixel, &trace->color, &trace->rgba8, &discarded);
+  trace->discarded = discarded != 0;
   return {};
 }
 

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "backend/post_shader.h"
 #include "frontend/ir/program.h"
 #include "frontend/semantics/numeric_model.h"
 #include "runtime/texture/texture.h"
@@ -50,8 +51,13 @@ struct Inputs {
   /// API constants c0..c7 (SetPixelShaderConstant); the program's `def`s override them.
   std::array<Float4, kNumConstants> constants{};
   StageArray stages{};
-  /// The colour a discarded (texkill) pixel keeps.
+  /// The colour a discarded (texkill, alpha test) pixel keeps.
   Float4 clear{0, 0, 0, 0};
+  /// The steps after the shader (post_shader.h): fog, then the alpha test; off by default.
+  backend::PostShader post{};
+  backend::PostValues post_values{};
+  /// The fog input d (x), when fog is on.
+  PixelInput fog{{}, {0, 0, 0, 0}};
 };
 
 /// Which executor runs the program; both give the same bits (docs/interpreter.md).
@@ -76,12 +82,13 @@ struct Options {
 struct Output {
   int width = 0;
   int height = 0;
-  /// r0 after the last instruction, unclamped (the clear colour for a discarded pixel).
+  /// r0 after the last instruction, unclamped, before fog (the clear colour for a discarded
+  /// pixel).
   std::vector<Float4> color;
-  /// The UNORM8 render-target value: semantics.h OUTPUT (the clear colour, converted the same
-  /// way, for a discarded pixel).
+  /// The UNORM8 render-target value: semantics.h OUTPUT, fogged when fog is on (the clear
+  /// colour, converted the same way, for a discarded pixel).
   std::vector<std::array<uint8_t, 4>> rgba8;
-  /// 1 where texkill discarded the pixel.
+  /// 1 where texkill or the alpha test discarded the pixel.
   std::vector<uint8_t> discarded;
   /// Whether the program writes depth (texdepth, texm3x2depth); `depth` is empty otherwise.
   bool depth_written = false;

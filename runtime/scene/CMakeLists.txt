@@ -8,7 +8,7 @@ ps1x_target_warnings(ps1x_image)
 # files are read through a reader the caller passes (scene::ReadImage from ps1x_image), so
 # programs without image files do not load OpenImageIO.
 add_library(ps1x_scene STATIC scene.cc scene_reader.cc scene_texture.cc scene_geometry.cc
-  scene_expect.cc json_locator.cc scene_loader.cc scene_textures.cc scene_probes.cc)
+  scene_expect.cc scene_post.cc json_locator.cc scene_loader.cc scene_textures.cc scene_probes.cc)
 target_include_directories(ps1x_scene PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(ps1x_scene
   PUBLIC ps1x_frontend ps1x_interp ps1x_texture ps1x_semantics ps1x_geometry ps1x_io

@@ -19,9 +19,7 @@ using detail::Reader;
 using detail::RegisterIndex;
 using detail::TypeName;
 
-namespace {
-
-std::optional<Input> ParseInput(Reader& r, const Json& j, const std::string& path) {
+std::optional<Input> detail::ParseInput(Reader& r, const Json& j, const std::string& path) {
   Input in;
   if (j.is_array()) {
     auto v = r.Vector(j, path);
@@ -57,6 +55,8 @@ std::optional<Input> ParseInput(Reader& r, const Json& j, const std::string& pat
   in.gradient = true;
   return in;
 }
+
+namespace {
 
 // The JSON DOM of the scene text, or nothing after reporting a syntax error.
 std::optional<Json> ParseJson(const SourceFile& file, Diagnostics& diags) {
@@ -220,7 +220,7 @@ void ParseInputs(Reader& r, const Json& inputs, Scene& s) {
               "coordinates)");
       continue;
     }
-    auto in = ParseInput(r, it.value(), p);
+    auto in = detail::ParseInput(r, it.value(), p);
     if (!in) continue;
     (v ? s.colors[*v] : s.texcoords[*t]) = *in;
   }
@@ -306,7 +306,8 @@ std::optional<Scene> ParseScene(const SourceFile& file, Diagnostics& diags) {
   if (!r.Object(root, "")) return std::nullopt;
   r.CheckKeys(root, "",
               {"shader", "shader_source", "size", "precision", "precisions", "constants", "inputs",
-               "textures", "clear", "expect", "comment", "geometry", "defines", "include_dirs"});
+               "textures", "clear", "expect", "comment", "geometry", "defines", "include_dirs",
+               "alpha_test", "fog"});
   Scene s;
   s.path = file.name();
   std::filesystem::path base = std::filesystem::path(file.name()).parent_path();
@@ -324,6 +325,8 @@ std::optional<Scene> ParseScene(const SourceFile& file, Diagnostics& diags) {
   if (root.contains("textures") && r.Object(root["textures"], "textures"))
     ParseTextures(r, root["textures"], base, s);
   if (root.contains("geometry")) ParseSceneGeometry(r, root["geometry"], s);
+  if (root.contains("alpha_test")) detail::ParseAlphaTest(r, root["alpha_test"], s);
+  if (root.contains("fog")) detail::ParseFog(r, root["fog"], s);
   if (root.contains("clear")) {
     auto v = r.Floats(root["clear"], "clear", 4, 4);
     if (v) s.clear = {(*v)[0], (*v)[1], (*v)[2], (*v)[3]};

@@ -16,6 +16,7 @@
 //   expect[i]."covered"    whether the pixel must be covered by the mesh.
 //   "constants"    a component may be the string "nan", "inf" or "-inf" (D3D's clamp to
 //                  [-1, 1] loads them as -1, 1 and -1; semantics.h).
+//   "alpha_test", "fog"    the steps after the shader (scene_post.cc, docs/scenes.md).
 //   textures.N."format"    every format of tex::TexelFormat: besides the v1 names also
 //                          "r16", "l16" (16-bit lookup tables) and "rgba32f" (float texels).
 #pragma once
@@ -27,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "backend/post_shader.h"
 #include "frontend/diagnostics.h"
 #include "frontend/source.h"
 #include "runtime/geometry/mesh.h"
@@ -169,6 +171,11 @@ struct Scene {
   std::vector<Expect> expect;
   /// "geometry": draw this mesh instead of the full-screen quad.
   std::optional<geometry::GeometrySpec> geometry;
+  /// "alpha_test" and "fog": the modes (they key the generated code), their values, and the
+  /// fog input d (x), set when fog is on.
+  backend::PostShader post;
+  backend::PostValues post_values;
+  std::optional<Input> fog_input;
 };
 
 /// Parses the JSON text of `file` (file.name() is the scene path, used to resolve relative

@@ -159,6 +159,12 @@ interp::Inputs LoadedScene::MakeInputs() const {
   for (auto& [i, c] : scene.constants) in.constants[i] = c;
   in.stages = stages;
   in.clear = scene.clear;
+  in.post = scene.post;
+  in.post_values = scene.post_values;
+  if (scene.fog_input) {
+    in.fog.value = scene.fog_input->top_left;
+    if (scene.fog_input->gradient) in.fog.pixels = fog_pixels;
+  }
   return in;
 }
 
@@ -262,6 +268,7 @@ LoadResult LoadSceneText(const std::string& name, std::string text, const LoadOp
   };
   for (auto& [i, in] : scene->colors) fill(in, &loaded.color_pixels[i]);
   for (auto& [i, in] : scene->texcoords) fill(in, &loaded.texcoord_pixels[i]);
+  if (scene->fog_input) fill(*scene->fog_input, &loaded.fog_pixels);
 
   // Geometry: project the mesh and rasterize it with the per-vertex outputs.
   if (scene->geometry) {

@@ -63,6 +63,7 @@ struct LoadedScene {
   /// Per-pixel values of the gradient inputs (W*H each); constant inputs stay empty.
   std::array<std::vector<tex::Float4>, 2> color_pixels;
   std::array<std::vector<tex::Float4>, 6> texcoord_pixels;
+  std::vector<tex::Float4> fog_pixels;  ///< a gradient fog input
   /// Scenes with "geometry": the projected mesh with its per-vertex outputs, and the
   /// reference rasterizer's coverage (W*H, 1 = covered). The geometry inputs' pixel arrays
   /// above hold the rasterizer's perspective-correct interpolation (0 where not covered).

@@ -102,6 +102,13 @@ std::optional<Texture> ParseTexture(Reader& r, const Json& j, const std::string&
 std::optional<geometry::GeometrySpec> ParseGeometry(Reader& r, const Json& j,
                                                     const std::string& path);
 
+/// An input: 1-4 numbers or a gradient object (scene.cc).
+std::optional<Input> ParseInput(Reader& r, const Json& j, const std::string& path);
+
+/// "alpha_test" and "fog" (scene_post.cc); "fog" after "geometry".
+void ParseAlphaTest(Reader& r, const Json& j, Scene& s);
+void ParseFog(Reader& r, const Json& j, Scene& s);
+
 /// expect[i] (scene_expect.cc), with the pixel inside a width x height framebuffer.
 std::optional<Expect> ParseExpect(Reader& r, const Json& j, const std::string& path, int width,
                                   int height);

@@ -22,7 +22,7 @@ Result<DrawRequest> MakeDrawRequest(const backend::Reflection& reflection,
   req.height = height;
   req.fragment_spirv = std::move(spirv);
   req.writes_depth = reflection.writes_depth;
-  req.discards = reflection.discards;
+  req.discards = reflection.MayDiscard();
 
   for (const backend::InputUse& in : reflection.inputs) {
     const bool color = in.kind == backend::InputUse::Kind::kColor;
@@ -43,6 +43,14 @@ Result<DrawRequest> MakeDrawRequest(const backend::Reflection& reflection,
     v.top_right = g->top_right;
     v.bottom_left = g->bottom_left;
     req.varyings.push_back(std::move(v));
+  }
+  if (reflection.post.modes.fog != backend::FogMode::kOff) {
+    if (!bindings.fog)
+      return Error{ErrorKind::kInvalidRequest,
+                   "the shader fogs, and the draw does not supply the fog input"};
+    const InputGradient& g = *bindings.fog;
+    req.varyings.push_back({"fog", reflection.post.fog_location, Interpolation::kSmooth, g.top_left,
+                            g.top_right, g.bottom_left});
   }
 
   for (const backend::StageUse& s : reflection.stages) {
@@ -68,8 +76,10 @@ Result<DrawRequest> MakeDrawRequest(const backend::Reflection& reflection,
   std::vector<uint8_t> block, push;
   if (reflection.has_uniform_block) {
     const uint32_t size = reflection.uniform_size;
-    if (size != backend::kUniformSizeConstantsOnly && size != backend::kUniformSizeWithBump &&
-        size != backend::kUniformSizeBumpOnly)
+    const uint32_t base = reflection.BaseUniformSize();
+    if (size < reflection.post.UniformBytes() ||
+        (base != 0 && base != backend::kUniformSizeConstantsOnly &&
+         base != backend::kUniformSizeWithBump && base != backend::kUniformSizeBumpOnly))
       return Error{ErrorKind::kInvalidRequest,
                    "the reflection's uniform block has an unknown size"};
     block.assign(size, 0);
@@ -112,6 +122,20 @@ Result<DrawRequest> MakeDrawRequest(const backend::Reflection& reflection,
                                                    std::to_string(s.stage) +
                                                    " lies outside its block"};
   }
+  const backend::PostShader& post = reflection.post.modes;
+  const backend::PostValues& pv = bindings.post;
+  bool fits = true;
+  if (post.ReadsAlphaRef())
+    fits &= put(false, reflection.post.alpha_ref_offset, {float(pv.alpha_ref), 0, 0, 0});
+  if (post.fog != backend::FogMode::kOff)
+    fits &= put(false, reflection.post.fog_color_offset,
+                {float(pv.fog_color[0]), float(pv.fog_color[1]), float(pv.fog_color[2]), 0});
+  if (post.ReadsFogParams())
+    fits &= put(false, reflection.post.fog_params_offset,
+                {pv.fog_start, pv.fog_end, pv.fog_density, 0});
+  if (!fits)
+    return Error{ErrorKind::kInvalidRequest,
+                 "the alpha-test or fog values lie outside the uniform block"};
   if (reflection.has_uniform_block)
     req.uniforms =
         UniformBuffer{reflection.uniform_set, reflection.uniform_binding, std::move(block)};

@@ -2,7 +2,8 @@
 // varying per interpolated input the shader reads, one combined image sampler per sampled
 // stage, and the uniform block and push constants (each constant and bump value the shader
 // reads, at the offsets the reflection reports) only when the shader reads them; for a traced
-// variant also the trace buffer (a StorageBuffer at the reflection's trace binding and size).
+// variant also the trace buffer; and the post-shader values and the fog input (varying "fog")
+// where the reflection has them (a StorageBuffer at the reflection's trace binding and size).
 #pragma once
 
 #include <array>
@@ -30,6 +31,9 @@ struct ShaderBindings {
   std::array<std::optional<InputGradient>, 6> texcoords;  ///< t0..t5 (coordinate sets)
   std::array<Float4, 8> constants{};                      ///< c0..c7 as the API sets them
   tex::StageArray stages{};  ///< textures, samplers and bump-environment values
+  /// The fog input (x), when the shader fogs, and the alpha-test and fog values.
+  std::optional<InputGradient> fog;
+  backend::PostValues post{};
 };
 
 /// The request for `spirv` (the shader `reflection` describes) at width x height. Errors are

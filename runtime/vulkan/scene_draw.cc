@@ -74,6 +74,7 @@ Result<SceneDrawRequest> MakeSceneDrawRequest(const scene::LoadedScene& ls,
     options.variant.projected[s] = uint8_t(stages[s].projected);
   }
   options.trace = trace;
+  options.post = ls.scene.post;
   Diagnostics diags;
   std::optional<glsl::Output> generated = glsl::Generate(ls.program, options, diags);
   std::optional<std::vector<uint32_t>> words;
@@ -103,6 +104,8 @@ Result<SceneDrawRequest> MakeSceneDrawRequest(const scene::LoadedScene& ls,
   for (const auto& [index, value] : sc.constants)
     if (index >= 0 && index < 8) bindings.constants[size_t(index)] = value;
   bindings.stages = stages;
+  bindings.post = sc.post_values;
+  if (sc.fog_input) bindings.fog = Gradient(*sc.fog_input);
 
   auto request = MakeDrawRequest(generated->reflection, std::move(*words), bindings,
                                  uint32_t(sc.width), uint32_t(sc.height));

@@ -81,6 +81,16 @@ TEST(ShaderKeyTest, DefaultOptionsHaveTheDocumentedText) {
   EXPECT_EQ(key.hash(), XXH3_64bits(expected.data(), expected.size()));
 }
 
+TEST(ShaderKeyTest, AlphaTestAndFogAddTheirNumbersToTheKey) {
+  // D3DCMP_GREATER is 5 and D3DFOG_LINEAR 3; with both off the text is the default one above.
+  ps1x::CompileOptions o;
+  o.alpha_func = ps1x::AlphaFunc::kGreater;
+  o.fog = ps1x::FogMode::kLinear;
+  const std::string text = ps1x::ShaderKey::Of(o).text();
+  EXPECT_NE(text.find("include=11:file system\nalpha_func=1:5\nfog=1:3\n"), std::string::npos)
+      << text;
+}
+
 TEST(ShaderKeyTest, EveryFieldThatChangesTheOutputChangesTheKey) {
   std::vector<ps1x::CompileOptions> variants(1);
   auto add = [&](auto change) {
@@ -129,6 +139,13 @@ TEST(ShaderKeyTest, EveryFieldThatChangesTheOutputChangesTheKey) {
   add([](auto& o) { o.layout.input_location_base = 2; });
   add([](auto& o) { o.layout.flat_colors = true; });
   add([](auto& o) { o.layout.output = ps1x::OutputConversion::kNone; });
+  // Each alpha-test function and fog mode is its own key.
+  for (int f = 1; f <= 8; ++f) add([f](auto& o) { o.alpha_func = ps1x::AlphaFunc(f); });
+  for (int m = 1; m <= 4; ++m) add([m](auto& o) { o.fog = ps1x::FogMode(m); });
+  add([](auto& o) {
+    o.alpha_func = ps1x::AlphaFunc::kGreater;
+    o.fog = ps1x::FogMode::kLinear;
+  });
   add([](auto& o) { o.defines = {{"A", "1"}}; });
   add([](auto& o) { o.defines = {{"A", "2"}}; });
   // Two lists that concatenate to the same characters.

@@ -8,6 +8,7 @@
 //   ; glsl-profiles: float clamp fixed8 fixed12 LABEL:custom-spec   (default: the four)
 //   ; glsl-sampler: 1=cube 2=3d                                     (default: all 2d)
 //   ; glsl-projected: 0=4                                           (default: none)
+//   ; glsl-post: alpha=greater fog=linear                           (default: both off)
 //
 // A second test translates every valid shader of the whole testdata/ tree under every profile
 // and several sampler variants and compiles the result, without goldens.
@@ -40,6 +41,7 @@ struct GoldenCase {
   fs::path shader;
   std::vector<Profile> profiles;
   backend::SamplerVariant variant;
+  backend::PostShader post;
 };
 
 std::vector<std::string> Words(const std::string& line) {
@@ -71,6 +73,17 @@ GoldenCase ParseDirectives(const fs::path& shader) {
         auto t = ps1x::ParseTextureType(p.substr(2));
         EXPECT_TRUE(p.size() > 2 && p[1] == '=' && t) << shader << ": bad sampler " << p;
         if (t) c.variant.type[p[0] - '0'] = *t;
+      }
+    } else if (auto w4 = take("glsl-post")) {
+      for (const std::string& p : *w4) {
+        auto eq = p.find('=');
+        const std::string key = p.substr(0, eq), value = eq == p.npos ? "" : p.substr(eq + 1);
+        auto alpha = backend::ParseAlphaFunc(value);
+        auto fog = backend::ParseFogMode(value);
+        EXPECT_TRUE((key == "alpha" && alpha) || (key == "fog" && fog))
+            << shader << ": bad post-shader step " << p;
+        if (key == "alpha" && alpha) c.post.alpha = *alpha;
+        if (key == "fog" && fog) c.post.fog = *fog;
       }
     } else if (auto w3 = take("glsl-projected")) {
       for (const std::string& p : *w3) {
@@ -115,6 +128,7 @@ TEST_P(GlslGolden, MatchesAndCompiles) {
     auto model = ResolveNumericModel(p.spec, program->version.code());
     ASSERT_TRUE(model) << model.error().message;
     glsl::Options options{*model, c.variant};
+    options.post = c.post;
     Diagnostics diags;
     auto out = glsl::Generate(*program, options, diags);
     ASSERT_TRUE(out) << diags.Format(SourceFile("x", ""));

@@ -1,6 +1,6 @@
 ps1x_add_test(scene_test
   SOURCES scene_parse_test.cc scene_resources_test.cc scene_texture_test.cc
-          scene_expect_test.cc
+          scene_expect_test.cc scene_post_test.cc
   LIBS ps1x_scene)
 ps1x_no_fp_contract(scene_test)
 

@@ -192,6 +192,33 @@ struct ResourceLayout {
   bool operator==(const ResourceLayout&) const = default;
 };
 
+/// The alpha test after the shader (D3DRS_ALPHATESTENABLE and D3DRS_ALPHAFUNC), numbered as
+/// D3DCMPFUNC. The pixel is discarded unless `A op ALPHAREF` holds, A being the UNORM8 code of
+/// its alpha, Round_even(Saturate(r0.a) * 255) (docs/post-shader.md).
+enum class AlphaFunc : uint8_t {
+  kOff = 0,  ///< no alpha test (D3DRS_ALPHATESTENABLE false)
+  kNever = 1,
+  kLess = 2,
+  kEqual = 3,
+  kLessEqual = 4,
+  kGreater = 5,
+  kNotEqual = 6,
+  kGreaterEqual = 7,
+  kAlways = 8,
+};
+
+/// Pixel fog after the shader (docs/post-shader.md), numbered as D3DFOGMODE: a fog factor f
+/// from the fog input d (DrawInputs::fog), quantized to the code F = Round_even(255 *
+/// clamp(f, 0, 1)), blends each of R, G, B with the fog colour on the 8-bit grid:
+/// (C F + G (255 - F) + 127) / 255 in integers. Alpha is unchanged.
+enum class FogMode : uint8_t {
+  kOff = 0,
+  kExp = 1,     ///< f = exp(-FOGDENSITY d)
+  kExp2 = 2,    ///< f = exp(-(FOGDENSITY d)^2)
+  kLinear = 3,  ///< f = (FOGEND - d) / (FOGEND - FOGSTART)
+  kFactor = 4,  ///< f = d: the input is the fog factor (vertex fog, oFog)
+};
+
 struct CompileOptions {
   /// Macros for the C preprocessor, which runs first when the source has a `#` directive
   /// line or when macros are given (docs/assembler-syntax.md).
@@ -233,6 +260,12 @@ struct CompileOptions {
   /// proves that they cannot change the value (docs/value-analysis.md). Off (`ps1x compile
   /// --no-optimize`): every write keeps them; the pixels are the same either way.
   bool optimize = true;
+  /// The alpha-test function and the fog mode change the generated code; their values
+  /// (DrawInputs::alpha_ref, fog_color, fog_start, fog_end, fog_density) are uniforms. Fog
+  /// needs the kUnorm8 output and input_location_base at most 7 (its input is at + 8); Compile
+  /// rejects other values with E5009.
+  AlphaFunc alpha_func = AlphaFunc::kOff;
+  FogMode fog = FogMode::kOff;
 };
 
 /// One texture stage the shader uses: sampled, or only reading bump-environment data.
@@ -296,7 +329,18 @@ struct PS1X_API Reflection {
   uint32_t output_location = 0;
   OutputConversion output = OutputConversion::kUnorm8;
   bool writes_depth = false;  ///< gl_FragDepth (texdepth, texm3x2depth)
-  bool discards = false;      ///< texkill
+  bool discards = false;      ///< texkill, or an alpha test that can fail
+  /// The post-shader steps and where their values go, in the uniform block after its other
+  /// members (uniform_size includes them): vec4 (ALPHAREF, 0, 0, 0) at alpha_ref_offset for
+  /// the functions that compare; vec4 (R, G, B codes of FOGCOLOR, 0) at fog_color_offset
+  /// with fog; vec4 (FOGSTART, FOGEND, FOGDENSITY, 0) at fog_params_offset for linear, exp and
+  /// exp2. The fog input is a vec4 (read: x) at fog_location, input_location_base + 8.
+  AlphaFunc alpha_func = AlphaFunc::kOff;
+  FogMode fog = FogMode::kOff;
+  uint32_t alpha_ref_offset = 0;
+  uint32_t fog_color_offset = 0;
+  uint32_t fog_params_offset = 0;
+  uint32_t fog_location = 0;
 
   const StageInfo* FindStage(int stage) const noexcept;
   const InputInfo* FindInput(std::string_view name) const noexcept;

@@ -85,7 +85,18 @@ struct DrawInputs {
   std::array<std::optional<Varying>, kNumTexcoords> texcoords;
   std::array<Float4, kNumConstants> constants{};  ///< SetPixelShaderConstant values
   std::array<StageBinding, kNumStages> stages;
-  Float4 clear{0, 0, 0, 0};  ///< the colour a discarded pixel keeps
+  Float4 clear{0, 0, 0, 0};  ///< the colour a discarded pixel keeps (texkill, alpha test)
+  /// The values of the shader's post-shader steps (CompileOptions::alpha_func, fog); unused
+  /// when they are off. D3DRS_ALPHAREF, 0..255.
+  int alpha_ref = 0;
+  /// D3DRS_FOGCOLOR's R, G, B.
+  std::array<uint8_t, 3> fog_color{0, 0, 0};
+  float fog_start = 0;  ///< linear fog: must be finite and differ from fog_end
+  float fog_end = 1;
+  float fog_density = 1;  ///< exp, exp2: finite
+  /// The fog input d, its x component (fog coordinate, or the factor for FogMode::kFactor);
+  /// needed when fog is on.
+  std::optional<Varying> fog;
 };
 
 // ---------------------------------------------------------------------------------------------

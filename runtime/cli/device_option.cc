@@ -6,8 +6,6 @@
 #include <mutex>
 
 #include "runtime/cli/output.h"
-#include "runtime/vulkan/context.h"
-#include "runtime/vulkan/scene_draw.h"
 
 namespace ps1x::cli {
 namespace {
@@ -39,7 +37,6 @@ int ApplyDeviceOptionOrFail(const std::string& selection) {
   }
   std::lock_guard<std::mutex> lock(State().mutex);
   State().selection = selection;
-  vulkan::SelectProcessDevice(selection);  // `fuzz` draws on the runtime's process context
   return kExitOk;
 }
 
@@ -81,20 +78,7 @@ const Device* CreatedDevice() {
 
 nlohmann::ordered_json DeviceJson() {
   const Device* device = CreatedDevice();
-  const vulkan::Context* context = vulkan::ProcessContextIfCreated();
-  if (device == nullptr && context == nullptr) return nullptr;
-  if (device == nullptr) {
-    const vulkan::DeviceListing l = vulkan::ListingOf(context->info());
-    nlohmann::ordered_json j;
-    j["index"] = l.index;
-    j["name"] = l.name;
-    j["vendor"] = l.vendor;
-    j["driver"] = l.driver_name;
-    j["driver_version"] = l.driver_version_text;
-    j["driver_info"] = l.driver_info;
-    j["api_version"] = l.api_version_text;
-    return j;
-  }
+  if (device == nullptr) return nullptr;
   const DeviceListing d = DescribeDevice(*device).listing;
   nlohmann::ordered_json j;
   j["index"] = d.index;
@@ -108,10 +92,8 @@ nlohmann::ordered_json DeviceJson() {
 }
 
 std::string DeviceText() {
-  if (const Device* device = CreatedDevice(); device != nullptr)
-    return DescribeDevice(*device).summary;
-  const vulkan::Context* context = vulkan::ProcessContextIfCreated();
-  return context == nullptr ? "" : vulkan::DescribeDevice(vulkan::ListingOf(context->info()));
+  const Device* device = CreatedDevice();
+  return device == nullptr ? "" : DescribeDevice(*device).summary;
 }
 
 }  // namespace ps1x::cli

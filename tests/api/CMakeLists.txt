@@ -38,12 +38,15 @@ set(install_test_args
     -DPS1X_CXX_COMPILER=${CMAKE_CXX_COMPILER}
     -DPS1X_C_COMPILER=${CMAKE_C_COMPILER}
     -DPS1X_GENERATOR=${CMAKE_GENERATOR}
-    "-DPS1X_CONSUMER_LINK_FLAGS=${consumer_link_flags}")
+    "-DPS1X_CONSUMER_LINK_FLAGS=${consumer_link_flags}"
+    -DPS1X_CLI_DIR=${PROJECT_SOURCE_DIR}/runtime/cli
+    -DPS1X_CLI_CONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/cli_consumer
+    -DPS1X_CLI_SCENE=${PROJECT_SOURCE_DIR}/testdata/scenes/1.0_add.json)
 add_test(NAME api_install_consumer
          COMMAND ${CMAKE_COMMAND} -DPS1X_BUILD_DIR=${PROJECT_BINARY_DIR}
                  -DPS1X_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test ${install_test_args}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
-set_tests_properties(api_install_consumer PROPERTIES TIMEOUT 300)
+set_tests_properties(api_install_consumer PROPERTIES TIMEOUT 900)
 
 # PS1X_TEST_SHARED_BUILD: configure and build the embedding libraries of this source tree with
 # BUILD_SHARED_LIBS (in the build folder's shared_build/, reused by later runs), then run the

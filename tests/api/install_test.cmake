@@ -9,6 +9,10 @@
 #     needs neither libvulkan nor libOpenImageIO.
 #  3. The same C program and the C++ consumer compiled and linked with nothing but
 #     `pkg-config --cflags --libs ps1x-compile` (ps1x).
+#  4. PS1X_CLI_DIR (optional): the `ps1x` command line's sources (runtime/cli) copied alone
+#     into the work folder and built against the install (PS1X_CLI_CONSUMER_DIR), so that
+#     they can include nothing but the public headers; the program then compiles a shader
+#     and runs a scene (PS1X_CLI_SCENE) on the reference interpreter.
 #
 # PS1X_SHARED_CHECK (optional): the build is a shared one; the libraries must then export only
 # the API (every exported function is in namespace ps1x or starts with ps1x_).
@@ -120,6 +124,27 @@ run_step("compile the C++ consumer with pkg-config" ${PS1X_CXX_COMPILER} -std=c+
 run_step("run the pkg-config C++ consumer" ${run_env} ${PS1X_WORK_DIR}/consumer-pkgconfig)
 if(NOT step_output MATCHES "consumer: ok")
   message(FATAL_ERROR "the pkg-config consumer did not report success:\n${step_output}")
+endif()
+
+# 4. The command line, built from its own sources against the install alone.
+if(PS1X_CLI_DIR)
+  set(cli_src ${PS1X_WORK_DIR}/cli-src)
+  file(MAKE_DIRECTORY ${cli_src}/runtime)
+  file(COPY ${PS1X_CLI_DIR} DESTINATION ${cli_src}/runtime)
+  build_consumer(${PS1X_CLI_CONSUMER_DIR} ${PS1X_WORK_DIR}/cli-build
+                 -DPS1X_CLI_SOURCE_DIR=${cli_src})
+  set(cli ${PS1X_WORK_DIR}/cli-build/ps1x)
+  file(WRITE ${PS1X_WORK_DIR}/cli.psh "ps.1.1\nmul r0, v0, c3\n")
+  run_step("the installed-package command line compiles" ${run_env} ${cli} compile
+           ${PS1X_WORK_DIR}/cli.psh --emit glsl)
+  if(NOT step_output MATCHES "#version 450")
+    message(FATAL_ERROR "ps1x compile printed no GLSL:\n${step_output}")
+  endif()
+  run_step("the installed-package command line runs a scene" ${run_env} ${cli} run
+           ${PS1X_CLI_SCENE} --json)
+  if(NOT step_output MATCHES "\"failed\": ?0")
+    message(FATAL_ERROR "ps1x run of ${PS1X_CLI_SCENE} failed:\n${step_output}")
+  endif()
 endif()
 
 # A shared build exports the API and nothing else of its own: every exported function is

@@ -107,6 +107,8 @@ struct Saved {
   std::array<uint8_t, kNumStages> projected{};
   ResourceLayout layout;
   bool optimize = true;
+  AlphaFunc alpha_func = AlphaFunc::kOff;
+  FogMode fog = FogMode::kOff;
   bool has_glsl = false;
   bool has_spirv = false;
   std::string ir, glsl, reflection_json, diagnostics;
@@ -135,6 +137,11 @@ std::optional<Saved> Read(std::span<const std::byte> data, std::string* why) {
   for (uint8_t& p : s.projected) p = r.U8();
   s.layout = GetLayout(r);
   s.optimize = r.U8() != 0;
+  const uint8_t alpha_func = r.U8(), fog = r.U8();
+  if (alpha_func > uint8_t(AlphaFunc::kAlways) || fog > uint8_t(FogMode::kFactor))
+    r.Reject("a bad alpha-test function or fog mode");
+  s.alpha_func = AlphaFunc(alpha_func);
+  s.fog = FogMode(fog);
   s.has_glsl = r.U8() != 0;
   s.has_spirv = r.U8() != 0;
   s.ir = r.Str();
@@ -190,6 +197,8 @@ std::vector<std::byte> SaveResult(const CompileResult& result) {
   for (uint8_t p : shader.variant.projected) w.U8(p);
   PutLayout(w, shader.layout);
   w.U8(shader.optimize);
+  w.U8(uint8_t(shader.post.alpha));
+  w.U8(uint8_t(shader.post.fog));
   w.U8(!result.glsl.empty());
   w.U8(!result.spirv.empty());
   w.Str(result.ir);
@@ -220,6 +229,8 @@ CompileResult LoadResult(std::span<const std::byte> data, std::string_view name,
   options.projected = s->projected;
   options.layout = s->layout;
   options.optimize = s->optimize;
+  options.alpha_func = s->alpha_func;
+  options.fog = s->fog;
   options.emit_glsl = s->has_glsl;
   options.emit_spirv = false;
   CompileResult r = Compile(s->ir, name, options);

@@ -485,6 +485,19 @@ TEST(SavedShaderTest, LoadGivesBackTheSavedResult) {
     EXPECT_EQ(loaded.reflection.FindStage(0)->set, 2u);
     EXPECT_EQ(loaded.reflection.FindStage(0)->binding, 7u);
   }
+  // The alpha test and fog change the code, so a saved shader keeps them.
+  for (ps1x::FogMode fog : {ps1x::FogMode::kOff, ps1x::FogMode::kExp2, ps1x::FogMode::kFactor}) {
+    ps1x::CompileOptions o;
+    o.alpha_func = ps1x::AlphaFunc::kGreaterEqual;
+    o.fog = fog;
+    ps1x::CompileResult r = ps1x::Compile("ps.1.1\ntex t0\nmul r0, t0, v0\n", "a.psh", o);
+    ASSERT_TRUE(r.ok()) << r.diagnostics;
+    ps1x::CompileResult loaded = ps1x::LoadCompiled(ps1x::SaveCompiled(r), "a.psh");
+    ASSERT_TRUE(loaded.ok()) << loaded.diagnostics;
+    ExpectSameResult(loaded, r);
+    EXPECT_EQ(loaded.reflection.alpha_func, ps1x::AlphaFunc::kGreaterEqual);
+    EXPECT_EQ(loaded.reflection.fog, fog);
+  }
   // Front end only, and a program read without validation.
   ps1x::CompileOptions front;
   front.emit_glsl = false;

@@ -12,8 +12,8 @@
 // (`ps1x: error: cannot read 'X': reason`).
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
-#include <map>
 #include <memory>
 #include <string>
 #include <utility>
@@ -38,9 +38,21 @@ struct CompileCommandOptions {
   InputFormat input_format = InputFormat::kAuto;
   bool skip_validation = false;
   bool no_optimize = false;
+  std::string alpha_test = "off";         // --alpha-test, a name of kAlphaNames
+  std::string fog = "off";                // --fog, a name of kFogNames
   std::vector<std::string> defines;       // -D NAME[=VALUE]
   std::vector<std::string> include_dirs;  // -I DIR
 };
+
+// The names of --alpha-test and --fog: those of the scene files' "alpha_test" and "fog"
+// objects (docs/post-shader.md), in the order of their enums.
+const std::vector<std::string> kAlphaNames = {
+    "off", "never", "less", "equal", "lessequal", "greater", "notequal", "greaterequal", "always"};
+const std::vector<std::string> kFogNames = {"off", "exp", "exp2", "linear", "factor"};
+
+size_t IndexOf(const std::vector<std::string>& names, const std::string& name) {
+  return size_t(std::find(names.begin(), names.end(), name) - names.begin());
+}
 
 // `NAME[=VALUE]` of -D: NAME alone defines it as 1, as the C preprocessor does.
 bool ParseDefine(const std::string& arg, MacroDefine* out) {
@@ -86,6 +98,8 @@ int RunCompile(const CompileCommandOptions& o) {
   options.include_dirs = o.include_dirs;
   if (!o.precision.empty()) options.precision = o.precision;
   options.optimize = !o.no_optimize;
+  options.alpha_func = AlphaFunc(IndexOf(kAlphaNames, o.alpha_test));
+  options.fog = FogMode(IndexOf(kFogNames, o.fog));
   // A bad --sampler or --projected is reported once the shader has been read and the outputs
   // that need no backend are written.
   const std::string stage_error = ParseStageOptions(o.samplers, o.projected, &options);
@@ -165,6 +179,14 @@ Action AddCompileCommand(CLI::App& root) {
   cmd->add_flag("--no-optimize", options->no_optimize,
                 "keep every register write's whole range clamp and quantization, also where "
                 "the value analysis proves that they cannot change the value");
+  cmd->add_option("--alpha-test", options->alpha_test,
+                  "alpha test after the shader (D3DRS_ALPHAFUNC): off, never, less, equal, "
+                  "lessequal, greater, notequal, greaterequal or always; ALPHAREF is a uniform")
+      ->check(CLI::IsMember(kAlphaNames));
+  cmd->add_option("--fog", options->fog,
+                  "pixel fog after the shader (D3DRS_FOGTABLEMODE): off, exp, exp2, linear, or "
+                  "factor (the fog input is the factor, as vertex fog); its values are uniforms")
+      ->check(CLI::IsMember(kFogNames));
   cmd->add_option("--reflect", options->reflect,
                   "also write the shader's reflection (JSON) to this file");
   cmd->add_option("--sampler", options->samplers,

@@ -116,6 +116,29 @@ TEST_F(CompileCmdTest, UnwritableOutputIsUsageError) {
   EXPECT_EQ(r.err.rfind("ps1x: error: cannot write 'no/such/dir/out.txt': ", 0), 0u) << r.err;
 }
 
+// --alpha-test and --fog set CompileOptions::alpha_func and fog: the GLSL discards a pixel
+// whose alpha code fails `code > ALPHAREF`, reads the fog input, and the reflection names both.
+TEST_F(CompileCmdTest, AlphaTestAndFogOptions) {
+  Write("a.psh", "ps.1.1\nmov r0, v0\n");
+  RunResult plain = Ps1x("compile a.psh --emit glsl");
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  EXPECT_EQ(plain.out.find("discard"), std::string::npos);
+  RunResult off = Ps1x("compile a.psh --emit glsl --alpha-test off --fog off");
+  EXPECT_EQ(off.out, plain.out);
+  RunResult r =
+      Ps1x("compile a.psh --emit glsl --alpha-test greater --fog linear --reflect r.json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("discard"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("ps1x_fog"), std::string::npos) << r.out;
+  const std::string reflection = ReadFile(dir_ / "r.json");
+  EXPECT_NE(reflection.find("\"alpha_test\""), std::string::npos) << reflection;
+  EXPECT_NE(reflection.find("\"fog\""), std::string::npos) << reflection;
+  RunResult bad = Ps1x("compile a.psh --emit glsl --alpha-test bigger");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--alpha-test"), std::string::npos) << bad.err;
+  EXPECT_EQ(Ps1x("compile a.psh --emit glsl --fog fast").exit_code, 2);
+}
+
 TEST_F(CompileCmdTest, BadOptionsAreUsageErrors) {
   Write("a.psh", kShader);
   EXPECT_EQ(Ps1x("compile a.psh --emit hlsl").exit_code, 2);

@@ -15,7 +15,7 @@
 #include "runtime/interpreter/internal.h"
 #include "runtime/interpreter/thread_pool.h"
 #include "runtime/interpreter/tiled_kernels.h"
-#include "runtime/texture/sampler.h"
+#include "runtime/texture/sampler_lanes.h"
 
 namespace ps1x::interp::detail {
 namespace {
@@ -248,7 +248,7 @@ class TileExecutor {
   void Commit(const Step& st, Vec& res);
   void ReadSource(const SrcPlan& src, Vec& dst);
   void Texture(const Step& st, int n);
-  void FetchLane(int stage, const float* coord, float* out);
+  void Fetch(int stage, int n, Vec& res);
 
   const Plan& plan_;
   const Prepared& prep_;
@@ -261,6 +261,7 @@ class TileExecutor {
   Vec tc_[kNumTexcoords]{};
   Vec src_[ir::kMaxSources]{};
   Vec result_[2]{};
+  Vec coord_{};     // texture coordinates of a fetch, after SampleCoordinate
   Lanes pad_[6]{};  // texm3x2pad/texm3x3pad dot products, by destination register
   alignas(64) uint8_t discarded_[kTile]{};
   alignas(64) float depth_[kTile]{};
@@ -396,11 +397,13 @@ void TileExecutor::ReadSource(const SrcPlan& src, Vec& dst) {
   }
 }
 
-void TileExecutor::FetchLane(int stage, const float* coord, float* out) {
-  const float c[4] = {sem::SampleCoordinate(coord[0]), sem::SampleCoordinate(coord[1]),
-                      sem::SampleCoordinate(coord[2]), sem::SampleCoordinate(coord[3])};
-  Float4 f = Sample(prep_.inputs->stages[stage], c, model_.filter);
-  for (int ch = 0; ch < 4; ++ch) out[ch] = f[ch];
+// The lookups of the n lanes of `coord_` into `res`.
+void TileExecutor::Fetch(int stage, int n, Vec& res) {
+  const float* const coord[4] = {coord_.c[0], coord_.c[1], coord_.c[2], coord_.c[3]};
+  float* const out[4] = {res.c[0], res.c[1], res.c[2], res.c[3]};
+  const bool base = plan_.k == &tiled::BaselineKernels();
+  tex::SampleLanes(prep_.inputs->stages[stage], model_.filter, coord, n, out,
+                   base ? tex::LaneIsa::kBaseline : tex::LaneIsa::kBest);
 }
 
 void TileExecutor::Texture(const Step& step, int n) {
@@ -424,6 +427,9 @@ void TileExecutor::Texture(const Step& step, int n) {
   auto put = [&](int lane, const float* v) {
     for (int ch = 0; ch < 4; ++ch) res.c[ch][lane] = v[ch];
   };
+  auto stash = [&](int lane, const float* c) {  // the coordinate of lane's fetch
+    for (int ch = 0; ch < 4; ++ch) coord_.c[ch][lane] = sem::SampleCoordinate(c[ch]);
+  };
   // D3DTTFF_PROJECTED divide of a 1.0-1.3 `tex`/`texbem` base coordinate.
   auto project = [&](float* v) {
     const StageState& st = stages[stage];
@@ -432,14 +438,13 @@ void TileExecutor::Texture(const Step& step, int n) {
     int k = st.projected >= 2 && st.projected <= 4 ? st.projected : 4;
     sem::ProjectedDivide(v, v[k - 1]);
   };
-  float v[4], w[4], f[4];
+  float v[4], w[4];
   switch (inst.op) {
     case Opcode::kTex:
       for (int i = 0; i < n; ++i) {
         tc_at(stage, i, v);
         project(v);
-        FetchLane(stage, v, f);
-        put(i, f);
+        stash(i, v);
       }
       fetched = true;
       break;
@@ -472,14 +477,13 @@ void TileExecutor::Texture(const Step& step, int n) {
         src_at(i, w);
         float c[4] = {sem::BumpOffset(v[0], mat[0], w[0], mat[2], w[1]),
                       sem::BumpOffset(v[1], mat[1], w[0], mat[3], w[1]), 0.0f, 1.0f};
-        FetchLane(stage, c, f);
-        if (inst.op == Opcode::kTexbeml) {
-          for (float& x : f) x = QuantizeFetch(x);
-          float l = (w[2] * stages[stage].lscale) + stages[stage].loffset;
-          if (model_.quirk_texbeml_clamp_luminance) l = sem::Saturate(l);
-          for (float& x : f) x = x * l;
-        }
-        put(i, f);
+        stash(i, c);
+      }
+      Fetch(stage, n, res);
+      for (int i = 0; inst.op == Opcode::kTexbeml && i < n; ++i) {
+        float l = (s.c[2][i] * stages[stage].lscale) + stages[stage].loffset;
+        if (model_.quirk_texbeml_clamp_luminance) l = sem::Saturate(l);
+        for (int ch = 0; ch < 4; ++ch) res.c[ch][i] = QuantizeFetch(res.c[ch][i]) * l;
       }
       fetched = inst.op == Opcode::kTexbem;
       break;
@@ -497,8 +501,7 @@ void TileExecutor::Texture(const Step& step, int n) {
         } else {
           c[0] = w[0], c[1] = w[1], c[2] = w[2];
         }
-        FetchLane(stage, c, f);
-        put(i, f);
+        stash(i, c);
       }
       fetched = true;
       break;
@@ -522,8 +525,7 @@ void TileExecutor::Texture(const Step& step, int n) {
           depth_[i] = sem::DepthRatio(pad_[p].v[i], d);
         } else {
           float c[4] = {pad_[p].v[i], d, 0.0f, 1.0f};
-          FetchLane(stage, c, f);
-          put(i, f);
+          stash(i, c);
         }
       }
       if (inst.op == Opcode::kTexm3x2depth) {
@@ -547,7 +549,7 @@ void TileExecutor::Texture(const Step& step, int n) {
           continue;
         }
         if (inst.op == Opcode::kTexm3x3tex) {
-          FetchLane(stage, nvec, f);
+          stash(i, nvec);
         } else {
           float e[3];
           if (inst.op == Opcode::kTexm3x3spec) {
@@ -559,9 +561,8 @@ void TileExecutor::Texture(const Step& step, int n) {
           }
           float r[4] = {0, 0, 0, 1};
           sem::Reflect(nvec, e, r);
-          FetchLane(stage, r, f);
+          stash(i, r);
         }
-        put(i, f);
       }
       fetched = inst.op != Opcode::kTexm3x3;
       break;
@@ -577,8 +578,7 @@ void TileExecutor::Texture(const Step& step, int n) {
           put(i, dv);
         } else {
           float c[4] = {d, 0.0f, 0.0f, 1.0f};
-          FetchLane(stage, c, f);
-          put(i, f);
+          stash(i, c);
         }
       }
       fetched = inst.op == Opcode::kTexdp3tex;
@@ -591,8 +591,7 @@ void TileExecutor::Texture(const Step& step, int n) {
         if (mod == SrcMod::kDz) sem::ProjectiveDivide(v, v[2]);
         if (mod == SrcMod::kDw) sem::ProjectiveDivide(v, v[3]);
         if (inst.op == Opcode::kTexld) {
-          FetchLane(stage, v, f);
-          put(i, f);
+          stash(i, v);
         } else {
           for (float& x : v) x = QuantizeTexcoord(x);
           put(i, v);
@@ -622,6 +621,7 @@ void TileExecutor::Texture(const Step& step, int n) {
     case Opcode::kBem:
       PS1X_UNREACHABLE("not a texture opcode");
   }
+  if (fetched && inst.op != Opcode::kTexbem) Fetch(stage, n, res);  // texbem(l) fetched above
   if (!writes) return;
   const bool quantize_fetch = fetched && inst.op != Opcode::kTexbeml && plan_.fetch_quantize;
   Vec& dst = Reg(inst.dst.reg);

@@ -14,6 +14,7 @@
 #include "frontend/support/check.h"
 #include "runtime/interpreter/internal.h"
 #include "runtime/interpreter/thread_pool.h"
+#include "runtime/interpreter/tiled_fetch.h"
 #include "runtime/interpreter/tiled_kernels.h"
 #include "runtime/texture/sampler_lanes.h"
 
@@ -248,7 +249,7 @@ class TileExecutor {
   void Commit(const Step& st, Vec& res);
   void ReadSource(const SrcPlan& src, Vec& dst);
   void Texture(const Step& st, int n);
-  void Fetch(int stage, int n, Vec& res);
+  void Fetch(int stage, int n, Vec& res);  // samples lanes [0, n) of coord_ into res
 
   const Plan& plan_;
   const Prepared& prep_;
@@ -397,7 +398,6 @@ void TileExecutor::ReadSource(const SrcPlan& src, Vec& dst) {
   }
 }
 
-// The lookups of the n lanes of `coord_` into `res`.
 void TileExecutor::Fetch(int stage, int n, Vec& res) {
   const float* const coord[4] = {coord_.c[0], coord_.c[1], coord_.c[2], coord_.c[3]};
   float* const out[4] = {res.c[0], res.c[1], res.c[2], res.c[3]};
@@ -431,21 +431,23 @@ void TileExecutor::Texture(const Step& step, int n) {
     for (int ch = 0; ch < 4; ++ch) coord_.c[ch][lane] = sem::SampleCoordinate(c[ch]);
   };
   // D3DTTFF_PROJECTED divide of a 1.0-1.3 `tex`/`texbem` base coordinate.
+  const StageState& sst = stages[stage];
+  const bool projects =
+      sst.projected != 0 && !(sst.texture && sst.texture->type == TextureType::kCube);
   auto project = [&](float* v) {
-    const StageState& st = stages[stage];
-    if (st.projected == 0) return;
-    if (st.texture && st.texture->type == TextureType::kCube) return;
-    int k = st.projected >= 2 && st.projected <= 4 ? st.projected : 4;
+    if (!projects) return;
+    int k = sst.projected >= 2 && sst.projected <= 4 ? sst.projected : 4;
     sem::ProjectedDivide(v, v[k - 1]);
   };
   float v[4], w[4];
   switch (inst.op) {
     case Opcode::kTex:
-      for (int i = 0; i < n; ++i) {
+      for (int i = 0; i < n && projects; ++i) {
         tc_at(stage, i, v);
         project(v);
         stash(i, v);
       }
+      if (!projects) tiled::SampleCoordinates(tc_[stage % kNumTexcoords].c, coord_.c, n);
       fetched = true;
       break;
     case Opcode::kTexcoord:
@@ -528,9 +530,7 @@ void TileExecutor::Texture(const Step& step, int n) {
           stash(i, c);
         }
       }
-      if (inst.op == Opcode::kTexm3x2depth) {
-        writes = false;
-      }
+      if (inst.op == Opcode::kTexm3x2depth) writes = false;
       fetched = inst.op == Opcode::kTexm3x2tex;
       break;
     }
@@ -586,7 +586,9 @@ void TileExecutor::Texture(const Step& step, int n) {
     case Opcode::kTexld:
     case Opcode::kTexcrd: {
       const SrcMod mod = inst.num_src > 0 ? inst.src[0].mod : SrcMod::kNone;
-      for (int i = 0; i < n; ++i) {
+      const bool direct = inst.op == Opcode::kTexld && mod == SrcMod::kNone;
+      if (direct) tiled::SampleCoordinates(s.c, coord_.c, n);
+      for (int i = 0; i < n && !direct; ++i) {
         src_at(i, v);
         if (mod == SrcMod::kDz) sem::ProjectiveDivide(v, v[2]);
         if (mod == SrcMod::kDw) sem::ProjectiveDivide(v, v[3]);

@@ -121,7 +121,9 @@ std::string PrintPrologue(const LoweredProgram& l, const backend::Reflection& r,
     // double precision from the decimal literal, so `1.0 - C` of a const C could differ from
     // the float32 operation by an ulp (and decide a quantization tie).
     if (l.defs[i])
-      out += "  precise vec4 C" + n + " = " + Vec4Literal(*l.defs[i]) + ";  // def, loaded\n";
+      out += "  precise vec4 C" + n + " = " + Vec4Literal(*l.defs[i]) +
+             (l.specialized & (1u << i) ? ";  // known when compiled, loaded\n"
+                                        : ";  // def, loaded\n");
     else
       out += "  precise vec4 C" + n + " = " +
              num.LoadConstant(std::string(ConstantInstance(r)) + ".c[" + n + "]") + ";\n";
@@ -134,9 +136,22 @@ std::string PrintPrologue(const LoweredProgram& l, const backend::Reflection& r,
   return out;
 }
 
-std::string PrintEpilogue(const backend::Reflection& r, NumericEmitter& num) {
+std::string PrintEpilogue(const backend::Reflection& r, NumericEmitter& num, bool output_on_grid,
+                          bool* defines_code) {
   std::string out;
   if (r.discards) out += std::string("  if (") + kKilledFlag + ") discard;\n";
+  *defines_code = r.output == backend::OutputConversion::kUnorm8;
+  const bool post =
+      r.post.modes.fog != backend::FogMode::kOff || r.post.modes.alpha != backend::AlphaFunc::kOff;
+  if (r.output == backend::OutputConversion::kUnorm8 && output_on_grid && !post) {
+    // Saturate(r0) of a grid value is Dequantize(code), the value written below (semantics.h
+    // OUTPUT): the conversion turns it into its code as it is.
+    *defines_code = false;
+    out += "  // output: r0 to RGBA8 UNORM (r0 is on the 8-bit grid)\n";
+    out += "  precise vec4 o = " + num.Saturate("R0") + ";\n";
+    out += "  ps1x_out = o;\n";
+    return out;
+  }
   switch (r.output) {
     case backend::OutputConversion::kUnorm8:
       // The UNORM8 code is Round_even(Saturate(r0) * 255); the shader writes the float nearest

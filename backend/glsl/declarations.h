@@ -27,6 +27,9 @@ std::string PrintPrologue(const LoweredProgram& lowered, const backend::Reflecti
                           NumericEmitter& numeric);
 
 /// The last statements of main(): the deferred discard and the RGBA8 output write.
-std::string PrintEpilogue(const backend::Reflection& reflection, NumericEmitter& numeric);
+/// `output_on_grid`: r0 ends on the UNORM8 grid (LoweredProgram::output_on_grid). Sets
+/// `*defines_code` when the epilogue declares the codes `k` (which the trace records).
+std::string PrintEpilogue(const backend::Reflection& reflection, NumericEmitter& numeric,
+                          bool output_on_grid, bool* defines_code);
 
 }  // namespace ps1x::glsl

@@ -28,7 +28,10 @@ LoweredProgram Lower(const ir::Program& program, const NumericModel& model, bool
   l.colors = access.registers[size_t(ir::RegFile::kInput)];
   l.constants = access.registers[size_t(ir::RegFile::kConst)];
   if (v < 14) l.textures = access.registers[size_t(ir::RegFile::kTexture)];
-  if (optimize) l.stores = sem::PlanStores(program, model);
+  if (optimize) {
+    l.stores = sem::PlanStores(program, model);
+    l.output_on_grid = sem::EndsOnOutputGrid(program, model);
+  }
   return l;
 }
 

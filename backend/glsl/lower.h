@@ -28,6 +28,8 @@ struct LoweredProgram {
   std::vector<IssueGroup> groups;
   /// Loaded value of each c# defined by `def`.
   std::array<std::optional<std::array<float, 4>>, 8> defs;
+  /// Bit n: c#n is a value known when compiled (glsl::Options::constants), not a `def`.
+  uint8_t specialized = 0;
   /// Register variables read or written, bit n = register n.
   uint8_t temps = 0;      ///< R#
   uint8_t textures = 0;   ///< T# (ps.1.0-1.3 texture registers)
@@ -35,6 +37,9 @@ struct LoweredProgram {
   uint8_t constants = 0;  ///< C#
   /// Per instruction, what its Store needs (empty: every write keeps the whole Store).
   std::vector<sem::StorePlan> stores;
+  /// With `optimize`: r0 ends on the UNORM8 grid (sem::EndsOnOutputGrid), so the output's
+  /// quantization is left out where nothing after the shader needs the code.
+  bool output_on_grid = false;
 };
 
 LoweredProgram Lower(const ir::Program& program, const NumericModel& model, bool optimize);

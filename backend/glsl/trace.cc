@@ -95,9 +95,9 @@ std::string TraceWriter::BeforeEpilogue() const {
                        State(DepthWrittenBy(program_.instructions.size()), "1.0")));
 }
 
-std::string TraceWriter::AfterEpilogue() const {
+std::string TraceWriter::AfterEpilogue(const std::string& codes) const {
   const uint32_t n = uint32_t(program_.instructions.size());
-  return Guarded(Store(backend::TraceRecordBase(n + 1) + 1, "k"));
+  return Guarded(Store(backend::TraceRecordBase(n + 1) + 1, codes));
 }
 
 }  // namespace ps1x::glsl

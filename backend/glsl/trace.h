@@ -35,8 +35,9 @@ class TraceWriter {
   std::string AfterGroup(const IssueGroup& g) const;
   /// Before the epilogue: the end state.
   std::string BeforeEpilogue() const;
-  /// After the epilogue (the output codes `k` are computed): the output record.
-  std::string AfterEpilogue() const;
+  /// After the epilogue: the output record of the codes `codes` (an expression; the
+  /// epilogue's `k` where it computes them).
+  std::string AfterEpilogue(const std::string& codes) const;
 
  private:
   // The stores of record `k`; `depth_written`: gl_FragDepth has been written before it.

@@ -1,5 +1,7 @@
 #include "backend/glsl/writer.h"
 
+#include <algorithm>
+
 #include "backend/glsl/codes.h"
 #include "backend/glsl/declarations.h"
 #include "backend/glsl/instructions.h"
@@ -49,26 +51,45 @@ bool CanGenerate(const ir::Program& program, const Options& options, Diagnostics
 std::optional<Output> Generate(const ir::Program& program, const Options& options,
                                Diagnostics& diags) {
   if (!CanGenerate(program, options, diags)) return std::nullopt;
-  const LoweredProgram lowered = Lower(program, options.model, options.optimize);
+  // Known constants become defs ahead of the program's own, which win (the last def wins).
+  ir::Program specialized;
+  uint8_t known = 0;
+  for (uint8_t i = 0; i < 8; ++i) {
+    const bool defined = std::any_of(program.defs.begin(), program.defs.end(),
+                                     [&](const ir::Constant& c) { return c.index == i; });
+    if (options.constants[i] && !defined) known |= uint8_t(1u << i);
+  }
+  if (known) {
+    specialized = program;
+    std::vector<ir::Constant> defs;
+    for (uint8_t i = 0; i < 8; ++i)
+      if (known & (1u << i)) defs.push_back({i, *options.constants[i], program.version_span});
+    specialized.defs.insert(specialized.defs.begin(), defs.begin(), defs.end());
+  }
+  const ir::Program& source = known ? specialized : program;
+  LoweredProgram lowered = Lower(source, options.model, options.optimize);
+  lowered.specialized = known;
 
   Output result;
   result.reflection =
-      backend::Reflect(program, options.model, options.variant, options.layout, options.post);
-  if (options.trace) result.reflection.trace = TraceUseFor(program, *options.trace);
+      backend::Reflect(source, options.model, options.variant, options.layout, options.post);
+  if (options.trace) result.reflection.trace = TraceUseFor(source, *options.trace);
   std::optional<TraceWriter> trace;
-  if (options.trace) trace.emplace(program, lowered, result.reflection, *options.trace);
+  if (options.trace) trace.emplace(source, lowered, result.reflection, *options.trace);
   const TraceWriter* tracer = trace ? &*trace : nullptr;
   NumericEmitter numeric(options.model, options.optimize);
   // The body first: it decides which numeric helpers the shader needs.
   std::string prologue = PrintPrologue(lowered, result.reflection, numeric);
-  std::string body = PrintInstructions(program, lowered, options.variant, numeric, tracer);
-  std::string epilogue = PrintEpilogue(result.reflection, numeric);
+  std::string body = PrintInstructions(source, lowered, options.variant, numeric, tracer);
+  bool defines_code = false;
+  std::string epilogue =
+      PrintEpilogue(result.reflection, numeric, lowered.output_on_grid, &defines_code);
   if (tracer) {
     prologue += tracer->Prologue();
-    // The trace records the RGBA8 codes `k`, which only the kUnorm8 output computes.
-    if (result.reflection.output != backend::OutputConversion::kUnorm8)
-      epilogue += "  precise vec4 k = roundEven(" + numeric.Saturate("R0") + " * 255.0);\n";
-    epilogue = tracer->BeforeEpilogue() + epilogue + tracer->AfterEpilogue();
+    // The trace records the RGBA8 codes, the epilogue's `k` where it computes them.
+    const std::string codes =
+        defines_code ? "k" : "roundEven(" + numeric.Saturate("R0") + " * 255.0)";
+    epilogue = tracer->BeforeEpilogue() + epilogue + tracer->AfterEpilogue(codes);
   }
 
   std::string& out = result.glsl;

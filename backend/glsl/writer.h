@@ -10,6 +10,7 @@
 // Lower (issue groups for co-issued pairs, folded `def` constants, register use) and Print.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -42,6 +43,11 @@ struct Options {
   /// cannot change the value (frontend/semantics/value_analysis.h). Off: every write is
   /// the model's whole Store, the literal form of semantics.h.
   bool optimize = true;
+  /// c# values known when the shader is compiled (the API's SetPixelShaderConstant values of
+  /// a scene): each set one that the program does not `def` is compiled in as a `def` would be
+  /// (loaded: clamped and quantized), so the shader does not read it from the uniform block
+  /// and the value analysis knows it exactly. The draw must set the same values.
+  std::array<std::optional<std::array<float, 4>>, 8> constants{};
 };
 
 struct Output {

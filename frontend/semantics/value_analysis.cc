@@ -7,6 +7,7 @@
 #include <map>
 #include <mutex>
 #include <tuple>
+#include <vector>
 
 #include "frontend/ir/opcodes.h"
 #include "frontend/semantics/semantics.h"
@@ -30,14 +31,25 @@ ValueFacts Range(float lo, float hi, bool on_grid) {
 
 // The float operations of semantics.h at the interval ends: each is monotone in each
 // argument, so its round-to-nearest results at the ends bound its results inside.
-ValueFacts Add(const ValueFacts& a, const ValueFacts& b) {
-  if (!Bounded(a) || !Bounded(b)) return ValueFacts::Unknown();
-  return Range(a.lo + b.lo, a.hi + b.hi, false);
+// A grid value inside the band of [-1, 1] for which GridFacts::addition holds.
+bool InBand(const ValueFacts& a, const GridFacts& g) {
+  return a.on_grid && Bounded(a) && a.lo >= -g.band && a.hi <= g.band;
 }
 
-ValueFacts Sub(const ValueFacts& a, const ValueFacts& b) {
+// The sum of two grid values of the band is a grid value (GridFacts::addition); their
+// difference too, a - b being a + (-b) bit for bit and -b a grid value (GridFacts::negation).
+ValueFacts Add(const ValueFacts& a, const ValueFacts& b, const GridFacts& g = {}) {
   if (!Bounded(a) || !Bounded(b)) return ValueFacts::Unknown();
-  return Range(a.lo - b.hi, a.hi - b.lo, false);
+  ValueFacts r = Range(a.lo + b.lo, a.hi + b.hi, false);
+  r.on_grid = g.addition && InBand(a, g) && InBand(b, g) && !r.maybe_nan;
+  return r;
+}
+
+ValueFacts Sub(const ValueFacts& a, const ValueFacts& b, const GridFacts& g = {}) {
+  if (!Bounded(a) || !Bounded(b)) return ValueFacts::Unknown();
+  ValueFacts r = Range(a.lo - b.hi, a.hi - b.lo, false);
+  r.on_grid = g.addition && g.negation && InBand(a, g) && InBand(b, g) && !r.maybe_nan;
+  return r;
 }
 
 ValueFacts Mul(const ValueFacts& a, const ValueFacts& b) {
@@ -128,6 +140,9 @@ class Analysis {
     }
     return plans;
   }
+
+  /// r#`index` after Run.
+  const Reg& Temp(int index) const { return temps_[size_t(index)]; }
 
  private:
   const ir::Program& p_;
@@ -241,6 +256,69 @@ GridFacts ComputeGrid(const NumericModel& m) {
   g.fixed_point = fixed;
   g.negation = fixed && neg;
   g.doubling = fixed && dbl;
+  if (!fixed) return g;
+  // Whether the float value y is what a register holds for code e once clamped: the grid
+  // value of e inside the range, beyond the bound outside it.
+  auto is_code = [&](float y, double e) {
+    if (e > kmax) return y >= m.range_max;
+    if (e < kmin) return y <= m.range_min;
+    return y == Dequantize(float(e), step);
+  };
+  // The source modifiers, each an affine map of the code where the scale is a whole number.
+  const double scale = m.scale;
+  const bool whole = scale == std::floor(scale);
+  const bool even = whole && std::fmod(scale, 2.0) == 0.0;
+  for (int mod = 0; mod < int(g.modifier.size()); ++mod) {
+    const auto sm = ir::SrcMod(mod);
+    double a = 1, b = 0;  // e = a * k + b
+    bool defined = true;
+    switch (sm) {
+      case ir::SrcMod::kBias:
+      case ir::SrcMod::kBiasNeg:
+        defined = even;
+        b = -scale / 2;
+        break;
+      case ir::SrcMod::kBx2:
+      case ir::SrcMod::kBx2Neg:
+        defined = whole;
+        a = 2, b = -scale;
+        break;
+      case ir::SrcMod::kComp:
+        defined = whole;
+        a = -1, b = scale;
+        break;
+      case ir::SrcMod::kX2:
+      case ir::SrcMod::kX2Neg:
+        a = 2;
+        break;
+      default:
+        defined = false;  // none, neg, dz, dw: handled by the other facts
+        break;
+    }
+    if (sm == ir::SrcMod::kBiasNeg || sm == ir::SrcMod::kBx2Neg || sm == ir::SrcMod::kX2Neg)
+      a = -a, b = -b;
+    bool holds = defined;
+    for (double k = kmin; k <= kmax && holds; ++k)
+      holds = is_code(ApplySrcMod(Dequantize(float(k), step), sm), a * k + b);
+    g.modifier[size_t(mod)] = holds;
+  }
+  // Sums of two grid values of [-1, 1] (fixed8: 511 codes, so 261,121 pairs). With a step of
+  // a power of two every grid value is k * step exactly, and so is the sum of two of them (a
+  // whole number of steps below 2^24): no pair needs checking.
+  const double band = std::min({std::floor(scale), kmax, -kmin});
+  if (step.lo == 0.0f && std::max(kmax, -kmin) < double(1 << 22)) {
+    g.addition = true;
+    g.band = std::min(m.range_max, -m.range_min);
+  } else if (band >= 1 && 2 * band + 1 <= 1025) {
+    std::vector<float> d(size_t(2 * band + 1));
+    for (size_t i = 0; i < d.size(); ++i) d[i] = Dequantize(float(double(i) - band), step);
+    bool add = true;
+    for (size_t i = 0; i < d.size() && add; ++i)
+      for (size_t j = 0; j < d.size() && add; ++j)
+        add = is_code(d[i] + d[j], double(i) + double(j) - 2 * band);
+    g.addition = add;
+    if (add) g.band = d.back();
+  }
   return g;
 }
 
@@ -281,8 +359,9 @@ ValueFacts ModifiedFacts(ValueFacts x, ir::SrcMod mod, const NumericModel& m,
       r.on_grid = x.on_grid && grid.negation && InRange(x, m);
       break;
     default:
-      // bias, bx2, comp, x2: their constants (0.5, 1) or results need not be grid values
-      // bit for bit; _x2 may leave the range.
+      // bias, bx2, comp, x2 and their negations: grid values where GridFacts::modifier proves
+      // it for every code of the range (a result beyond the range lies beyond its bound).
+      r.on_grid = x.on_grid && grid.modifier[size_t(mod)] && InRange(x, m);
       break;
   }
   return r;
@@ -297,10 +376,10 @@ ValueFacts ResultFacts(const ir::Instruction& inst, const ValueFacts (&src)[3][4
       x = src[0][c];
       break;
     case Opcode::kAdd:
-      x = Add(src[0][c], src[1][c]);
+      x = Add(src[0][c], src[1][c], grid);
       break;
     case Opcode::kSub:
-      x = Sub(src[0][c], src[1][c]);
+      x = Sub(src[0][c], src[1][c], grid);
       break;
     case Opcode::kMul:
       x = Mul(src[0][c], src[1][c]);
@@ -332,6 +411,14 @@ ValueFacts ResultFacts(const ir::Instruction& inst, const ValueFacts (&src)[3][4
 
 std::vector<StorePlan> PlanStores(const ir::Program& program, const NumericModel& model) {
   return Analysis(program, model).Run();
+}
+
+bool EndsOnOutputGrid(const ir::Program& program, const NumericModel& model) {
+  if (model.scale != 255.0f || !model.quantize_register_writes || !model.quantizes()) return false;
+  Analysis analysis(program, model);
+  analysis.Run();
+  const auto& r0 = analysis.Temp(0);
+  return std::all_of(r0.begin(), r0.end(), [](const ValueFacts& f) { return f.on_grid; });
 }
 
 }  // namespace ps1x::sem

@@ -17,6 +17,7 @@
 // cannot bound stays unknown and keeps the whole Store; texture instructions always keep it.
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "frontend/ir/program.h"
@@ -46,10 +47,23 @@ struct ValueFacts {
 /// Dequantize(k * 2^s) == Dequantize(k) * 2^s for s = 1..3 (so do _x2/_x4/_x8), and the bounds
 /// of the clamps (the range, 0 and 1) are grid values. A model whose range holds more than
 /// 2^18 codes, or that does not quantize, gets all false.
+///
+/// Two more facts, also exhaustive: `modifier[mod]`, that a source modifier maps every grid value
+/// k of the range to the grid value of its code (_bx2: 2k - S, 1 - r: S - k, _bias: k - S/2 when
+/// S/2 is a whole code, _x2: 2k, and their negations; S = scale), a result beyond the range lying
+/// beyond its bound; and `addition`, that the float sum of two grid values of [-band, band] is
+/// the grid value of the sum of their codes (or beyond the range's bound where that sum is):
+/// with a step of a power of two (fixed12) every sum of grid values of the range is exact, else
+/// band is the grid value nearest below 1 and every pair is checked when [-1, 1] holds at most
+/// 1025 codes. In fixed8 (step 1/255) neither the modifiers nor the sums keep the grid bit for
+/// bit (2 * (Dequantize(64) - 0.5) is an ULP away from Dequantize(-127)), and all are false.
 struct GridFacts {
   bool fixed_point = false;
   bool negation = false;
   bool doubling = false;
+  bool addition = false;
+  float band = 0;                   ///< `addition` holds for grid values in [-band, band]
+  std::array<bool, 11> modifier{};  ///< by ir::SrcMod
 };
 GridFacts CheckGrid(const NumericModel& model);
 
@@ -63,6 +77,11 @@ struct StorePlan {
 /// ir::Verify accepts at kExecutable. Instructions that write nothing, and every step the
 /// model does not enable, get false. Texture instructions keep every enabled step.
 std::vector<StorePlan> PlanStores(const ir::Program& program, const NumericModel& model);
+
+/// Whether r0 after the last instruction is, in every channel, a grid value of a model whose
+/// scale is 255, so that Saturate(r0) is already Dequantize(code) of its UNORM8 code and the
+/// output's own quantization (semantics.h OUTPUT) cannot change it.
+bool EndsOnOutputGrid(const ir::Program& program, const NumericModel& model);
 
 /// The facts of one arithmetic result component before its Store, for tests: instruction
 /// `inst` with source facts `src[s][c]` (after swizzle and modifier, per channel c).

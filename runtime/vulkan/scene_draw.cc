@@ -75,6 +75,10 @@ Result<SceneDrawRequest> MakeSceneDrawRequest(const scene::LoadedScene& ls,
   }
   options.trace = trace;
   options.post = ls.scene.post;
+  // The scene states every c# (those it leaves out are 0): the shader is specialized on them.
+  for (size_t i = 0; i < 8; ++i) options.constants[i] = std::array<float, 4>{};
+  for (const auto& [index, value] : sc.constants)
+    if (index >= 0 && index < 8) options.constants[size_t(index)] = value;
   Diagnostics diags;
   std::optional<glsl::Output> generated = glsl::Generate(ls.program, options, diags);
   std::optional<std::vector<uint32_t>> words;

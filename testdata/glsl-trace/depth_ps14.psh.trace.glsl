@@ -131,12 +131,10 @@ void main() {
   if (ps1x_trace_here) {
     ps1x_trace.regs[97] = vec4(0.0, gl_FragDepth, 1.0, 1.0);
   }
-  // output: r0 to RGBA8 UNORM
+  // output: r0 to RGBA8 UNORM (r0 is on the 8-bit grid)
   precise vec4 o = ps1x_saturate(R0);
-  precise vec4 k = roundEven(o * 255.0);
-  precise vec4 u = (k * 0.003921509) + (k * 5.983839e-08);
-  ps1x_out = u;
+  ps1x_out = o;
   if (ps1x_trace_here) {
-    ps1x_trace.regs[98] = k;
+    ps1x_trace.regs[98] = roundEven(ps1x_saturate(R0) * 255.0);
   }
 }

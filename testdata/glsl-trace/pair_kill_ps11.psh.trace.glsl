@@ -141,12 +141,10 @@ void main() {
     ps1x_trace.regs[113] = vec4((ps1x_killed ? 1.0 : 0.0), 0.0, 0.0, 1.0);
   }
   if (ps1x_killed) discard;
-  // output: r0 to RGBA8 UNORM
+  // output: r0 to RGBA8 UNORM (r0 is on the 8-bit grid)
   precise vec4 o = ps1x_saturate(R0);
-  precise vec4 k = roundEven(o * 255.0);
-  precise vec4 u = (k * 0.003921509) + (k * 5.983839e-08);
-  ps1x_out = u;
+  ps1x_out = o;
   if (ps1x_trace_here) {
-    ps1x_trace.regs[114] = k;
+    ps1x_trace.regs[114] = roundEven(ps1x_saturate(R0) * 255.0);
   }
 }

@@ -103,9 +103,7 @@ void main() {
     ra = ps1x_quantize_r(ra);
     R0 = ra;
   }
-  // output: r0 to RGBA8 UNORM
+  // output: r0 to RGBA8 UNORM (r0 is on the 8-bit grid)
   precise vec4 o = ps1x_saturate(R0);
-  precise vec4 k = roundEven(o * 255.0);
-  precise vec4 u = (k * 0.003921509) + (k * 5.983839e-08);
-  ps1x_out = u;
+  ps1x_out = o;
 }

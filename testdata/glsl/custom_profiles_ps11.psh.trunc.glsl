@@ -29,6 +29,11 @@ vec4 ps1x_quantize(vec4 x) {
   precise vec4 q = r * 0.0625;
   return q;
 }
+// RangeClamp(x): a register write whose value is on the grid
+vec4 ps1x_range(vec4 x) {
+  precise vec4 c = min(max(x, vec4(-1.0)), vec4(1.0));
+  return c;
+}
 // Store(x): every register write, clamped to [-1.0, 1.0], then quantized
 vec4 ps1x_store(vec4 x) {
   precise vec4 c = min(max(x, vec4(-1.0)), vec4(1.0));
@@ -100,7 +105,8 @@ void main() {
   // add r0, r0, r1
   {
     precise vec4 ra = (R0 + R1);
-    ra = ps1x_store(ra);
+    // no quantization: on the grid
+    ra = ps1x_range(ra);
     R0 = ra;
   }
   // output: r0 to RGBA8 UNORM

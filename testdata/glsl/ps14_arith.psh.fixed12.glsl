@@ -22,6 +22,11 @@ vec4 ps1x_quantize(vec4 x) {
   precise vec4 q = r * 0.00024414062;
   return q;
 }
+// RangeClamp(x): a register write whose value is on the grid
+vec4 ps1x_range(vec4 x) {
+  precise vec4 c = min(max(x, vec4(-8.0)), vec4(7.999756));
+  return c;
+}
 // Store(x): every register write, clamped to [-8.0, 7.999756], then quantized
 vec4 ps1x_store(vec4 x) {
   precise vec4 c = min(max(x, vec4(-8.0)), vec4(7.999756));
@@ -66,7 +71,8 @@ void main() {
   // cmp r3, c0.b, r2, -r0_x2
   {
     precise vec4 ra = mix((-(2.0 * R0)), R2, greaterThan(C0.zzzz, vec4(-1.1754944e-38)));
-    ra = ps1x_store(ra);
+    // no quantization: on the grid
+    ra = ps1x_range(ra);
     R3 = ra;
   }
   // dp4_d4 r4.rg, r2, r3

@@ -30,6 +30,11 @@ vec4 ps1x_quantize_r(vec4 x) {
   precise vec4 q = fma(r, vec4(0.003921509), r * 5.983839e-08);
   return q;
 }
+// RangeClamp(x): a register write whose value is on the grid
+vec4 ps1x_range(vec4 x) {
+  precise vec4 c = min(max(x, vec4(-1.0)), vec4(1.0));
+  return c;
+}
 // Store(x): every register write, clamped to [-1.0, 1.0], then quantized
 vec4 ps1x_store(vec4 x) {
   precise vec4 c = min(max(x, vec4(-1.0)), vec4(1.0));
@@ -74,7 +79,8 @@ void main() {
   // cmp r3, c0.b, r2, -r0_x2
   {
     precise vec4 ra = mix((-(2.0 * R0)), R2, greaterThan(C0.zzzz, vec4(-1.1754944e-38)));
-    ra = ps1x_store(ra);
+    // no quantization: on the grid
+    ra = ps1x_range(ra);
     R3 = ra;
   }
   // dp4_d4 r4.rg, r2, r3
@@ -98,9 +104,7 @@ void main() {
     R0.xyz = ra.xyz;
     R0.w = rb.w;
   }
-  // output: r0 to RGBA8 UNORM
+  // output: r0 to RGBA8 UNORM (r0 is on the 8-bit grid)
   precise vec4 o = ps1x_saturate(R0);
-  precise vec4 k = roundEven(o * 255.0);
-  precise vec4 u = (k * 0.003921509) + (k * 5.983839e-08);
-  ps1x_out = u;
+  ps1x_out = o;
 }

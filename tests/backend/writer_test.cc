@@ -175,6 +175,52 @@ TEST(Writer, OutputIsQuantizedTo8BitsBeforeTheUnormWrite) {
       << g;
 }
 
+// In fixed8 every register write is a grid value of step 1/255, so Saturate(r0) is already
+// Dequantize(code) and the shader writes it as it is; fog, the alpha test and --no-optimize keep
+// the codes.
+TEST(Writer, OutputOfAGridValueIsWrittenAsItIs) {
+  const std::string text = "ps.1.1\nmul r0, v0, c0\n";
+  const std::string g = Glsl(text, "fixed8");
+  EXPECT_TRUE(Has(g, "  precise vec4 o = ps1x_saturate(R0);\n  ps1x_out = o;\n")) << g;
+  EXPECT_FALSE(Has(g, "roundEven(o * 255.0)")) << g;
+  for (const char* precision : {"fixed12", "clamp"})
+    EXPECT_TRUE(Has(Glsl(text, precision), "precise vec4 k = roundEven(o * 255.0);")) << precision;
+  EXPECT_TRUE(Has(Glsl(text, "fixed8", false), "precise vec4 k = roundEven(o * 255.0);"));
+  ir::Program p = ParseOk(text);
+  Options options;
+  options.model = *ResolveNumericModel("fixed8", 11);
+  options.post.alpha = backend::AlphaFunc::kGreater;
+  Diagnostics diags;
+  auto out = Generate(p, options, diags);
+  ASSERT_TRUE(out);
+  EXPECT_TRUE(Has(out->glsl, "precise vec4 k = roundEven(o * 255.0);")) << out->glsl;
+}
+
+// Constants known when compiled are compiled in, loaded (clamped to [-1, 1], quantized in
+// fixed8: 0.3 is code round(76.5) = 76, 76/255 = 0.298039228), and leave the uniform block; a
+// `def` of the same register wins.
+TEST(Writer, KnownConstantsAreCompiledInAsDefs) {
+  ir::Program p = ParseOk("ps.1.1\ndef c1, 0.5, 0.5, 0.5, 0.5\nmul r0, c0, c1\nadd r0, r0, c2\n");
+  Options options;
+  options.model = *ResolveNumericModel("fixed8", 11);
+  options.constants[0] = std::array<float, 4>{0.3f, 2.0f, -7.0f, 0.0f};
+  options.constants[1] = std::array<float, 4>{0.1f, 0.1f, 0.1f, 0.1f};
+  Diagnostics diags;
+  auto out = Generate(p, options, diags);
+  ASSERT_TRUE(out);
+  const std::string& g = out->glsl;
+  EXPECT_TRUE(Has(g, "precise vec4 C0 = vec4(0.29803923, 1.0, -1.0, 0.0);  // known when compiled"))
+      << g;
+  EXPECT_TRUE(Has(g, "precise vec4 C1 = vec4(0.5019608, 0.5019608, 0.5019608, 0.5019608);  // def"))
+      << g;
+  EXPECT_FALSE(Has(g, "ps1x_u.c[0]")) << g;
+  EXPECT_TRUE(Has(g, "ps1x_u.c[2]")) << g;
+  ASSERT_EQ(out->reflection.constants.size(), 1u);
+  EXPECT_EQ(out->reflection.constants[0].index, 2);
+  // The product of two known values in [-1, 1] needs no clamp.
+  EXPECT_TRUE(Has(g, "// no range clamp")) << g;
+}
+
 TEST(Writer, TexkillDiscardsAfterTheLastInstruction) {
   const std::string g = Glsl("ps.1.1\ntexkill t0\nmov r0, v0\n", "float");
   const size_t flag =

@@ -54,6 +54,63 @@ TEST(ValueAnalysisTest, GridFactsHoldForEveryCodeOfTheQuantizedProfiles) {
   EXPECT_FALSE(CheckGrid(Model("float", 11)).fixed_point);
 }
 
+// The modifier and sum facts, independently of CheckGrid. With the step 1/4096 of fixed12 every
+// grid value is k / 4096 exactly: _bx2 maps k to 2k - 4096, 1 - r to 4096 - k, _bias to k - 2048,
+// and a sum of two grid values is exact. With fixed8's 1/255 the float operations drift by an ULP.
+TEST(ValueAnalysisTest, ModifierAndSumFactsHoldOnlyWhereTheyAreExact) {
+  using ir::SrcMod;
+  for (const int version : {11, 14}) {
+    const NumericModel m = Model("fixed12", version);
+    const QuantizeStep step = QuantizeStepOf(m.scale);
+    const int kmin = int(std::ceil(m.range_min * 4096.0f));
+    const int kmax = int(std::floor(m.range_max * 4096.0f));
+    auto code = [&](float y, int e) {
+      if (e > kmax) return y >= m.range_max;
+      if (e < kmin) return y <= m.range_min;
+      return y == float(e) / 4096.0f;  // exact: a power of two
+    };
+    const std::pair<SrcMod, std::pair<int, int>> kMaps[] = {
+        {SrcMod::kBias, {1, -2048}},   {SrcMod::kBiasNeg, {-1, 2048}}, {SrcMod::kBx2, {2, -4096}},
+        {SrcMod::kBx2Neg, {-2, 4096}}, {SrcMod::kComp, {-1, 4096}},    {SrcMod::kX2, {2, 0}},
+        {SrcMod::kX2Neg, {-2, 0}}};
+    for (int k = kmin; k <= kmax; ++k) {
+      const float d = Dequantize(float(k), step);
+      ASSERT_EQ(d, float(k) / 4096.0f);
+      for (const auto& [mod, ab] : kMaps)
+        ASSERT_TRUE(code(ApplySrcMod(d, mod), ab.first * k + ab.second))
+            << "mod " << int(mod) << " code " << k;
+    }
+    std::mt19937 rng(7);
+    std::uniform_int_distribution<int> pick(kmin, kmax);
+    for (int t = 0; t < 200000; ++t) {
+      const int a = pick(rng), b = pick(rng);
+      ASSERT_TRUE(code(float(a) / 4096.0f + float(b) / 4096.0f, a + b)) << a << " + " << b;
+    }
+    const GridFacts g = CheckGrid(m);
+    EXPECT_TRUE(g.addition);
+    EXPECT_EQ(g.band, std::min(m.range_max, -m.range_min));
+    for (const auto& [mod, ab] : kMaps) EXPECT_TRUE(g.modifier[size_t(mod)]) << int(mod);
+  }
+  // fixed8: 2 * (Dequantize(64) - 0.5) = -0.498039186 but Dequantize(-127) = -0.498039216, and
+  // 1 - Dequantize(65) = 0.745097995 but Dequantize(190) = 0.745098054; some sum drifts too.
+  const NumericModel m8 = Model("fixed8", 11);
+  const QuantizeStep s8 = QuantizeStepOf(255.0f);
+  EXPECT_NE(ApplySrcMod(Dequantize(64, s8), SrcMod::kBx2), Dequantize(-127, s8));
+  EXPECT_NE(ApplySrcMod(Dequantize(65, s8), SrcMod::kComp), Dequantize(190, s8));
+  bool drift = false;
+  for (int a = -255; a <= 255 && !drift; ++a)
+    for (int b = -255; b <= 255 && !drift; ++b)
+      if (std::abs(a + b) <= 255 && Dequantize(a, s8) + Dequantize(b, s8) != Dequantize(a + b, s8))
+        drift = true;
+  EXPECT_TRUE(drift);
+  const GridFacts g8 = CheckGrid(m8);
+  EXPECT_FALSE(g8.addition);
+  for (const SrcMod mod : {SrcMod::kBias, SrcMod::kBx2, SrcMod::kBx2Neg, SrcMod::kComp})
+    EXPECT_FALSE(g8.modifier[size_t(mod)]) << int(mod);
+  // _x2 is a doubling, which fixed8 keeps (GridFacts::doubling).
+  EXPECT_TRUE(g8.modifier[size_t(SrcMod::kX2)]);
+}
+
 ir::SrcOperand Src(RegFile f, int index, ir::SrcMod mod = ir::SrcMod::kNone,
                    ir::Swizzle swizzle = ir::kSwizzleIdentity) {
   ir::SrcOperand s;
@@ -127,6 +184,55 @@ TEST(ValueAnalysisTest, HandDerivedPlansInFixed8) {
   // dp3 of values in [-1, 1] reaches [-3, 3].
   EXPECT_EQ(plan(Inst(Opcode::kDp3, 0, {Src(RegFile::kTemp, 1), Src(RegFile::kTemp, 2)})),
             (P{true, true}));
+}
+
+// fixed12's step 1/4096 over [-1, 1] (exact): sums, differences and the modifiers of grid
+// values stay on the grid; products do not.
+TEST(ValueAnalysisTest, HandDerivedPlansWithAPowerOfTwoStep) {
+  const NumericModel m = Model("range=1,step=1/4096", 11);
+  auto plan = [&](const ir::Instruction& i) {
+    const StorePlan p = Only(i, m);
+    return std::pair{p.clamp, p.quantize};
+  };
+  using P = std::pair<bool, bool>;
+  // r1 = v0 in [0, 1], r2 = c0 in [-1, 1]: the sum reaches [-1, 2], so only the clamp stays.
+  EXPECT_EQ(plan(Inst(Opcode::kAdd, 0, {Src(RegFile::kTemp, 1), Src(RegFile::kTemp, 2)})),
+            (P{true, false}));
+  EXPECT_EQ(plan(Inst(Opcode::kSub, 0, {Src(RegFile::kTemp, 1), Src(RegFile::kInput, 1)})),
+            (P{false, false}));
+  // v0_bx2 is in [-1, 1]; 1 - c0 in [0, 2]; v0_bias in [-0.5, 0.5].
+  EXPECT_EQ(plan(Inst(Opcode::kMov, 0, {Src(RegFile::kTemp, 1, ir::SrcMod::kBx2)})),
+            (P{false, false}));
+  EXPECT_EQ(plan(Inst(Opcode::kMov, 0, {Src(RegFile::kTemp, 2, ir::SrcMod::kComp)})),
+            (P{true, false}));
+  EXPECT_EQ(plan(Inst(Opcode::kMov, 0, {Src(RegFile::kTemp, 1, ir::SrcMod::kBias)})),
+            (P{false, false}));
+  EXPECT_EQ(plan(Inst(Opcode::kCmp, 0,
+                      {Src(RegFile::kTemp, 2), Src(RegFile::kTemp, 1, ir::SrcMod::kBx2),
+                       Src(RegFile::kTemp, 1, ir::SrcMod::kBx2Neg)})),
+            (P{false, false}));
+  EXPECT_EQ(plan(Inst(Opcode::kMul, 0, {Src(RegFile::kTemp, 1), Src(RegFile::kTemp, 2)})),
+            (P{false, true}));
+  // A sum of a product (off the grid) and a grid value is off the grid.
+  EXPECT_EQ(plan(Inst(Opcode::kMad, 0,
+                      {Src(RegFile::kTemp, 1), Src(RegFile::kTemp, 2), Src(RegFile::kTemp, 1)})),
+            (P{true, true}));
+}
+
+// r0 ends on the UNORM8 grid in every profile whose step is 1/255 and that quantizes register
+// writes (a Store result is a grid value); not in fixed12 (1/4096), clamp or float.
+TEST(ValueAnalysisTest, OutputGridNeedsThe8BitStep) {
+  const ir::Program p =
+      Ps(1, {Inst(Opcode::kMul, 0, {Src(RegFile::kInput, 0), Src(RegFile::kConst, 0)})});
+  EXPECT_TRUE(EndsOnOutputGrid(p, Model("fixed8", 11)));
+  EXPECT_TRUE(EndsOnOutputGrid(Ps(4, p.instructions), Model("fixed8", 14)));
+  EXPECT_TRUE(EndsOnOutputGrid(p, Model("range=2,step=1/255", 14)));
+  EXPECT_TRUE(EndsOnOutputGrid(Ps(1, {}), Model("fixed8", 11)));  // r0 = 0
+  EXPECT_FALSE(EndsOnOutputGrid(p, Model("fixed12", 11)));
+  EXPECT_FALSE(EndsOnOutputGrid(p, Model("clamp", 11)));
+  EXPECT_FALSE(EndsOnOutputGrid(p, Model("float", 11)));
+  // Only constants quantized: r0 holds an unquantized product.
+  EXPECT_FALSE(EndsOnOutputGrid(p, Model("range=1,step=1/255,quantize=constants", 11)));
 }
 
 TEST(ValueAnalysisTest, DefinedConstantsAreKnownExactly) {

@@ -1,8 +1,10 @@
 // The batched sampler (sampler_lanes.h) against tex::Sample, lane by lane and bit for bit, on
 // edge-case and random coordinates, for every texture type, filter, FilterMath, cube tie rule
-// and address mode per axis, in both compiled variants.
+// and address mode per axis, in both compiled variants; and the tiled executor's coordinate
+// preparation (tiled_fetch.h) against sem::SampleCoordinate.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -12,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "frontend/semantics/semantics.h"
+#include "runtime/interpreter/tiled_fetch.h"
 #include "runtime/texture/sampler.h"
 #include "runtime/texture/sampler_lanes.h"
 
@@ -251,3 +255,35 @@ TEST(SamplerLanesTest, ZeroLanesWritesNothing) {
 
 }  // namespace
 }  // namespace ps1x::tex
+
+namespace ps1x::interp::tiled {
+namespace {
+
+TEST(SampleCoordinatesTest, MatchesSampleCoordinateOnEveryClassOfValue) {
+  // Zeros, denormals (both signs, smallest and largest), the smallest normals, NaNs with
+  // either sign and payload, infinities and ordinary values.
+  const uint32_t bits[] = {0x00000000, 0x80000000, 0x00000001, 0x80000001, 0x007fffff,
+                           0x807fffff, 0x00800000, 0x80800000, 0x00800001, 0x7f800000,
+                           0xff800000, 0x7fc00000, 0xffc00000, 0x7f800001, 0x7fbfffff,
+                           0x3f800000, 0xbf000000, 0x4b800000, 0x7f7fffff, 0x3e800000};
+  constexpr int kCount = sizeof(bits) / sizeof(bits[0]);
+  alignas(64) float src[4][kTile] = {};
+  alignas(64) float dst[4][kTile];
+  for (int ch = 0; ch < 4; ++ch)
+    for (int i = 0; i < kCount; ++i) src[ch][i] = std::bit_cast<float>(bits[(i + 3 * ch) % kCount]);
+  SampleCoordinates(src, dst);
+  for (int ch = 0; ch < 4; ++ch) {
+    for (int i = 0; i < kTile; ++i)
+      EXPECT_EQ(std::bit_cast<uint32_t>(dst[ch][i]),
+                std::bit_cast<uint32_t>(sem::SampleCoordinate(src[ch][i])))
+          << "input 0x" << std::hex << std::bit_cast<uint32_t>(src[ch][i]);
+  }
+  // Spot checks by hand: a negative denormal and -0 read +0, the smallest normal and NaN stay.
+  EXPECT_EQ(std::bit_cast<uint32_t>(dst[0][3]), 0u);
+  EXPECT_EQ(std::bit_cast<uint32_t>(dst[0][1]), 0u);
+  EXPECT_EQ(std::bit_cast<uint32_t>(dst[0][7]), 0x80800000u);
+  EXPECT_EQ(std::bit_cast<uint32_t>(dst[0][12]), 0xffc00000u);
+}
+
+}  // namespace
+}  // namespace ps1x::interp::tiled

@@ -264,6 +264,8 @@ GridFacts ComputeGrid(const NumericModel& m) {
     if (e < kmin) return y <= m.range_min;
     return y == Dequantize(float(e), step);
   };
+  // With a step of a power of two every grid value is k * step exactly.
+  const bool exact = step.lo == 0.0f && std::max(kmax, -kmin) < double(1 << 22);
   // The source modifiers, each an affine map of the code where the scale is a whole number.
   const double scale = m.scale;
   const bool whole = scale == std::floor(scale);
@@ -298,7 +300,9 @@ GridFacts ComputeGrid(const NumericModel& m) {
     if (sm == ir::SrcMod::kBiasNeg || sm == ir::SrcMod::kBx2Neg || sm == ir::SrcMod::kX2Neg)
       a = -a, b = -b;
     bool holds = defined;
-    for (double k = kmin; k <= kmax && holds; ++k)
+    // With a step of a power of two, k * step, 0.5 and 1 are multiples of the step below 2^24
+    // of it: x - 0.5, 2 * x, 1 - x and their negations are exact, and so is every mapped code.
+    for (double k = kmin; k <= kmax && holds && !exact; ++k)
       holds = is_code(ApplySrcMod(Dequantize(float(k), step), sm), a * k + b);
     g.modifier[size_t(mod)] = holds;
   }
@@ -306,7 +310,7 @@ GridFacts ComputeGrid(const NumericModel& m) {
   // a power of two every grid value is k * step exactly, and so is the sum of two of them (a
   // whole number of steps below 2^24): no pair needs checking.
   const double band = std::min({std::floor(scale), kmax, -kmin});
-  if (step.lo == 0.0f && std::max(kmax, -kmin) < double(1 << 22)) {
+  if (exact) {
     g.addition = true;
     g.band = std::min(m.range_max, -m.range_min);
   } else if (band >= 1 && 2 * band + 1 <= 1025) {

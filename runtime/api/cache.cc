@@ -211,6 +211,13 @@ ShaderKey ShaderKey::Of(const CompileOptions& o) noexcept {
     // (DrawInputs::alpha_ref, fog_*) are uniforms and key nothing.
     if (o.alpha_func != AlphaFunc::kOff) Field(t, "alpha_func", std::to_string(int(o.alpha_func)));
     if (o.fog != FogMode::kOff) Field(t, "fog", std::to_string(int(o.fog)));
+    // Known constants, by their bits (none adds nothing).
+    for (size_t i = 0; i < o.constants.size(); ++i) {
+      if (!o.constants[i]) continue;
+      std::string bits;
+      for (float f : *o.constants[i]) bits += std::to_string(std::bit_cast<uint32_t>(f)) + ",";
+      Field(t, "constant" + std::to_string(i), bits);
+    }
     key.hash_ = api::Hash64(t);
   } catch (...) {
     // Out of memory: an empty key, which no compile result is ever stored under.

@@ -199,6 +199,7 @@ CompileResult Finish(std::shared_ptr<const SourceFile> file, std::optional<ir::P
   auto shader = std::make_shared<Shader>();
   shader->layout = options.layout;
   shader->optimize = options.optimize;
+  shader->constants = options.constants;
   shader->source = file;
   shader->program = std::move(*parsed);
   const ir::Program& program = shader->program;
@@ -272,6 +273,7 @@ CompileResult Finish(std::shared_ptr<const SourceFile> file, std::optional<ir::P
     glsl_options.layout = layout;
     glsl_options.optimize = options.optimize;
     glsl_options.post = post;
+    glsl_options.constants = options.constants;
     std::optional<glsl::Output> generated = glsl::Generate(program, glsl_options, diags);
     if (!generated) {
       FillDiagnostics(*file, diags, &result);

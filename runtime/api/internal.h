@@ -32,11 +32,12 @@ class Shader {
   ir::Program program;
   NumericModel model;
   backend::SamplerVariant variant;
-  ResourceLayout layout;                          ///< CompileOptions::layout (SaveCompiled)
-  bool optimize = true;                           ///< CompileOptions::optimize (SaveCompiled)
-  backend::PostShader post;                       ///< CompileOptions::alpha_func, fog
-  std::optional<backend::Reflection> reflection;  ///< when GLSL was generated
-  std::vector<uint32_t> spirv;                    ///< when SPIR-V was generated
+  ResourceLayout layout;     ///< CompileOptions::layout (SaveCompiled)
+  bool optimize = true;      ///< CompileOptions::optimize (SaveCompiled)
+  backend::PostShader post;  ///< CompileOptions::alpha_func, fog
+  std::array<std::optional<std::array<float, 4>>, 8> constants{};  ///< CompileOptions::constants
+  std::optional<backend::Reflection> reflection;                   ///< when GLSL was generated
+  std::vector<uint32_t> spirv;                                     ///< when SPIR-V was generated
 };
 
 class Device {

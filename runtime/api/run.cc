@@ -1,5 +1,6 @@
 // RunReference() and RunVulkan(): explicit draw inputs to the reference interpreter and to a
 // Vulkan device, and the Device objects.
+#include <bit>
 #include <cmath>
 #include <memory>
 #include <mutex>
@@ -8,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "frontend/semantics/semantics.h"
 #include "ps1x/ps1x.h"
 #include "ps1x/ps1x_vulkan.h"
 #include "runtime/api/internal.h"
@@ -110,6 +112,27 @@ bool CheckPostInputs(const Shader& shader, const DrawInputs& in, std::string* er
   if (error->empty() && shader.post.fog != backend::FogMode::kOff && !in.fog)
     *error = "the shader was compiled with fog, and DrawInputs::fog (the fog input) is not set";
   return error->empty();
+}
+
+// The draw's constants against those the shader was compiled with (CompileOptions::constants):
+// their loaded values must agree.
+bool CheckKnownConstants(const Shader& shader, const DrawInputs& in, std::string* error) {
+  for (size_t i = 0; i < shader.constants.size(); ++i) {
+    if (!shader.constants[i]) continue;
+    for (size_t c = 0; c < 4; ++c) {
+      const float known = sem::LoadConstant((*shader.constants[i])[c], shader.model);
+      const float given = sem::LoadConstant(in.constants[i][c], shader.model);
+      if (std::bit_cast<uint32_t>(known) != std::bit_cast<uint32_t>(given)) {
+        *error = "DrawInputs::constants sets c" + std::to_string(i) + "." + "xyzw"[c] + " to " +
+                 std::to_string(in.constants[i][c]) +
+                 ", but the shader was compiled with it known as " +
+                 std::to_string((*shader.constants[i])[c]) +
+                 " (CompileOptions::constants); compile it again or draw with that value";
+        return false;
+      }
+    }
+  }
+  return true;
 }
 
 RunResult Fail(RunStatus status, std::string error) {
@@ -291,6 +314,7 @@ RunResult RunReferenceUnguarded(const Shader& shader, const DrawInputs& in,
   if (!api::MakeStages(shader, in, &inputs.stages, &error))
     return Fail(RunStatus::kInvalidInput, error);
   if (!CheckPostInputs(shader, in, &error)) return Fail(RunStatus::kInvalidInput, error);
+  if (!CheckKnownConstants(shader, in, &error)) return Fail(RunStatus::kInvalidInput, error);
   inputs.post = shader.post;
   inputs.post_values = PostValuesOf(in);
   std::vector<tex::Float4> fog_pixels;
@@ -435,6 +459,7 @@ RunResult RunVulkanUnguarded(Device& device, const Shader& shader, const DrawInp
   if (!api::MakeStages(shader, in, &bindings.stages, &error))
     return Fail(RunStatus::kInvalidInput, error);
   if (!CheckPostInputs(shader, in, &error)) return Fail(RunStatus::kInvalidInput, error);
+  if (!CheckKnownConstants(shader, in, &error)) return Fail(RunStatus::kInvalidInput, error);
   bindings.post = PostValuesOf(in);
   if (in.fog) bindings.fog = ToGradient(*in.fog);
   BindUnboundStages(*shader.reflection, &bindings.stages);

@@ -109,6 +109,7 @@ struct Saved {
   bool optimize = true;
   AlphaFunc alpha_func = AlphaFunc::kOff;
   FogMode fog = FogMode::kOff;
+  std::array<std::optional<Float4>, kNumConstants> constants{};
   bool has_glsl = false;
   bool has_spirv = false;
   std::string ir, glsl, reflection_json, diagnostics;
@@ -142,6 +143,13 @@ std::optional<Saved> Read(std::span<const std::byte> data, std::string* why) {
     r.Reject("a bad alpha-test function or fog mode");
   s.alpha_func = AlphaFunc(alpha_func);
   s.fog = FogMode(fog);
+  const uint8_t known = r.U8();
+  for (size_t i = 0; i < s.constants.size(); ++i) {
+    if (!(known & (1u << i))) continue;
+    Float4 v;
+    for (float& f : v) f = std::bit_cast<float>(r.U32());
+    s.constants[i] = v;
+  }
   s.has_glsl = r.U8() != 0;
   s.has_spirv = r.U8() != 0;
   s.ir = r.Str();
@@ -199,6 +207,13 @@ std::vector<std::byte> SaveResult(const CompileResult& result) {
   w.U8(shader.optimize);
   w.U8(uint8_t(shader.post.alpha));
   w.U8(uint8_t(shader.post.fog));
+  uint8_t known = 0;
+  for (size_t i = 0; i < shader.constants.size(); ++i)
+    if (shader.constants[i]) known |= uint8_t(1u << i);
+  w.U8(known);
+  for (const auto& c : shader.constants)
+    if (c)
+      for (float f : *c) w.U32(std::bit_cast<uint32_t>(f));
   w.U8(!result.glsl.empty());
   w.U8(!result.spirv.empty());
   w.Str(result.ir);
@@ -231,6 +246,7 @@ CompileResult LoadResult(std::span<const std::byte> data, std::string_view name,
   options.optimize = s->optimize;
   options.alpha_func = s->alpha_func;
   options.fog = s->fog;
+  options.constants = s->constants;
   options.emit_glsl = s->has_glsl;
   options.emit_spirv = false;
   CompileResult r = Compile(s->ir, name, options);

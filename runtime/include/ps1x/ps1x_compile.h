@@ -266,6 +266,13 @@ struct CompileOptions {
   /// rejects other values with E5009.
   AlphaFunc alpha_func = AlphaFunc::kOff;
   FogMode fog = FogMode::kOff;
+  /// c# values known when compiling (SetPixelShaderConstant values that never change): each
+  /// set one that the program does not `def` is compiled in, loaded as the reference loads it,
+  /// instead of being read from the uniform block, and the value analysis knows it exactly
+  /// (docs/value-analysis.md). A draw must then set the same values: RunVulkan and
+  /// RunReference refuse a DrawInputs::constants entry whose loaded value differs. Part of
+  /// the ShaderKey and of a saved shader.
+  std::array<std::optional<Float4>, kNumConstants> constants{};
 };
 
 /// One texture stage the shader uses: sampled, or only reading bump-environment data.

@@ -78,18 +78,15 @@ bool CheckSize(const DrawInputs& in, std::string* error) {
   return true;
 }
 
-// Per-pixel values of a gradient (the scene file's formula, float32 in its order).
-void Fill(const Varying& v, int w, int h, std::vector<tex::Float4>* pixels,
-          interp::PixelInput* input) {
+// A gradient input (the scene file's formula, which the interpreter evaluates per tile) or a
+// constant one.
+void Fill(const Varying& v, interp::PixelInput* input) {
   scene::Input in = ToSceneInput(v);
   if (!in.gradient) {
     input->value = v.top_left;
     return;
   }
-  pixels->resize(size_t(w) * size_t(h));
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) (*pixels)[size_t(y) * size_t(w) + size_t(x)] = in.At(x, y, w, h);
-  input->pixels = *pixels;
+  input->gradient = interp::Gradient{in.top_left, in.top_right, in.bottom_left};
 }
 
 backend::PostValues PostValuesOf(const DrawInputs& in) {
@@ -301,14 +298,10 @@ RunResult RunReferenceUnguarded(const Shader& shader, const DrawInputs& in,
   interp::Inputs inputs;
   inputs.width = in.width;
   inputs.height = in.height;
-  std::array<std::vector<tex::Float4>, kNumColors> color_pixels;
-  std::array<std::vector<tex::Float4>, kNumTexcoords> texcoord_pixels;
   for (size_t i = 0; i < kNumColors; ++i)
-    Fill(in.colors[i].value_or(kDefaultColors[i]), in.width, in.height, &color_pixels[i],
-         &inputs.colors[i]);
+    Fill(in.colors[i].value_or(kDefaultColors[i]), &inputs.colors[i]);
   for (size_t i = 0; i < kNumTexcoords; ++i)
-    Fill(in.texcoords[i].value_or(kDefaultTexcoord), in.width, in.height, &texcoord_pixels[i],
-         &inputs.texcoords[i]);
+    Fill(in.texcoords[i].value_or(kDefaultTexcoord), &inputs.texcoords[i]);
   inputs.constants = in.constants;
   inputs.clear = in.clear;
   if (!api::MakeStages(shader, in, &inputs.stages, &error))
@@ -317,8 +310,7 @@ RunResult RunReferenceUnguarded(const Shader& shader, const DrawInputs& in,
   if (!CheckKnownConstants(shader, in, &error)) return Fail(RunStatus::kInvalidInput, error);
   inputs.post = shader.post;
   inputs.post_values = PostValuesOf(in);
-  std::vector<tex::Float4> fog_pixels;
-  if (in.fog) Fill(*in.fog, in.width, in.height, &fog_pixels, &inputs.fog);
+  if (in.fog) Fill(*in.fog, &inputs.fog);
 
   interp::Options run_options;
   run_options.threads = options.threads;

@@ -33,11 +33,15 @@ struct Prepared {
 std::string Prepare(const ir::Program& program, const NumericModel& model, const Inputs& in,
                     Prepared* prep);
 
-inline Float4 InputAt(const PixelInput& in, size_t pixel) {
-  return in.pixels.empty() ? in.value : in.pixels[pixel];
+/// The value of input `in` of `all` at `pixel` (y * width + x).
+inline Float4 InputAt(const Inputs& all, const PixelInput& in, size_t pixel) {
+  if (!in.pixels.empty()) return in.pixels[pixel];
+  if (!in.gradient) return in.value;
+  const size_t w = size_t(all.width);
+  return in.gradient->At(int(pixel % w), int(pixel / w), all.width, all.height);
 }
 
-/// The simple executor over the whole image on `threads` threads.
+/// The simple executor over the whole image on `threads` threads
 void RunSimple(const Prepared& prep, Output* out, int threads);
 /// The simple executor for one pixel, recording the trace.
 void TraceSimple(const Prepared& prep, size_t pixel, Trace* trace);

@@ -48,6 +48,22 @@ std::string Prepare(const ir::Program& program, const NumericModel& model, const
 
 }  // namespace detail
 
+Float4 Gradient::At(int x, int y, int width, int height) const {
+  // float32 throughout, in the documented order (this library is built without contraction).
+  const float u = (float(x) + 0.5f) / float(width);
+  const float v = (float(y) + 0.5f) / float(height);
+  Float4 out;
+  for (int c = 0; c < 4; ++c) {
+    const float dx = top_right[c] - top_left[c];
+    const float dy = bottom_left[c] - top_left[c];
+    const float a = u * dx;
+    const float b = v * dy;
+    const float s = top_left[c] + a;
+    out[c] = s + b;
+  }
+  return out;
+}
+
 bool WritesDepth(const ir::Program& program) {
   return ir::WritesDepth(program);
 }

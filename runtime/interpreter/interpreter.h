@@ -5,11 +5,13 @@
 // depend on the tile size, the vector width or the thread count (docs/interpreter.md).
 //
 // Inputs are explicit per-pixel arrays, so a cross-check can feed the interpolated values the
-// GPU captured; an absent array reads a constant value everywhere.
+// GPU captured, or a gradient the interpreter evaluates itself (the scene files' form); an
+// absent array reads a constant value everywhere.
 #pragma once
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -27,11 +29,27 @@ using tex::kMaxStages;
 using tex::StageArray;
 using tex::StageState;
 
-/// One interpolated input: W*H values in row-major order (pixel (x, y) at y * W + x), or,
-/// when `pixels` is empty, `value` at every pixel.
+/// A bilinear gradient over a W x H image, the scene files' form: at pixel (x, y),
+/// u = (x + 0.5f) / W, v = (y + 0.5f) / H and, per channel, dx = TR - TL, dy = BL - TL,
+/// a = u * dx, b = v * dy, s = TL + a, value = s + b, every operation a float32 operation in
+/// exactly this order (no fused multiply-add). These are exactly scene::Input::At's values.
+struct Gradient {
+  Float4 top_left{};
+  Float4 top_right{};
+  Float4 bottom_left{};
+
+  /// The value at pixel (x, y) of a width x height image.
+  Float4 At(int x, int y, int width, int height) const;
+};
+
+/// One interpolated input: W*H values in row-major order (pixel (x, y) at y * W + x); when
+/// `pixels` is empty, `gradient` evaluated at every pixel where it is set; else `value` at
+/// every pixel. A gradient gives the same bits as the array of its values, without the
+/// array's memory traffic.
 struct PixelInput {
   std::span<const Float4> pixels;
   Float4 value{0, 0, 0, 1};
+  std::optional<Gradient> gradient;
 };
 
 inline constexpr int kNumColors = 2;     ///< v0, v1
@@ -43,8 +61,8 @@ struct Inputs {
   int height = 1;
   /// v0 and v1. Defaults are Direct3D's for a vertex without colours: diffuse (1, 1, 1, 1),
   /// specular (0, 0, 0, 0). Saturated (and quantized) on load, see semantics.h.
-  std::array<PixelInput, kNumColors> colors{PixelInput{{}, {1, 1, 1, 1}},
-                                            PixelInput{{}, {0, 0, 0, 0}}};
+  std::array<PixelInput, kNumColors> colors{PixelInput{{}, {1, 1, 1, 1}, {}},
+                                            PixelInput{{}, {0, 0, 0, 0}, {}}};
   /// Texture-coordinate sets TC(0)..TC(5). Default (0, 0, 0, 1): missing components take the
   /// D3D defaults z = 0, w = 1 (callers fill partial coordinates the same way).
   std::array<PixelInput, kNumTexcoords> texcoords{};
@@ -57,7 +75,7 @@ struct Inputs {
   backend::PostShader post{};
   backend::PostValues post_values{};
   /// The fog input d (x), when fog is on.
-  PixelInput fog{{}, {0, 0, 0, 0}};
+  PixelInput fog{{}, {0, 0, 0, 0}, {}};
 };
 
 /// Which executor runs the program; both give the same bits (docs/interpreter.md).

@@ -58,7 +58,7 @@ void ApplyPostShader(const Inputs& in, size_t pixel, Float4* color, std::array<u
   if (*discarded) return;
   const backend::PostShader& p = in.post;
   if (p.fog != backend::FogMode::kOff) {
-    const float d = InputAt(in.fog, pixel)[0];
+    const float d = InputAt(in, in.fog, pixel)[0];
     const int f = FogFactorCode(FogFactor(p.fog, d, in.post_values));
     for (int ch = 0; ch < 3; ++ch)
       (*rgba8)[size_t(ch)] =

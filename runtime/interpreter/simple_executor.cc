@@ -154,11 +154,11 @@ void Executor::Load(size_t first) {
   for (int lane = 0; lane < n_; ++lane) {
     size_t p = first + lane;
     for (int i = 0; i < kNumColors && prep_.reads_colors; ++i) {
-      Float4 v = InputAt(in.colors[i], p);
+      Float4 v = InputAt(in, in.colors[i], p);
       for (int ch = 0; ch < 4; ++ch) v_[i].c[ch][lane] = sem::LoadColor(v[ch], model_);
     }
     for (int i = 0; i < kNumTexcoords && prep_.reads_texcoords; ++i) {
-      Float4 v = InputAt(in.texcoords[i], p);
+      Float4 v = InputAt(in, in.texcoords[i], p);
       for (int ch = 0; ch < 4; ++ch) tc_[i].c[ch][lane] = v[ch];
     }
     discarded_[lane] = 0;

@@ -15,6 +15,7 @@
 #include "runtime/interpreter/internal.h"
 #include "runtime/interpreter/thread_pool.h"
 #include "runtime/interpreter/tiled_fetch.h"
+#include "runtime/interpreter/tiled_inputs.h"
 #include "runtime/interpreter/tiled_kernels.h"
 #include "runtime/texture/sampler_lanes.h"
 
@@ -88,6 +89,7 @@ struct Plan {
   FinishParams quantize;                  // the model's Quantize (and range)
   bool texcoord_quantize = false;
   bool any_texture = false;
+  tiled::TileInputs inputs;  // the gradient inputs' tables
 };
 
 void MarkUse(Plan* plan, const ir::Register& r) {
@@ -184,6 +186,7 @@ Plan MakePlan(const Prepared& prep, const KernelTable& k) {
   if (int q = QuantizerOf(m, m.quantize_texture_fetches); q != 0)
     plan.fetch_quantize = k.finish[0][0][0][q];
   plan.texcoord_quantize = m.quantize_texcoords && m.quantizes();
+  plan.inputs = tiled::MakeTileInputs(*prep.inputs);
   const auto& insts = prep.program->instructions;
   for (size_t i = 0; i < insts.size(); ++i) {
     const ir::Instruction& inst = insts[i];
@@ -242,8 +245,6 @@ class TileExecutor {
     return sem::Dequantize(sem::Round(x * q.scale, model_.rounding), {q.step_hi, q.step_lo});
   }
 
-  // n Float4 values into the channels of `dst`.
-  void Gather(const Float4* pixels, int n, Vec& dst);
   void Load(size_t first, int n);
   void Arith(const Step& st, Vec& res);
   void Commit(const Step& st, Vec& res);
@@ -284,31 +285,25 @@ TileExecutor::TileExecutor(const Plan& plan, const Prepared& prep)
     for (int ch = 0; ch < 4; ++ch) std::fill_n(tc_[i].c[ch], kTile, in.texcoords[i].value[ch]);
 }
 
-void TileExecutor::Gather(const Float4* pixels, int n, Vec& dst) {
-  static_assert(sizeof(Float4) == 4 * sizeof(float));
-  if (n == kTile) return plan_.k->gather(pixels->data(), dst.c[0], dst.c[1], dst.c[2], dst.c[3]);
-  for (int lane = 0; lane < n; ++lane)
-    for (int ch = 0; ch < 4; ++ch) dst.c[ch][lane] = pixels[lane][ch];
-}
-
 void TileExecutor::Load(size_t first, int n) {
   const Inputs& in = *prep_.inputs;
   const uint8_t used_v = plan_.used[size_t(RegFile::kInput)];
   for (int i = 0; i < kNumColors; ++i) {
     if (!(used_v & (1u << i))) continue;
     const PixelInput& input = in.colors[i];
-    if (input.pixels.empty()) {
+    const tiled::GradientTable* g = plan_.inputs.colors[i] ? &*plan_.inputs.colors[i] : nullptr;
+    if (!tiled::LoadInput(*plan_.k, input, g, in.width, first, n, v_[i].c)) {
       if (plan_.written_v & (1u << i))
         for (int ch = 0; ch < 4; ++ch)
           std::fill_n(v_[i].c[ch], kTile, sem::LoadColor(input.value[ch], model_));
       continue;
     }
-    Gather(input.pixels.data() + first, n, v_[i]);
     for (int ch = 0; ch < 4; ++ch) plan_.load_color(v_[i].c[ch], plan_.quantize);
   }
   for (int i = 0; i < kNumTexcoords; ++i) {
-    if (!(plan_.tc_used & (1u << i)) || in.texcoords[i].pixels.empty()) continue;
-    Gather(in.texcoords[i].pixels.data() + first, n, tc_[i]);
+    const auto& g = plan_.inputs.texcoords[i];
+    if (plan_.tc_used & (1u << i))
+      tiled::LoadInput(*plan_.k, in.texcoords[i], g ? &*g : nullptr, in.width, first, n, tc_[i].c);
   }
   const uint8_t used_t = plan_.used[size_t(RegFile::kTexture)];
   for (int i = 0; i < 6; ++i)

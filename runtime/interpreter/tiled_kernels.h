@@ -50,7 +50,11 @@ using OutputKernel = void (*)(const float* x, const uint8_t* discarded, float cl
 
 /// A full tile of Float4 values into four channel arrays.
 using GatherKernel = void (*)(const float* aos, float* x, float* y, float* z, float* w);
-/// OutputKernel for a full tile and all four channels, written as Float4 values and codes.
+/// One channel of a gradient input over a full tile within one row: out[i] = col[i] + row
+/// (tiled_inputs.h).
+using GradientKernel = void (*)(const float* col, float row, float* out);
+/// OutputKernel for a full tile and all four channels, written as Float4 values (unless
+/// `color` is null) and as codes, both interleaved by pixel.
 using OutputTileKernel = void (*)(const float* const* r0, const uint8_t* discarded,
                                   const float* clear, float* color, uint8_t* code);
 
@@ -63,6 +67,7 @@ struct KernelTable {
   FinishKernel finish[2][2][2][kNumQuantizers];
   OutputKernel output;
   GatherKernel gather;
+  GradientKernel gradient_tile;
   OutputTileKernel output_tile;
 };
 

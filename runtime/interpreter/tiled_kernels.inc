@@ -3,8 +3,10 @@
 // attribute) defined. Each loop body is the scalar code of semantics.h; __restrict tells the
 // compiler which arrays do not overlap, the fixed trip count kTile lets it vectorize without
 // a remainder.
+#include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 #include "frontend/semantics/semantics.h"
 #include "runtime/interpreter/tiled_kernels.h"
@@ -90,16 +92,26 @@ PS1X_KERNEL_ATTR void Finish(float* __restrict x, const FinishParams& p) {
   }
 }
 
+// sem::OutputUnorm8 for the output kernels: Saturate gives a value in [+0, 1] (never NaN or
+// -0), so the product is in [0, 255], where RoundEven's absolute value, sign copy and range
+// select are the identity and only (v + 2^23) - 2^23 is left: the same code in fewer
+// operations.
+PS1X_KERNEL_ATTR inline uint8_t Unorm8(float x) {
+  constexpr float kTwo23 = 8388608.0f;
+  const float v = sem::Saturate(x) * 255.0f;
+  return static_cast<uint8_t>((v + kTwo23) - kTwo23);
+}
+
 PS1X_KERNEL_ATTR void Output(const float* __restrict x, const uint8_t* __restrict discarded,
                              float clear, float* __restrict color, uint8_t* __restrict code) {
   for (int i = 0; i < kTile; ++i) {
     const float c = discarded[i] ? clear : x[i];
     color[i] = c;
-    code[i] = sem::OutputUnorm8(c);
+    code[i] = Unorm8(c);
   }
 }
 
-// A full tile of Float4 values (AoS) into four channel arrays, and back.
+// A full tile of Float4 values (AoS) into four channel arrays.
 PS1X_KERNEL_ATTR void Gather(const float* __restrict aos, float* __restrict x,
                              float* __restrict y, float* __restrict z, float* __restrict w) {
   for (int i = 0; i < kTile; ++i) {
@@ -110,19 +122,48 @@ PS1X_KERNEL_ATTR void Gather(const float* __restrict aos, float* __restrict x,
   }
 }
 
+PS1X_KERNEL_ATTR void GradientTile(const float* __restrict col, float row,
+                                   float* __restrict out) {
+  for (int i = 0; i < kTile; ++i) out[i] = col[i] + row;
+}
+
 // The output of a full tile straight into the image's arrays: r0 (or the clear colour where
-// discarded) as Float4 values and as UNORM8 codes.
+// discarded) as Float4 values and as UNORM8 codes. Each channel is first computed into
+// arrays of its own (unit-stride loops that vectorize), then one pass per array interleaves
+// the four channels by pixel with contiguous stores (the codes as one 32-bit word a pixel).
 PS1X_KERNEL_ATTR void OutputTile(const float* const* r0, const uint8_t* __restrict discarded,
                                  const float* clear, float* __restrict color,
                                  uint8_t* __restrict code) {
+  alignas(64) float v[4][kTile];
+  alignas(64) uint8_t q[4][kTile];
   for (int ch = 0; ch < 4; ++ch) {
     const float* __restrict x = r0[ch];
     const float c = clear[ch];
+    float* __restrict vc = v[ch];
+    uint8_t* __restrict qc = q[ch];
     for (int i = 0; i < kTile; ++i) {
-      const float v = discarded[i] ? c : x[i];
-      color[4 * i + ch] = v;
-      code[4 * i + ch] = sem::OutputUnorm8(v);
+      const float f = discarded[i] ? c : x[i];
+      vc[i] = f;
+      qc[i] = Unorm8(f);
     }
+  }
+  if (color) {
+    for (int i = 0; i < kTile; ++i) {
+      color[4 * i] = v[0][i];
+      color[4 * i + 1] = v[1][i];
+      color[4 * i + 2] = v[2][i];
+      color[4 * i + 3] = v[3][i];
+    }
+  }
+  if constexpr (std::endian::native == std::endian::little) {
+    for (int i = 0; i < kTile; ++i) {
+      const uint32_t word = uint32_t(q[0][i]) | uint32_t(q[1][i]) << 8 |
+                            uint32_t(q[2][i]) << 16 | uint32_t(q[3][i]) << 24;
+      std::memcpy(code + 4 * i, &word, sizeof(word));
+    }
+  } else {
+    for (int i = 0; i < kTile; ++i)
+      for (int ch = 0; ch < 4; ++ch) code[4 * i + ch] = q[ch][i];
   }
 }
 
@@ -169,6 +210,7 @@ KernelTable MakeTable() {
   FillFinish<true, true, true>(t.finish[1][1][1]);
   t.output = &Output;
   t.gather = &Gather;
+  t.gradient_tile = &GradientTile;
   t.output_tile = &OutputTile;
   return t;
 }

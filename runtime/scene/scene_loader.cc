@@ -144,26 +144,34 @@ void CheckResources(const Scene& scene, const ShaderUse& use, const SourceFile& 
   }
 }
 
+namespace {
+
+// A gradient input: its corners, which the interpreter evaluates itself (the same values as
+// the pixel array, which the Vulkan runtime reads); a geometry input: the rasterizer's array.
+void SetInput(const Input& input, const std::vector<tex::Float4>& pixels, interp::PixelInput* p) {
+  p->value = input.top_left;
+  if (!input.gradient) return;
+  if (input.from_geometry)
+    p->pixels = pixels;
+  else
+    p->gradient = interp::Gradient{input.top_left, input.top_right, input.bottom_left};
+}
+
+}  // namespace
+
 interp::Inputs LoadedScene::MakeInputs() const {
   interp::Inputs in;
   in.width = scene.width;
   in.height = scene.height;
-  for (auto& [i, input] : scene.colors) {
-    in.colors[i].value = input.top_left;
-    if (input.gradient) in.colors[i].pixels = color_pixels[i];
-  }
-  for (auto& [i, input] : scene.texcoords) {
-    in.texcoords[i].value = input.top_left;
-    if (input.gradient) in.texcoords[i].pixels = texcoord_pixels[i];
-  }
+  for (auto& [i, input] : scene.colors) SetInput(input, color_pixels[i], &in.colors[i]);
+  for (auto& [i, input] : scene.texcoords) SetInput(input, texcoord_pixels[i], &in.texcoords[i]);
   for (auto& [i, c] : scene.constants) in.constants[i] = c;
   in.stages = stages;
   in.clear = scene.clear;
   in.post = scene.post;
   in.post_values = scene.post_values;
   if (scene.fog_input) {
-    in.fog.value = scene.fog_input->top_left;
-    if (scene.fog_input->gradient) in.fog.pixels = fog_pixels;
+    SetInput(*scene.fog_input, fog_pixels, &in.fog);
   }
   return in;
 }

@@ -70,7 +70,8 @@ struct LoadedScene {
   std::optional<geometry::DrawableMesh> mesh;
   std::vector<uint8_t> covered;
 
-  /// The interpreter's inputs; they point into this object's arrays.
+  /// The interpreter's inputs: a gradient as its corners (interp::Gradient), a geometry input
+  /// as a pointer into this object's arrays.
   interp::Inputs MakeInputs() const;
 };
 

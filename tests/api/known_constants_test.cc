@@ -1,6 +1,6 @@
-// CompileOptions::constants: c# values known when compiling are compiled in (docs/value-analysis.md),
-// key the ShaderKey, survive SaveCompiled, and a draw must set the same loaded values; the
-// Vulkan draw agrees with the reference (skipped where no Vulkan device exists).
+// CompileOptions::constants: c# values known when compiling are compiled in
+// (docs/value-analysis.md), key the ShaderKey, survive SaveCompiled, and a draw must set the same
+// loaded values; the Vulkan draw agrees with the reference (skipped where no Vulkan device exists).
 #include <gtest/gtest.h>
 
 #include <string>

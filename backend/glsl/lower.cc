@@ -1,5 +1,7 @@
 #include "backend/glsl/lower.h"
 
+#include <utility>
+
 #include "frontend/ir/analysis.h"
 #include "frontend/semantics/semantics.h"
 
@@ -29,8 +31,9 @@ LoweredProgram Lower(const ir::Program& program, const NumericModel& model, bool
   l.constants = access.registers[size_t(ir::RegFile::kConst)];
   if (v < 14) l.textures = access.registers[size_t(ir::RegFile::kTexture)];
   if (optimize) {
-    l.stores = sem::PlanStores(program, model);
-    l.output_on_grid = sem::EndsOnOutputGrid(program, model);
+    sem::ProgramPlan plan = sem::PlanProgram(program, model);
+    l.stores = std::move(plan.stores);
+    l.output_on_grid = plan.output_on_grid;
   }
   return l;
 }

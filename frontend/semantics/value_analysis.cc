@@ -413,16 +413,23 @@ ValueFacts ResultFacts(const ir::Instruction& inst, const ValueFacts (&src)[3][4
   return x;
 }
 
+ProgramPlan PlanProgram(const ir::Program& program, const NumericModel& model) {
+  Analysis analysis(program, model);
+  ProgramPlan plan;
+  plan.stores = analysis.Run();
+  const auto& r0 = analysis.Temp(0);
+  plan.output_on_grid =
+      model.scale == 255.0f && model.quantize_register_writes && model.quantizes() &&
+      std::all_of(r0.begin(), r0.end(), [](const ValueFacts& f) { return f.on_grid; });
+  return plan;
+}
+
 std::vector<StorePlan> PlanStores(const ir::Program& program, const NumericModel& model) {
-  return Analysis(program, model).Run();
+  return PlanProgram(program, model).stores;
 }
 
 bool EndsOnOutputGrid(const ir::Program& program, const NumericModel& model) {
-  if (model.scale != 255.0f || !model.quantize_register_writes || !model.quantizes()) return false;
-  Analysis analysis(program, model);
-  analysis.Run();
-  const auto& r0 = analysis.Temp(0);
-  return std::all_of(r0.begin(), r0.end(), [](const ValueFacts& f) { return f.on_grid; });
+  return PlanProgram(program, model).output_on_grid;
 }
 
 }  // namespace ps1x::sem

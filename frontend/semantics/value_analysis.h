@@ -78,6 +78,13 @@ struct StorePlan {
 /// model does not enable, get false. Texture instructions keep every enabled step.
 std::vector<StorePlan> PlanStores(const ir::Program& program, const NumericModel& model);
 
+/// PlanStores and EndsOnOutputGrid from one walk over the program (what the GLSL writer needs).
+struct ProgramPlan {
+  std::vector<StorePlan> stores;
+  bool output_on_grid = false;
+};
+ProgramPlan PlanProgram(const ir::Program& program, const NumericModel& model);
+
 /// Whether r0 after the last instruction is, in every channel, a grid value of a model whose
 /// scale is 255, so that Saturate(r0) is already Dequantize(code) of its UNORM8 code and the
 /// output's own quantization (semantics.h OUTPUT) cannot change it.

@@ -11,29 +11,13 @@
 #include "runtime/fuzz/generator.h"
 #include "runtime/interpreter/interpreter.h"
 #include "runtime/scene/scene.h"
+#include "tests/interpreter/output_difference.h"
 
 namespace ps1x::interp {
 namespace {
 
-uint32_t Bits(float f) {
-  uint32_t u;
-  std::memcpy(&u, &f, sizeof u);
-  return u;
-}
-
-// The first difference between two outputs, "" when they are equal bit for bit.
-std::string Difference(const Output& a, const Output& b) {
-  if (a.width != b.width || a.height != b.height) return "the image sizes differ";
-  if (a.color.size() != b.color.size()) return "the colour arrays differ in size";
-  if (a.rgba8 != b.rgba8) return "rgba8 differs";
-  if (a.discarded != b.discarded) return "discarded differs";
-  if (a.depth_written != b.depth_written || a.depth != b.depth) return "depth differs";
-  for (size_t p = 0; p < a.color.size(); ++p)
-    for (int ch = 0; ch < 4; ++ch)
-      if (Bits(a.color[p][ch]) != Bits(b.color[p][ch]))
-        return "r0." + std::string(1, "rgba"[ch]) + " at pixel " + std::to_string(p);
-  return "";
-}
+using testing::Bits;
+using testing::Difference;
 
 ir::Program Compile(const char* text) {
   FrontendOptions options;

@@ -13,34 +13,13 @@
 #include "runtime/fuzz/generator.h"
 #include "runtime/interpreter/interpreter.h"
 #include "runtime/scene/scene_loader.h"
+#include "tests/interpreter/output_difference.h"
 
 namespace ps1x::interp {
 namespace {
 
-uint32_t Bits(float f) {
-  uint32_t u;
-  std::memcpy(&u, &f, sizeof u);
-  return u;
-}
-
-// The first difference between two outputs ("" when they are the same bit for bit: every
-// channel of r0 by its bit pattern, NaNs included, the codes, discard and depth).
-std::string Difference(const Output& a, const Output& b) {
-  if (a.width != b.width || a.height != b.height) return "the image sizes differ";
-  if (a.depth_written != b.depth_written) return "depth_written differs";
-  for (size_t p = 0; p < a.color.size(); ++p) {
-    const std::string at = " at pixel " + std::to_string(p);
-    for (int ch = 0; ch < 4; ++ch) {
-      if (Bits(a.color[p][ch]) != Bits(b.color[p][ch]))
-        return "r0." + std::string(1, "rgba"[ch]) + at + ": " + std::to_string(a.color[p][ch]) +
-               " vs " + std::to_string(b.color[p][ch]);
-      if (a.rgba8[p][ch] != b.rgba8[p][ch]) return "rgba8" + at;
-    }
-    if (a.discarded[p] != b.discarded[p]) return "discarded" + at;
-    if (a.depth_written && Bits(a.depth[p]) != Bits(b.depth[p])) return "depth" + at;
-  }
-  return "";
-}
+using testing::Bits;
+using testing::Difference;
 
 Options With(Engine engine, int threads, bool baseline = false) {
   Options o;

@@ -1,7 +1,7 @@
 # ps1x_interp: the reference interpreter (it samples through ps1x_texture).
 # The tiled executor's kernels are compiled for the baseline instruction set and, on x86-64,
 # for AVX2 by a target attribute (tiled_kernels.h); both without contraction.
-add_library(ps1x_interp STATIC interpreter.cc simple_executor.cc tiled_executor.cc tiled_inputs.cc
+add_library(ps1x_interp STATIC interpreter.cc simple_executor.cc tiled_executor.cc tiled_plan.cc tiled_inputs.cc
                                kernels_baseline.cc kernels_avx2.cc thread_pool.cc
                                post_shader.cc)
 target_include_directories(ps1x_interp PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

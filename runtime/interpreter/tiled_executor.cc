@@ -1,9 +1,11 @@
-// The tiled executor (internal.h, docs/interpreter.md). The program is planned once: each
-// instruction becomes a step that names its kernels (tiled_kernels.h) for its source
-// modifiers, its operation and its result pipeline, so no per-pixel or per-tile decision is
-// left but the texture lookups. A tile of kTile pixels then runs step by step, each kernel
-// over every lane of the tile, and a pool of workers takes the tiles from a shared queue.
+// The tiled executor (internal.h, docs/interpreter.md). The program is planned once
+// (tiled_plan.h): each instruction becomes a step that names its kernels (tiled_kernels.h)
+// for its source modifiers, its operation and its result pipeline, so no per-pixel or
+// per-tile decision is left but the texture lookups. A tile of kTile pixels then runs step by step,
+// each kernel over every lane of the tile, and a pool of workers takes the tiles from a shared
+// queue.
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <memory>
 #include <utility>
@@ -17,6 +19,7 @@
 #include "runtime/interpreter/tiled_fetch.h"
 #include "runtime/interpreter/tiled_inputs.h"
 #include "runtime/interpreter/tiled_kernels.h"
+#include "runtime/interpreter/tiled_plan.h"
 #include "runtime/texture/sampler_lanes.h"
 
 namespace ps1x::interp::detail {
@@ -28,7 +31,11 @@ using ir::SrcMod;
 using tiled::FinishKernel;
 using tiled::FinishParams;
 using tiled::KernelTable;
+using tiled::Kind;
 using tiled::kTile;
+using tiled::Plan;
+using tiled::SrcPlan;
+using tiled::Step;
 
 // One 4-vector register for a tile of pixels, channel-major (structure of arrays).
 struct Vec {
@@ -38,180 +45,6 @@ struct Vec {
 struct Lanes {
   alignas(64) float v[kTile];
 };
-
-enum class Kind : uint8_t { kPerChannel, kDp3, kDp4, kBem, kTexture };
-
-// A source operand: the register, its swizzle and the kernel of its modifier.
-struct SrcPlan {
-  ir::Register reg;
-  int comp[4] = {0, 1, 2, 3};
-  tiled::ModKernel mod = nullptr;  // null: the stored value is read as it is
-  uint8_t channels = 0;            // the channels the operation reads (bit per channel)
-};
-
-// One instruction (or one half of a co-issued pair) with everything decided.
-struct Step {
-  const ir::Instruction* inst = nullptr;
-  Kind kind = Kind::kPerChannel;
-  bool pair_first = false;  // this and the next step are a co-issued pair
-  bool direct = false;      // a per-channel step that writes the destination in place
-  SrcPlan src[ir::kMaxSources];
-  tiled::OpKernel op = nullptr;
-  int op_src[3] = {0, 1, 2};  // which source feeds each operand of `op`
-  FinishKernel finish = nullptr;
-  FinishParams params;
-};
-
-constexpr int QuantizerOf(const NumericModel& m, bool enabled) {
-  return enabled && m.quantizes() ? 1 + int(m.rounding) : 0;
-}
-
-FinishParams QuantizeParams(const NumericModel& m) {
-  FinishParams p;
-  p.scale = m.scale;
-  const sem::QuantizeStep step = sem::QuantizeStepOf(m.scale);
-  p.step_hi = step.hi;
-  p.step_lo = step.lo;
-  p.lo = m.range_min;
-  p.hi = m.range_max;
-  return p;
-}
-
-// The program once planned, shared by every worker.
-struct Plan {
-  const KernelTable* k = nullptr;
-  std::vector<Step> steps;
-  std::array<uint8_t, 4> used{};  // per RegFile, bit i: register i is referenced
-  uint8_t tc_used = 0;            // TC(i) sets the program reads
-  uint8_t written_v = 0;          // v# registers some instruction writes
-  FinishKernel load_color = nullptr;
-  FinishKernel fetch_quantize = nullptr;  // null: fetches are not quantized
-  FinishParams quantize;                  // the model's Quantize (and range)
-  bool texcoord_quantize = false;
-  bool any_texture = false;
-  tiled::TileInputs inputs;  // the gradient inputs' tables
-};
-
-void MarkUse(Plan* plan, const ir::Register& r) {
-  if (r.index < 8) plan->used[size_t(r.file)] |= uint8_t(1u << r.index);
-}
-
-tiled::Op PerChannelOp(Opcode op) {
-  constexpr std::pair<Opcode, tiled::Op> kOps[] = {
-      {Opcode::kMov, tiled::Op::kMov}, {Opcode::kAdd, tiled::Op::kAdd},
-      {Opcode::kSub, tiled::Op::kSub}, {Opcode::kMul, tiled::Op::kMul},
-      {Opcode::kMad, tiled::Op::kMad}, {Opcode::kLrp, tiled::Op::kLrp},
-      {Opcode::kCmp, tiled::Op::kCmp}, {Opcode::kCnd, tiled::Op::kCnd}};
-  for (const auto& [from, to] : kOps)
-    if (from == op) return to;
-  PS1X_UNREACHABLE("not a per-channel arithmetic opcode");
-}
-
-void PlanArith(const Prepared& prep, const KernelTable& k, Step* st) {
-  const ir::Instruction& inst = *st->inst;
-  const NumericModel& m = *prep.model;
-  const uint8_t mask = inst.dst.mask;
-  switch (inst.op) {
-    case Opcode::kDp3:
-      st->kind = Kind::kDp3;
-      st->src[0].channels = st->src[1].channels = 0x7;
-      break;
-    case Opcode::kDp4:
-      st->kind = Kind::kDp4;
-      st->src[0].channels = st->src[1].channels = 0xF;
-      break;
-    case Opcode::kBem:
-      st->kind = Kind::kBem;
-      st->src[0].channels = st->src[1].channels = 0x3;
-      break;
-    default: {
-      st->kind = Kind::kPerChannel;
-      tiled::Op op = PerChannelOp(inst.op);
-      // semantics.h quirk_coissued_cnd_selects_src1: the pair's cnd writes s1.
-      if (inst.op == Opcode::kCnd && prep.version < 14 && inst.coissue && !(mask & ir::kMaskA) &&
-          m.quirk_coissued_cnd_selects_src1) {
-        op = tiled::Op::kMov;
-        st->op_src[0] = 1;
-      }
-      st->op = k.ops[int(op)];
-      for (int s = 0; s < inst.num_src; ++s) st->src[s].channels = mask;
-      if (op == tiled::Op::kMov && st->op_src[0] == 1) {
-        st->src[0].channels = 0;
-        st->src[2].channels = 0;
-      }
-      break;
-    }
-  }
-  for (int s = inst.num_src; s < ir::kMaxSources; ++s) st->src[s].channels = 0;
-}
-
-// The step of one instruction: its sources, its result pipeline and, for arithmetic, its
-// operation (PlanArith).
-Step PlanStep(const Prepared& prep, const KernelTable& k, Plan* plan, const ir::Instruction& inst) {
-  const NumericModel& m = *prep.model;
-  Step st;
-  st.inst = &inst;
-  MarkUse(plan, inst.dst.reg);
-  if (inst.dst.reg.file == RegFile::kInput && inst.dst.reg.index < 8)
-    plan->written_v |= uint8_t(1u << inst.dst.reg.index);
-  for (int s = 0; s < inst.num_src; ++s) {
-    const ir::SrcOperand& src = inst.src[s];
-    MarkUse(plan, src.reg);
-    st.src[s].reg = src.reg;
-    for (int ch = 0; ch < 4; ++ch) st.src[s].comp[ch] = ir::SwizzleComponent(src.swizzle, ch);
-    const bool identity =
-        src.mod == SrcMod::kNone || src.mod == SrcMod::kDz || src.mod == SrcMod::kDw;
-    st.src[s].mod = identity ? nullptr : k.mods[int(src.mod)];
-  }
-  st.params = plan->quantize;
-  st.params.shift = sem::ShiftFactor(inst.shift);
-  const int store_q = QuantizerOf(m, m.quantize_register_writes);
-  st.finish = k.finish[inst.shift != 0][inst.saturate][m.clamp_range][store_q];
-  if (ir::IsTexture(inst.op)) {
-    st.kind = Kind::kTexture;
-    plan->any_texture = true;
-    if (inst.dst.reg.index < 8) plan->tc_used |= uint8_t(1u << inst.dst.reg.index);
-  } else {
-    PlanArith(prep, k, &st);
-  }
-  return st;
-}
-
-Plan MakePlan(const Prepared& prep, const KernelTable& k) {
-  Plan plan;
-  plan.k = &k;
-  const NumericModel& m = *prep.model;
-  plan.quantize = QuantizeParams(m);
-  plan.load_color = k.finish[0][1][0][QuantizerOf(m, m.quantize_color_inputs)];
-  if (int q = QuantizerOf(m, m.quantize_texture_fetches); q != 0)
-    plan.fetch_quantize = k.finish[0][0][0][q];
-  plan.texcoord_quantize = m.quantize_texcoords && m.quantizes();
-  plan.inputs = tiled::MakeTileInputs(*prep.inputs);
-  const auto& insts = prep.program->instructions;
-  for (size_t i = 0; i < insts.size(); ++i) {
-    const ir::Instruction& inst = insts[i];
-    if (inst.op == Opcode::kNop) continue;
-    Step st = PlanStep(prep, k, &plan, inst);
-    if (st.kind != Kind::kTexture) {
-      // The pairing rule of the simple executor: an arithmetic instruction followed by a
-      // co-issued arithmetic one.
-      st.pair_first = i + 1 < insts.size() && insts[i + 1].coissue &&
-                      ir::IsArith(insts[i + 1].op) && insts[i + 1].op != Opcode::kNop;
-      // A lone per-channel operation may write the destination as it goes when no source
-      // reads that register unmodified (a modified source is read from its own copy).
-      st.direct = !st.pair_first && st.kind == Kind::kPerChannel;
-      for (int s = 0; s < inst.num_src; ++s)
-        if (!st.src[s].mod && st.src[s].reg.file == inst.dst.reg.file &&
-            st.src[s].reg.index == inst.dst.reg.index)
-          st.direct = false;
-    }
-    plan.steps.push_back(st);
-    if (st.pair_first) plan.steps.push_back(PlanStep(prep, k, &plan, insts[++i]));
-  }
-  // Every TC(i) behind a t# the program names is loaded, and t# starts as TC(i).
-  plan.tc_used |= plan.used[size_t(RegFile::kTexture)];
-  return plan;
-}
 
 class TileExecutor {
  public:

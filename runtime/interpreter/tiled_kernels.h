@@ -8,6 +8,7 @@
 // (without FMA), chosen at run time.
 #pragma once
 
+#include <bit>
 #include <cstdint>
 
 #include "frontend/ir/program.h"
@@ -24,8 +25,28 @@ enum class Op : uint8_t { kMov, kAdd, kSub, kMul, kMad, kLrp, kCmp, kCnd };
 inline constexpr int kNumOps = 8;
 inline constexpr int kNumSrcMods = 11;  // ir::SrcMod kNone .. kDw
 
-/// The quantization a Finish kernel applies: none, or Round by one of the rules.
-inline constexpr int kNumQuantizers = 5;  // 0: none, 1 + int(Rounding)
+/// The quantization a Finish kernel applies: none, Round by one of the rules (1 + int(Rounding)),
+/// or kEvenBounded: round half to even by RoundEvenBounded, for a pipeline whose _sat or range
+/// clamp bounds every product v * scale to |v * scale| <= kBoundedRoundLimit.
+inline constexpr int kEvenBounded = 5;
+inline constexpr int kNumQuantizers = 6;
+
+/// 2^22: the largest |v| for which RoundEvenBounded(v) is sem::RoundEven(v).
+inline constexpr float kBoundedRoundLimit = 4194304.0f;
+
+/// sem::RoundEven(v), bit for bit, for every float |v| <= 2^22 (not NaN), in fewer operations.
+/// With C = 1.5 * 2^23, v + C lies in [2^23, 2^24], where the floats are the integers, so the
+/// sum rounds v to the nearest integer, ties to the even one (C is even, so the parity of the
+/// sum is that of the integer); subtracting C is then exact (Sterbenz: C/2 <= v + C <= 2C) and
+/// gives roundEven(v) with the sign of zero lost (+0). RoundEven keeps the sign of v (-0.3 ->
+/// -0, -0 -> -0): OR-ing v's sign bit back restores it, and changes nothing else, because a
+/// nonzero result already has v's sign.
+inline float RoundEvenBounded(float v) {
+  constexpr float kC = 12582912.0f;  // 1.5 * 2^23
+  const float r = (v + kC) - kC;
+  return std::bit_cast<float>(std::bit_cast<uint32_t>(r) |
+                              (std::bit_cast<uint32_t>(v) & 0x80000000u));
+}
 
 /// The parameters of the result pipeline (semantics.h RESULT PIPELINE) and of Quantize.
 struct FinishParams {

@@ -77,7 +77,8 @@ PS1X_KERNEL_ATTR void Bem(const float* const* a, const float* const* b, const fl
 }
 
 // semantics.h RESULT PIPELINE after the operation: shift, _sat, then Store (range clamp,
-// quantization), in that order; Q = 0 for none, else 1 + the Rounding.
+// quantization), in that order; Q = 0 for none, kEvenBounded for RoundEvenBounded (where the
+// plan has proved the bound), else 1 + the Rounding.
 template <bool Shift, bool Sat, bool RangeClamp, int Q>
 PS1X_KERNEL_ATTR void Finish(float* __restrict x, const FinishParams& p) {
   const float f = p.shift, lo = p.lo, hi = p.hi, scale = p.scale;
@@ -87,7 +88,10 @@ PS1X_KERNEL_ATTR void Finish(float* __restrict x, const FinishParams& p) {
     if constexpr (Shift) v = v * f;
     if constexpr (Sat) v = sem::Saturate(v);
     if constexpr (RangeClamp) v = sem::Clamp(v, lo, hi);
-    if constexpr (Q > 0) v = sem::Dequantize(sem::Round(v * scale, Rounding(Q - 1)), step);
+    if constexpr (Q == kEvenBounded)
+      v = sem::Dequantize(RoundEvenBounded(v * scale), step);
+    else if constexpr (Q > 0)
+      v = sem::Dequantize(sem::Round(v * scale, Rounding(Q - 1)), step);
     x[i] = v;
   }
 }
@@ -112,8 +116,8 @@ PS1X_KERNEL_ATTR void Output(const float* __restrict x, const uint8_t* __restric
 }
 
 // A full tile of Float4 values (AoS) into four channel arrays.
-PS1X_KERNEL_ATTR void Gather(const float* __restrict aos, float* __restrict x,
-                             float* __restrict y, float* __restrict z, float* __restrict w) {
+PS1X_KERNEL_ATTR void Gather(const float* __restrict aos, float* __restrict x, float* __restrict y,
+                             float* __restrict z, float* __restrict w) {
   for (int i = 0; i < kTile; ++i) {
     x[i] = aos[4 * i];
     y[i] = aos[4 * i + 1];
@@ -122,8 +126,7 @@ PS1X_KERNEL_ATTR void Gather(const float* __restrict aos, float* __restrict x,
   }
 }
 
-PS1X_KERNEL_ATTR void GradientTile(const float* __restrict col, float row,
-                                   float* __restrict out) {
+PS1X_KERNEL_ATTR void GradientTile(const float* __restrict col, float row, float* __restrict out) {
   for (int i = 0; i < kTile; ++i) out[i] = col[i] + row;
 }
 
@@ -157,8 +160,8 @@ PS1X_KERNEL_ATTR void OutputTile(const float* const* r0, const uint8_t* __restri
   }
   if constexpr (std::endian::native == std::endian::little) {
     for (int i = 0; i < kTile; ++i) {
-      const uint32_t word = uint32_t(q[0][i]) | uint32_t(q[1][i]) << 8 |
-                            uint32_t(q[2][i]) << 16 | uint32_t(q[3][i]) << 24;
+      const uint32_t word = uint32_t(q[0][i]) | uint32_t(q[1][i]) << 8 | uint32_t(q[2][i]) << 16 |
+                            uint32_t(q[3][i]) << 24;
       std::memcpy(code + 4 * i, &word, sizeof(word));
     }
   } else {
@@ -174,6 +177,11 @@ void FillFinish(FinishKernel (&f)[kNumQuantizers]) {
   f[2] = &Finish<Shift, Sat, RangeClamp, 2>;
   f[3] = &Finish<Shift, Sat, RangeClamp, 3>;
   f[4] = &Finish<Shift, Sat, RangeClamp, 4>;
+  // Only a _sat or a range clamp bounds the value; without either the general rounding runs.
+  if constexpr (Sat || RangeClamp)
+    f[kEvenBounded] = &Finish<Shift, Sat, RangeClamp, kEvenBounded>;
+  else
+    f[kEvenBounded] = f[1 + int(Rounding::kNearestEven)];
 }
 
 KernelTable MakeTable() {

@@ -1,0 +1,166 @@
+#include "runtime/interpreter/tiled_plan.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "frontend/semantics/semantics.h"
+#include "frontend/support/check.h"
+
+namespace ps1x::interp::tiled {
+namespace {
+
+using detail::Prepared;
+using ir::Opcode;
+using ir::RegFile;
+using ir::SrcMod;
+
+constexpr int QuantizerOf(const NumericModel& m, bool enabled) {
+  return enabled && m.quantizes() ? 1 + int(m.rounding) : 0;
+}
+
+// QuantizerOf for a pipeline that ends in _sat (`sat`) and/or the range clamp (`clamp`):
+// kEvenBounded where they bound |v * scale| to kBoundedRoundLimit (tiled_kernels.h).
+int BoundedQuantizerOf(const NumericModel& m, bool enabled, bool sat, bool clamp) {
+  const int q = QuantizerOf(m, enabled);
+  if (q != 1 + int(Rounding::kNearestEven) || !(sat || clamp)) return q;
+  const double bound =
+      clamp ? std::max(std::fabs(double(m.range_min)), std::fabs(double(m.range_max))) : 1.0;
+  return bound * double(m.scale) <= double(tiled::kBoundedRoundLimit) ? tiled::kEvenBounded : q;
+}
+
+FinishParams QuantizeParams(const NumericModel& m) {
+  FinishParams p;
+  p.scale = m.scale;
+  const sem::QuantizeStep step = sem::QuantizeStepOf(m.scale);
+  p.step_hi = step.hi;
+  p.step_lo = step.lo;
+  p.lo = m.range_min;
+  p.hi = m.range_max;
+  return p;
+}
+
+void MarkUse(Plan* plan, const ir::Register& r) {
+  if (r.index < 8) plan->used[size_t(r.file)] |= uint8_t(1u << r.index);
+}
+
+tiled::Op PerChannelOp(Opcode op) {
+  constexpr std::pair<Opcode, tiled::Op> kOps[] = {
+      {Opcode::kMov, tiled::Op::kMov}, {Opcode::kAdd, tiled::Op::kAdd},
+      {Opcode::kSub, tiled::Op::kSub}, {Opcode::kMul, tiled::Op::kMul},
+      {Opcode::kMad, tiled::Op::kMad}, {Opcode::kLrp, tiled::Op::kLrp},
+      {Opcode::kCmp, tiled::Op::kCmp}, {Opcode::kCnd, tiled::Op::kCnd}};
+  for (const auto& [from, to] : kOps)
+    if (from == op) return to;
+  PS1X_UNREACHABLE("not a per-channel arithmetic opcode");
+}
+
+void PlanArith(const Prepared& prep, const KernelTable& k, Step* st) {
+  const ir::Instruction& inst = *st->inst;
+  const NumericModel& m = *prep.model;
+  const uint8_t mask = inst.dst.mask;
+  switch (inst.op) {
+    case Opcode::kDp3:
+      st->kind = Kind::kDp3;
+      st->src[0].channels = st->src[1].channels = 0x7;
+      break;
+    case Opcode::kDp4:
+      st->kind = Kind::kDp4;
+      st->src[0].channels = st->src[1].channels = 0xF;
+      break;
+    case Opcode::kBem:
+      st->kind = Kind::kBem;
+      st->src[0].channels = st->src[1].channels = 0x3;
+      break;
+    default: {
+      st->kind = Kind::kPerChannel;
+      tiled::Op op = PerChannelOp(inst.op);
+      // semantics.h quirk_coissued_cnd_selects_src1: the pair's cnd writes s1.
+      if (inst.op == Opcode::kCnd && prep.version < 14 && inst.coissue && !(mask & ir::kMaskA) &&
+          m.quirk_coissued_cnd_selects_src1) {
+        op = tiled::Op::kMov;
+        st->op_src[0] = 1;
+      }
+      st->op = k.ops[int(op)];
+      for (int s = 0; s < inst.num_src; ++s) st->src[s].channels = mask;
+      if (op == tiled::Op::kMov && st->op_src[0] == 1) {
+        st->src[0].channels = 0;
+        st->src[2].channels = 0;
+      }
+      break;
+    }
+  }
+  for (int s = inst.num_src; s < ir::kMaxSources; ++s) st->src[s].channels = 0;
+}
+
+// The step of one instruction: its sources, its result pipeline and, for arithmetic, its
+// operation (PlanArith).
+Step PlanStep(const Prepared& prep, const KernelTable& k, Plan* plan, const ir::Instruction& inst) {
+  const NumericModel& m = *prep.model;
+  Step st;
+  st.inst = &inst;
+  MarkUse(plan, inst.dst.reg);
+  if (inst.dst.reg.file == RegFile::kInput && inst.dst.reg.index < 8)
+    plan->written_v |= uint8_t(1u << inst.dst.reg.index);
+  for (int s = 0; s < inst.num_src; ++s) {
+    const ir::SrcOperand& src = inst.src[s];
+    MarkUse(plan, src.reg);
+    st.src[s].reg = src.reg;
+    for (int ch = 0; ch < 4; ++ch) st.src[s].comp[ch] = ir::SwizzleComponent(src.swizzle, ch);
+    const bool identity =
+        src.mod == SrcMod::kNone || src.mod == SrcMod::kDz || src.mod == SrcMod::kDw;
+    st.src[s].mod = identity ? nullptr : k.mods[int(src.mod)];
+  }
+  st.params = plan->quantize;
+  st.params.shift = sem::ShiftFactor(inst.shift);
+  const int store_q =
+      BoundedQuantizerOf(m, m.quantize_register_writes, inst.saturate, m.clamp_range);
+  st.finish = k.finish[inst.shift != 0][inst.saturate][m.clamp_range][store_q];
+  if (ir::IsTexture(inst.op)) {
+    st.kind = Kind::kTexture;
+    plan->any_texture = true;
+    if (inst.dst.reg.index < 8) plan->tc_used |= uint8_t(1u << inst.dst.reg.index);
+  } else {
+    PlanArith(prep, k, &st);
+  }
+  return st;
+}
+}  // namespace
+
+Plan MakePlan(const Prepared& prep, const KernelTable& k) {
+  Plan plan;
+  plan.k = &k;
+  const NumericModel& m = *prep.model;
+  plan.quantize = QuantizeParams(m);
+  plan.load_color = k.finish[0][1][0][BoundedQuantizerOf(m, m.quantize_color_inputs, true, false)];
+  if (int q = QuantizerOf(m, m.quantize_texture_fetches); q != 0)
+    plan.fetch_quantize = k.finish[0][0][0][q];
+  plan.texcoord_quantize = m.quantize_texcoords && m.quantizes();
+  plan.inputs = tiled::MakeTileInputs(*prep.inputs);
+  const auto& insts = prep.program->instructions;
+  for (size_t i = 0; i < insts.size(); ++i) {
+    const ir::Instruction& inst = insts[i];
+    if (inst.op == Opcode::kNop) continue;
+    Step st = PlanStep(prep, k, &plan, inst);
+    if (st.kind != Kind::kTexture) {
+      // The pairing rule of the simple executor: an arithmetic instruction followed by a
+      // co-issued arithmetic one.
+      st.pair_first = i + 1 < insts.size() && insts[i + 1].coissue &&
+                      ir::IsArith(insts[i + 1].op) && insts[i + 1].op != Opcode::kNop;
+      // A lone per-channel operation may write the destination as it goes when no source
+      // reads that register unmodified (a modified source is read from its own copy).
+      st.direct = !st.pair_first && st.kind == Kind::kPerChannel;
+      for (int s = 0; s < inst.num_src; ++s)
+        if (!st.src[s].mod && st.src[s].reg.file == inst.dst.reg.file &&
+            st.src[s].reg.index == inst.dst.reg.index)
+          st.direct = false;
+    }
+    plan.steps.push_back(st);
+    if (st.pair_first) plan.steps.push_back(PlanStep(prep, k, &plan, insts[++i]));
+  }
+  // Every TC(i) behind a t# the program names is loaded, and t# starts as TC(i).
+  plan.tc_used |= plan.used[size_t(RegFile::kTexture)];
+  return plan;
+}
+
+}  // namespace ps1x::interp::tiled

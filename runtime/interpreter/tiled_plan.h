@@ -1,0 +1,59 @@
+// The tiled executor's plan (tiled_executor.cc, docs/interpreter.md): the program decided once
+// into steps, each naming its kernels (tiled_kernels.h) for its source modifiers, its
+// operation and its result pipeline, so that no per-pixel or per-tile decision is left but the
+// texture lookups.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "frontend/ir/program.h"
+#include "runtime/interpreter/internal.h"
+#include "runtime/interpreter/tiled_inputs.h"
+#include "runtime/interpreter/tiled_kernels.h"
+
+namespace ps1x::interp::tiled {
+
+enum class Kind : uint8_t { kPerChannel, kDp3, kDp4, kBem, kTexture };
+
+// A source operand: the register, its swizzle and the kernel of its modifier.
+struct SrcPlan {
+  ir::Register reg;
+  int comp[4] = {0, 1, 2, 3};
+  tiled::ModKernel mod = nullptr;  // null: the stored value is read as it is
+  uint8_t channels = 0;            // the channels the operation reads (bit per channel)
+};
+
+// One instruction (or one half of a co-issued pair) with everything decided.
+struct Step {
+  const ir::Instruction* inst = nullptr;
+  Kind kind = Kind::kPerChannel;
+  bool pair_first = false;  // this and the next step are a co-issued pair
+  bool direct = false;      // a per-channel step that writes the destination in place
+  SrcPlan src[ir::kMaxSources];
+  tiled::OpKernel op = nullptr;
+  int op_src[3] = {0, 1, 2};  // which source feeds each operand of `op`
+  FinishKernel finish = nullptr;
+  FinishParams params;
+};
+
+// The program once planned, shared by every worker.
+struct Plan {
+  const KernelTable* k = nullptr;
+  std::vector<Step> steps;
+  std::array<uint8_t, 4> used{};  // per RegFile, bit i: register i is referenced
+  uint8_t tc_used = 0;            // TC(i) sets the program reads
+  uint8_t written_v = 0;          // v# registers some instruction writes
+  FinishKernel load_color = nullptr;
+  FinishKernel fetch_quantize = nullptr;  // null: fetches are not quantized
+  FinishParams quantize;                  // the model's Quantize (and range)
+  bool texcoord_quantize = false;
+  bool any_texture = false;
+  tiled::TileInputs inputs;  // the gradient inputs' tables
+};
+
+/// Plans `prep`'s program for the kernels of `k`.
+Plan MakePlan(const detail::Prepared& prep, const KernelTable& k);
+
+}  // namespace ps1x::interp::tiled

@@ -1,0 +1,142 @@
+// The tiled executor's result-pipeline kernels (tiled_kernels.h Finish) against semantics.h,
+// bit for bit: RoundEvenBounded against sem::RoundEven over the floats it is meant for, and
+// every Finish kernel with the bounded quantizer against the scalar pipeline (shift, _sat,
+// Store) on values where float32 breaks, for the baseline and the AVX2 kernels.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "frontend/semantics/semantics.h"
+#include "runtime/fuzz/generator.h"
+#include "runtime/interpreter/tiled_kernels.h"
+
+namespace ps1x::interp::tiled {
+namespace {
+
+uint32_t Bits(float x) {
+  return std::bit_cast<uint32_t>(x);
+}
+
+TEST(TiledFinishTest, BoundedRoundingIsRoundEvenOnEveryStridedFloatUpToTwoToThe22) {
+  // Every 13th bit pattern of both signs with |v| <= 2^22 (0x4A800000), which walks every
+  // binade and both parities of every integer's neighbourhood.
+  size_t checked = 0, wrong = 0;
+  for (uint32_t b = 0; b <= 0x4A800000u; b += 13) {
+    for (uint32_t sign : {0u, 0x80000000u}) {
+      const float v = std::bit_cast<float>(b | sign);
+      ++checked;
+      if (Bits(RoundEvenBounded(v)) != Bits(sem::RoundEven(v)) && wrong++ < 5)
+        ADD_FAILURE() << std::hexfloat << v << ": " << RoundEvenBounded(v) << " vs "
+                      << sem::RoundEven(v);
+    }
+  }
+  EXPECT_EQ(wrong, 0u);
+  EXPECT_GT(checked, 190000000u);
+}
+
+TEST(TiledFinishTest, BoundedRoundingKeepsTiesSignsAndTheLimit) {
+  // Hand-derived: ties go to the even integer, and a value that rounds to zero keeps its sign.
+  const std::pair<float, float> cases[] = {{0.5f, 0.0f},
+                                           {1.5f, 2.0f},
+                                           {2.5f, 2.0f},
+                                           {-0.5f, -0.0f},
+                                           {-1.5f, -2.0f},
+                                           {-2.5f, -2.0f},
+                                           {-0.3f, -0.0f},
+                                           {0.3f, 0.0f},
+                                           {-0.0f, -0.0f},
+                                           {0.0f, 0.0f},
+                                           {254.5f, 254.0f},
+                                           {255.5f, 256.0f},
+                                           {-254.5f, -254.0f},
+                                           {4194304.0f, 4194304.0f},
+                                           {-4194304.0f, -4194304.0f},
+                                           {4194303.5f, 4194304.0f},
+                                           {-4194302.5f, -4194302.0f},
+                                           {1e-45f, 0.0f},
+                                           {-1e-45f, -0.0f}};
+  for (const auto& [v, want] : cases)
+    EXPECT_EQ(Bits(RoundEvenBounded(v)), Bits(want)) << std::hexfloat << v;
+  // Every code of fixed8 and fixed12 and its halfway points, with their neighbours.
+  for (int k = -40000; k <= 40000; ++k) {
+    for (float base : {float(k), float(k) + 0.5f}) {
+      float v = base;
+      for (int i = 0; i < 4; ++i) v = std::nextafter(v, -INFINITY);
+      for (int i = 0; i < 9; ++i, v = std::nextafter(v, INFINITY))
+        ASSERT_EQ(Bits(RoundEvenBounded(v)), Bits(sem::RoundEven(v))) << std::hexfloat << v;
+    }
+  }
+}
+
+// The scalar pipeline of semantics.h for one value.
+float Pipeline(float v, bool shift, bool sat, bool clamp, const NumericModel& m, float factor) {
+  if (shift) v = v * factor;
+  if (sat) v = sem::Saturate(v);
+  if (clamp) v = sem::Clamp(v, m.range_min, m.range_max);
+  return sem::Quantize(v, m);
+}
+
+TEST(TiledFinishTest, BoundedFinishKernelsMatchThePipelineBitForBit) {
+  std::vector<const KernelTable*> tables = {&BaselineKernels()};
+  if (Avx2Kernels()) tables.push_back(Avx2Kernels());
+  const float special[] = {
+      0.0f, -0.0f,  1e-40f, -1e-40f,      0.5f / 255,  -0.5f / 255, 1.5f / 255,  -1.0f,
+      1.0f, 1e30f,  -1e30f, NAN,          -NAN,        INFINITY,    -INFINITY,   127.5f,
+      0.2f, -7.99f, 8.0f,   1.17549e-38f, 0.99999994f, -1.0000001f, 0.5f / 4096, -1.5f / 4096};
+  fuzz::Rng rng(77);
+  std::vector<float> input(kTile * 64);
+  for (size_t i = 0; i < input.size(); ++i) {
+    const uint32_t r = rng.Below(4);
+    if (r == 0)
+      input[i] = special[rng.Below(sizeof special / sizeof special[0])];
+    else if (r == 1)
+      input[i] =
+          std::bit_cast<float>(uint32_t(rng.Below(1u << 16)) << 16 | uint32_t(rng.Below(1u << 16)));
+    else if (r == 2)  // near a code of a step of 1/255
+      input[i] = (float(int(rng.Below(1021)) - 510) + 0.5f) / 255.0f +
+                 float(int(rng.Below(5)) - 2) * 1e-9f;
+    else
+      input[i] = rng.Uniform(-9, 9);
+  }
+  int compared = 0;
+  for (const char* profile : {"fixed8", "fixed12", "range=2,step=1/100,round=even"}) {
+    auto model = ResolveNumericModel(profile, 14);
+    ASSERT_TRUE(model) << profile;
+    const NumericModel& m = *model;
+    const sem::QuantizeStep step = sem::QuantizeStepOf(m.scale);
+    FinishParams p;
+    p.shift = 4;
+    p.lo = m.range_min;
+    p.hi = m.range_max;
+    p.scale = m.scale;
+    p.step_hi = step.hi;
+    p.step_lo = step.lo;
+    for (const KernelTable* k : tables) {
+      for (int shift = 0; shift < 2; ++shift)
+        for (int sat = 0; sat < 2; ++sat)
+          for (int clamp = 0; clamp < 2; ++clamp) {
+            if (!sat && !clamp) continue;  // unbounded: the general rounding
+            for (size_t t = 0; t < input.size(); t += kTile) {
+              alignas(64) float x[kTile];
+              std::copy_n(&input[t], kTile, x);
+              k->finish[shift][sat][clamp][kEvenBounded](x, p);
+              for (int i = 0; i < kTile; ++i) {
+                const float want = Pipeline(input[t + i], shift, sat, clamp, m, p.shift);
+                ASSERT_EQ(Bits(x[i]), Bits(want))
+                    << profile << " shift " << shift << " sat " << sat << " clamp " << clamp
+                    << " input " << std::hexfloat << input[t + i];
+              }
+            }
+            ++compared;
+          }
+    }
+  }
+  EXPECT_EQ(compared, 3 * 6 * int(tables.size()));
+}
+
+}  // namespace
+}  // namespace ps1x::interp::tiled

@@ -62,7 +62,10 @@ int main(int argc, char** argv) {
     for (const char* profile : {"fixed8", "float"}) {
       auto model = ps1x::ResolveNumericModel(profile, s.program.version.code());
       ps1x::interp::Output out;
-      ps1x::Status rendered = ps1x::scene::RenderReference(s, *model, &out);
+      // Only the UNORM8 image is read.
+      ps1x::interp::Options run_options;
+      run_options.write_color = false;
+      ps1x::Status rendered = ps1x::scene::RenderReference(s, *model, &out, run_options);
       if (!rendered) {
         std::fprintf(stderr, "%s: %s\n", path.c_str(), rendered.error().message.c_str());
         status = 1;

@@ -41,12 +41,12 @@ inline Float4 InputAt(const Inputs& all, const PixelInput& in, size_t pixel) {
   return in.gradient->At(int(pixel % w), int(pixel / w), all.width, all.height);
 }
 
-/// The simple executor over the whole image on `threads` threads
+/// The simple executor over the whole image on `threads` threads (`out->color` as RunTiled).
 void RunSimple(const Prepared& prep, Output* out, int threads);
 /// The simple executor for one pixel, recording the trace.
 void TraceSimple(const Prepared& prep, size_t pixel, Trace* trace);
 /// The tiled executor over the whole image on `threads` threads; `baseline_simd` forces the
-/// kernels of the baseline instruction set.
+/// kernels of the baseline instruction set. `out->color` is written unless it is empty.
 void RunTiled(const Prepared& prep, Output* out, int threads, bool baseline_simd);
 
 }  // namespace ps1x::interp::detail

@@ -80,7 +80,7 @@ std::string Run(const ir::Program& program, const NumericModel& model, const Inp
   const size_t count = size_t(inputs.width) * size_t(inputs.height);
   out->width = inputs.width;
   out->height = inputs.height;
-  out->color.resize(count);
+  out->color.resize(options.write_color ? count : 0);
   out->rgba8.resize(count);
   out->discarded.resize(count);
   out->depth_written = prep.writes_depth;

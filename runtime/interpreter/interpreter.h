@@ -95,13 +95,17 @@ struct Options {
   /// kTiled: use the kernels of the baseline instruction set (SSE2 on x86-64) even where the
   /// CPU has wider vectors (AVX2), e.g. to test both against each other.
   bool baseline_simd = false;
+  /// Whether Output::color (r0 as floats) is written. A caller that reads only rgba8,
+  /// `discarded` and `depth` may turn it off: `color` is then left empty, and every other
+  /// member is as it would be.
+  bool write_color = true;
 };
 
 struct Output {
   int width = 0;
   int height = 0;
   /// r0 after the last instruction, unclamped, before fog (the clear colour for a discarded
-  /// pixel).
+  /// pixel); empty when Options::write_color is off.
   std::vector<Float4> color;
   /// The UNORM8 render-target value: semantics.h OUTPUT, fogged when fog is on (the clear
   /// colour, converted the same way, for a discarded pixel).

@@ -73,8 +73,10 @@ void ApplyPostShader(const Inputs& in, size_t pixel, Float4* color, std::array<u
 
 void ApplyPostShader(const Inputs& in, Output* out) {
   if (in.post == backend::PostShader{}) return;
+  Float4 unused;  // where Options::write_color is off
   for (size_t i = 0; i < out->rgba8.size(); ++i)
-    ApplyPostShader(in, i, &out->color[i], &out->rgba8[i], &out->discarded[i]);
+    ApplyPostShader(in, i, out->color.empty() ? &unused : &out->color[i], &out->rgba8[i],
+                    &out->discarded[i]);
 }
 
 }  // namespace detail

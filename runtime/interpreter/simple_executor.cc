@@ -583,7 +583,7 @@ void Executor::RunBatch(size_t first, int n, Output* out, Trace* trace) {
       trace->depth = depth_[lane];
     }
     if (out) {
-      out->color[p] = color;
+      if (!out->color.empty()) out->color[p] = color;
       out->rgba8[p] = rgba8;
       out->discarded[p] = discarded_[lane];
       if (prep_.writes_depth) out->depth[p] = depth_[lane];

@@ -486,8 +486,8 @@ void TileExecutor::Run(size_t first, int n, Output* out) {
   const Float4& clear = prep_.inputs->clear;
   if (n == kTile) {
     const float* r0[4] = {r_[0].c[0], r_[0].c[1], r_[0].c[2], r_[0].c[3]};
-    plan_.k->output_tile(r0, discarded_, clear.data(), out->color[first].data(),
-                         out->rgba8[first].data());
+    float* color = out->color.empty() ? nullptr : out->color[first].data();
+    plan_.k->output_tile(r0, discarded_, clear.data(), color, out->rgba8[first].data());
     std::copy_n(discarded_, n, out->discarded.begin() + std::ptrdiff_t(first));
     if (prep_.writes_depth) std::copy_n(depth_, n, out->depth.begin() + std::ptrdiff_t(first));
     return;
@@ -497,7 +497,7 @@ void TileExecutor::Run(size_t first, int n, Output* out) {
   for (int lane = 0; lane < n; ++lane) {
     const size_t p = first + lane;
     for (int ch = 0; ch < 4; ++ch) {
-      out->color[p][ch] = color_.c[ch][lane];
+      if (!out->color.empty()) out->color[p][ch] = color_.c[ch][lane];
       out->rgba8[p][ch] = code_[ch][lane];
     }
     out->discarded[p] = discarded_[lane];

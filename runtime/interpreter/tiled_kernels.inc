@@ -139,11 +139,20 @@ PS1X_KERNEL_ATTR void OutputTile(const float* const* r0, const uint8_t* __restri
                                  uint8_t* __restrict code) {
   alignas(64) float v[4][kTile];
   alignas(64) uint8_t q[4][kTile];
+  uint8_t any_discarded = 0;
+  for (int i = 0; i < kTile; ++i) any_discarded |= discarded[i];
   for (int ch = 0; ch < 4; ++ch) {
     const float* __restrict x = r0[ch];
     const float c = clear[ch];
     float* __restrict vc = v[ch];
     uint8_t* __restrict qc = q[ch];
+    if (!any_discarded) {
+      for (int i = 0; i < kTile; ++i) {
+        vc[i] = x[i];
+        qc[i] = Unorm8(x[i]);
+      }
+      continue;
+    }
     for (int i = 0; i < kTile; ++i) {
       const float f = discarded[i] ? c : x[i];
       vc[i] = f;

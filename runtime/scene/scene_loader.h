@@ -102,9 +102,10 @@ LoadResult LoadSceneText(const std::string& name, std::string text,
 /// `default` when it gives none.
 std::vector<std::string> ScenePrecisions(const Scene& scene);
 
-/// Renders the scene with the reference interpreter. On failure an ErrorKind::kInvalidInput
-/// error with the interpreter's message.
-Status RenderReference(const LoadedScene& scene, const NumericModel& model, interp::Output* out);
+/// Renders the scene with the reference interpreter (`options` as for interp::Run). On failure
+/// an ErrorKind::kInvalidInput error with the interpreter's message.
+Status RenderReference(const LoadedScene& scene, const NumericModel& model, interp::Output* out,
+                       const interp::Options& options = {});
 
 /// One probe result: the pixel's values and whether each applicable expectation held.
 struct ProbeResult {
@@ -126,8 +127,8 @@ std::vector<ProbeResult> CheckExpectations(const Scene& scene, const interp::Out
                                            const std::string& profile,
                                            const std::vector<uint8_t>* covered = nullptr);
 
-/// Gives every pixel that `covered` (W*H) marks as not covered the clear colour (r0 and its
-/// UNORM8 value, as for a discarded pixel) and clears its discard flag.
+/// Gives every pixel that `covered` (W*H) marks as not covered the clear colour (r0, where
+/// `out` has it, and its UNORM8 value, as for a discarded pixel) and clears its discard flag.
 void ApplyCoverage(const std::vector<uint8_t>& covered, const tex::Float4& clear,
                    interp::Output* out);
 

@@ -11,9 +11,10 @@
 
 namespace ps1x::scene {
 
-Status RenderReference(const LoadedScene& scene, const NumericModel& model, interp::Output* out) {
+Status RenderReference(const LoadedScene& scene, const NumericModel& model, interp::Output* out,
+                       const interp::Options& options) {
   interp::Inputs inputs = scene.MakeInputs();
-  std::string error = interp::Run(scene.program, model, inputs, out);
+  std::string error = interp::Run(scene.program, model, inputs, out, options);
   if (!error.empty()) return Error{ErrorKind::kInvalidInput, error};
   if (scene.mesh) ApplyCoverage(scene.covered, scene.scene.clear, out);
   return {};
@@ -23,7 +24,7 @@ void ApplyCoverage(const std::vector<uint8_t>& covered, const tex::Float4& clear
                    interp::Output* out) {
   for (size_t i = 0; i < covered.size() && i < out->rgba8.size(); ++i) {
     if (covered[i]) continue;
-    out->color[i] = clear;
+    if (i < out->color.size()) out->color[i] = clear;
     for (int c = 0; c < 4; ++c) out->rgba8[i][size_t(c)] = sem::OutputUnorm8(clear[size_t(c)]);
     if (i < out->discarded.size()) out->discarded[i] = 0;
   }

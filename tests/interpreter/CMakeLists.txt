@@ -6,7 +6,7 @@ ps1x_no_fp_contract(ps1x_interp_test)
 # The tiled executor against the simple one on random programs (tiled_test.cc).
 ps1x_add_test(ps1x_interp_tiled_test SOURCES tiled_test.cc LIBS ps1x_interp ps1x_fuzz ps1x_scene)
 ps1x_no_fp_contract(ps1x_interp_tiled_test)
-# Gradient inputs against their pixel arrays (io_test.cc).
+# Gradient inputs against their pixel arrays, and the colour output's opt-out (io_test.cc).
 ps1x_add_test(ps1x_interp_io_test SOURCES io_test.cc LIBS ps1x_interp ps1x_fuzz ps1x_scene)
 ps1x_no_fp_contract(ps1x_interp_io_test)
 # The result-pipeline kernels against semantics.h (finish_kernels_test.cc).

@@ -1,6 +1,7 @@
 // The interpreter's inputs and outputs: a gradient input (interp::Gradient) gives bit for bit
 // the output of the array of its values (scene::Input::At, the scene files' formula) on
-// either executor and with either kernel set, on sizes whose rows and tiles do not line up.
+// either executor and with either kernel set, on sizes whose rows and tiles do not line up;
+// and Options::write_color off leaves `color` empty and everything else as it was.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -26,11 +27,12 @@ ir::Program Compile(const char* text) {
   return r.program ? *r.program : ir::Program{};
 }
 
-Options With(Engine engine, bool baseline = false) {
+Options With(Engine engine, bool baseline = false, bool write_color = true) {
   Options o;
   o.engine = engine;
   o.threads = 1;
   o.baseline_simd = baseline;
+  o.write_color = write_color;
   return o;
 }
 
@@ -135,6 +137,48 @@ TEST(InterpInputs, GradientValuesFollowTheFormula) {
   EXPECT_EQ(v[1], 2.0f);   // 1 + 0.25 * 4
   EXPECT_EQ(v[2], -0.5f);  // -2 + 0.375 * 4
   EXPECT_EQ(v[3], 1.5f);   // 0.5 + 0.25 * 4
+}
+
+TEST(InterpOutputs, WriteColorOffLeavesColorEmptyAndTheRestAsItWas) {
+  // texkill discards the pixels whose coordinate has a negative component; the alpha test
+  // discards more after the shader.
+  ir::Program program = Compile("ps.1.1\ntexkill t0\nmul r0, v0, c0\n");
+  fuzz::Rng rng(7);
+  for (const auto& [w, h] : {std::pair{1, 1}, std::pair{300, 7}}) {
+    Inputs in;
+    in.width = w;
+    in.height = h;
+    in.colors[0].gradient = Gradient{{0, 0, 0, 0}, {1, 1, 1, 1}, {0.5f, 1, 0, 0.25f}};
+    in.texcoords[0].gradient = Gradient{{-1, 1, 1, 1}, {1, 1, 1, 1}, {-1, 1, 1, 1}};
+    in.constants[0] = {rng.Uniform(0, 2), rng.Uniform(0, 2), rng.Uniform(0, 2), 1};
+    in.clear = {0.25f, 0.5f, 0.75f, 1};
+    in.post.alpha = backend::AlphaFunc::kGreater;
+    in.post_values.alpha_ref = 100;
+    auto model = ResolveNumericModel("fixed8", 11);
+    ASSERT_TRUE(model);
+    for (bool baseline : {false, true}) {
+      for (Engine engine : {Engine::kSimple, Engine::kTiled}) {
+        Output with, without;
+        ASSERT_EQ(interp::Run(program, *model, in, &with, With(engine, baseline)), "");
+        ASSERT_EQ(interp::Run(program, *model, in, &without, With(engine, baseline, false)), "");
+        EXPECT_EQ(with.color.size(), size_t(w) * h);
+        EXPECT_TRUE(without.color.empty());
+        EXPECT_EQ(without.width, w);
+        EXPECT_EQ(without.height, h);
+        EXPECT_EQ(with.rgba8, without.rgba8);
+        EXPECT_EQ(with.discarded, without.discarded);
+        if (w > 1) {
+          size_t discarded = 0;
+          for (uint8_t d : without.discarded) discarded += d;
+          EXPECT_GT(discarded, 0u);
+          EXPECT_LT(discarded, size_t(w) * h);
+        }
+        // An output that had colours before loses them.
+        ASSERT_EQ(interp::Run(program, *model, in, &with, With(engine, baseline, false)), "");
+        EXPECT_TRUE(with.color.empty());
+      }
+    }
+  }
 }
 
 }  // namespace

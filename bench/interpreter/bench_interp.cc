@@ -1,8 +1,9 @@
 // Throughput of the reference interpreter in megapixels per second ("Mpix/s"), for the simple
 // and the tiled executor: a few shaders under the float and fixed8 profiles on a 512x512 image
 // with per-pixel inputs (BM_Interpret), and the 1024x1024 scenes of bench/interpreter/scenes
-// (BM_Scene: interp::Run alone, the scene's inputs evaluated once before the timing), which
-// compare_lavapipe.py also draws on lavapipe.
+// (BM_Scene: interp::Run alone, the scene's inputs evaluated once before the timing; and
+// BM_SceneCodes: the same with Options::write_color off, the RGBA8 codes and discard flags
+// only), which compare_lavapipe.py also draws on lavapipe.
 //   ps1x_bench_interp [--benchmark_filter=...] [--benchmark_format=json]
 #include <benchmark/benchmark.h>
 
@@ -110,8 +111,10 @@ struct LoadedBenchScene {
   interp::Inputs inputs;
 };
 
+// `write_color` off (BM_SceneCodes): only the RGBA8 codes and the discard flags are written,
+// which is what lavapipe's draw produces (an RGBA8 image).
 void BM_Scene(benchmark::State& state, const LoadedBenchScene* s, const std::string& profile,
-              interp::Engine engine, int threads) {
+              interp::Engine engine, int threads, bool write_color) {
   auto model = ResolveNumericModel(profile, s->scene->program.version.code());
   if (!model) {
     state.SkipWithError(model.error().message.c_str());
@@ -120,6 +123,7 @@ void BM_Scene(benchmark::State& state, const LoadedBenchScene* s, const std::str
   interp::Options options;
   options.threads = threads;
   options.engine = engine;
+  options.write_color = write_color;
   interp::Output out;
   for (auto _ : state) {
     std::string err = interp::Run(s->scene->program, *model, s->inputs, &out, options);
@@ -150,15 +154,20 @@ void RegisterScenes() {
     s->scene.emplace(std::move(*r.scene));
     s->inputs = s->scene->MakeInputs();
     for (const char* profile : {"fixed8", "float"})
-      for (int threads : {1, 2})
+      for (int threads : {1, 2}) {
+        const std::string tail =
+            std::string(name) + "/" + profile + "/threads:" + std::to_string(threads) + "/";
         for (auto [engine, engine_name] : {std::pair{interp::Engine::kSimple, "simple"},
                                            std::pair{interp::Engine::kTiled, "tiled"}})
-          benchmark::RegisterBenchmark((std::string("BM_Scene/") + name + "/" + profile +
-                                        "/threads:" + std::to_string(threads) + "/" + engine_name)
-                                           .c_str(),
-                                       BM_Scene, s.get(), std::string(profile), engine, threads)
+          benchmark::RegisterBenchmark(("BM_Scene/" + tail + engine_name).c_str(), BM_Scene,
+                                       s.get(), std::string(profile), engine, threads, true)
               ->Unit(benchmark::kMillisecond)
               ->UseRealTime();
+        benchmark::RegisterBenchmark(("BM_SceneCodes/" + tail + "tiled").c_str(), BM_Scene, s.get(),
+                                     std::string(profile), interp::Engine::kTiled, threads, false)
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime();
+      }
     scenes.push_back(std::move(s));
   }
 }

@@ -180,7 +180,14 @@ void TileExecutor::Arith(const Step& st, Vec& res) {
       Vec& out = st.direct ? Reg(st.inst->dst.reg) : res;
       for (int c = 0; c < 4; ++c) {
         if (!(mask & (1 << c))) continue;
-        st.op(ch[st.op_src[0]][c], ch[st.op_src[1]][c], ch[st.op_src[2]][c], out.c[c]);
+        const float* a = ch[st.op_src[0]][c];
+        const float* b = ch[st.op_src[1]][c];
+        const float* d = ch[st.op_src[2]][c];
+        if (st.fused) {
+          st.fused(a, b, d, out.c[c], st.params);
+          continue;
+        }
+        st.op(a, b, d, out.c[c]);
         st.finish(out.c[c], st.params);
       }
       break;

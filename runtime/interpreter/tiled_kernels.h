@@ -65,6 +65,9 @@ using BemKernel = void (*)(const float* const* a, const float* const* b, const f
                            float* out0, float* out1);
 /// x = Store(Saturate?(x * 2^shift?)) in place, each part as the template says.
 using FinishKernel = void (*)(float* x, const FinishParams& p);
+/// OpKernel then FinishKernel, in one pass over the tile.
+using FusedKernel = void (*)(const float* a, const float* b, const float* c, float* out,
+                             const FinishParams& p);
 /// The UNORM8 code of each lane of `x`, or of `clear` where `discarded`.
 using OutputKernel = void (*)(const float* x, const uint8_t* discarded, float clear, float* color,
                               uint8_t* code);
@@ -86,6 +89,9 @@ struct KernelTable {
   BemKernel bem;
   // [shift][saturate][range clamp][quantizer]
   FinishKernel finish[2][2][2][kNumQuantizers];
+  // [op][shift][saturate][range clamp][0: no quantization, 1: kEvenBounded]; null where no
+  // _sat or range clamp bounds the value.
+  FusedKernel fused[kNumOps][2][2][2][2];
   OutputKernel output;
   GatherKernel gather;
   GradientKernel gradient_tile;

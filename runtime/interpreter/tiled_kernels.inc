@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <utility>
 
 #include "frontend/semantics/semantics.h"
 #include "runtime/interpreter/tiled_kernels.h"
@@ -80,20 +81,31 @@ PS1X_KERNEL_ATTR void Bem(const float* const* a, const float* const* b, const fl
 // quantization), in that order; Q = 0 for none, kEvenBounded for RoundEvenBounded (where the
 // plan has proved the bound), else 1 + the Rounding.
 template <bool Shift, bool Sat, bool RangeClamp, int Q>
-PS1X_KERNEL_ATTR void Finish(float* __restrict x, const FinishParams& p) {
-  const float f = p.shift, lo = p.lo, hi = p.hi, scale = p.scale;
-  const sem::QuantizeStep step{p.step_hi, p.step_lo};
-  for (int i = 0; i < kTile; ++i) {
-    float v = x[i];
-    if constexpr (Shift) v = v * f;
-    if constexpr (Sat) v = sem::Saturate(v);
-    if constexpr (RangeClamp) v = sem::Clamp(v, lo, hi);
-    if constexpr (Q == kEvenBounded)
-      v = sem::Dequantize(RoundEvenBounded(v * scale), step);
-    else if constexpr (Q > 0)
-      v = sem::Dequantize(sem::Round(v * scale, Rounding(Q - 1)), step);
-    x[i] = v;
-  }
+PS1X_KERNEL_ATTR inline float FinishValue(float v, const FinishParams& p) {
+  if constexpr (Shift) v = v * p.shift;
+  if constexpr (Sat) v = sem::Saturate(v);
+  if constexpr (RangeClamp) v = sem::Clamp(v, p.lo, p.hi);
+  if constexpr (Q == kEvenBounded)
+    v = sem::Dequantize(RoundEvenBounded(v * p.scale), {p.step_hi, p.step_lo});
+  else if constexpr (Q > 0)
+    v = sem::Dequantize(sem::Round(v * p.scale, Rounding(Q - 1)), {p.step_hi, p.step_lo});
+  return v;
+}
+
+template <bool Shift, bool Sat, bool RangeClamp, int Q>
+PS1X_KERNEL_ATTR void Finish(float* __restrict x, const FinishParams& params) {
+  const FinishParams p = params;  // a local copy the compiler knows no store can change
+  for (int i = 0; i < kTile; ++i) x[i] = FinishValue<Shift, Sat, RangeClamp, Q>(x[i], p);
+}
+
+// Arith and Finish in one pass: each lane's operation, then its result pipeline.
+template <Op O, bool Shift, bool Sat, bool RangeClamp, int Q>
+PS1X_KERNEL_ATTR void ArithFinish(const float* __restrict a, const float* __restrict b,
+                                  const float* __restrict c, float* __restrict out,
+                                  const FinishParams& params) {
+  const FinishParams p = params;
+  for (int i = 0; i < kTile; ++i)
+    out[i] = FinishValue<Shift, Sat, RangeClamp, Q>(Apply<O>(a[i], b[i], c[i]), p);
 }
 
 // sem::OutputUnorm8 for the output kernels: Saturate gives a value in [+0, 1] (never NaN or
@@ -193,6 +205,28 @@ void FillFinish(FinishKernel (&f)[kNumQuantizers]) {
     f[kEvenBounded] = f[1 + int(Rounding::kNearestEven)];
 }
 
+// fused[shift][sat][clamp][q] for one operation: q = 0 no quantization, 1 kEvenBounded
+// (null without _sat and range clamp, where nothing bounds the value).
+template <Op O, int Index>
+void SetFused(FusedKernel (&f)[2][2][2][2]) {
+  constexpr bool kShift = Index & 8, kSat = Index & 4, kClamp = Index & 2, kQuantize = Index & 1;
+  if constexpr (kQuantize && !kSat && !kClamp)
+    f[kShift][kSat][kClamp][kQuantize] = nullptr;
+  else
+    f[kShift][kSat][kClamp][kQuantize] =
+        &ArithFinish<O, kShift, kSat, kClamp, kQuantize ? kEvenBounded : 0>;
+}
+
+template <Op O, int... Index>
+void FillFused(FusedKernel (&f)[2][2][2][2], std::integer_sequence<int, Index...>) {
+  (SetFused<O, Index>(f), ...);
+}
+
+template <Op O>
+void FillFused(KernelTable& t) {
+  FillFused<O>(t.fused[int(O)], std::make_integer_sequence<int, 16>{});
+}
+
 KernelTable MakeTable() {
   KernelTable t{};
   t.mods[int(SrcMod::kNone)] = &Mod<SrcMod::kNone>;
@@ -214,6 +248,14 @@ KernelTable MakeTable() {
   t.ops[int(Op::kLrp)] = &Arith<Op::kLrp>;
   t.ops[int(Op::kCmp)] = &Arith<Op::kCmp>;
   t.ops[int(Op::kCnd)] = &Arith<Op::kCnd>;
+  FillFused<Op::kMov>(t);
+  FillFused<Op::kAdd>(t);
+  FillFused<Op::kSub>(t);
+  FillFused<Op::kMul>(t);
+  FillFused<Op::kMad>(t);
+  FillFused<Op::kLrp>(t);
+  FillFused<Op::kCmp>(t);
+  FillFused<Op::kCnd>(t);
   t.dp3 = &Dp3;
   t.dp4 = &Dp4;
   t.bem = &Bem;

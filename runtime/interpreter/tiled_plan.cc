@@ -55,7 +55,8 @@ tiled::Op PerChannelOp(Opcode op) {
   PS1X_UNREACHABLE("not a per-channel arithmetic opcode");
 }
 
-void PlanArith(const Prepared& prep, const KernelTable& k, Step* st) {
+// `store_q`: the quantizer of the step's Finish (its fused kernel where there is one).
+void PlanArith(const Prepared& prep, const KernelTable& k, int store_q, Step* st) {
   const ir::Instruction& inst = *st->inst;
   const NumericModel& m = *prep.model;
   const uint8_t mask = inst.dst.mask;
@@ -82,6 +83,8 @@ void PlanArith(const Prepared& prep, const KernelTable& k, Step* st) {
         st->op_src[0] = 1;
       }
       st->op = k.ops[int(op)];
+      if (store_q == 0 || store_q == tiled::kEvenBounded)
+        st->fused = k.fused[int(op)][inst.shift != 0][inst.saturate][m.clamp_range][store_q != 0];
       for (int s = 0; s < inst.num_src; ++s) st->src[s].channels = mask;
       if (op == tiled::Op::kMov && st->op_src[0] == 1) {
         st->src[0].channels = 0;
@@ -121,10 +124,11 @@ Step PlanStep(const Prepared& prep, const KernelTable& k, Plan* plan, const ir::
     plan->any_texture = true;
     if (inst.dst.reg.index < 8) plan->tc_used |= uint8_t(1u << inst.dst.reg.index);
   } else {
-    PlanArith(prep, k, &st);
+    PlanArith(prep, k, store_q, &st);
   }
   return st;
 }
+
 }  // namespace
 
 Plan MakePlan(const Prepared& prep, const KernelTable& k) {

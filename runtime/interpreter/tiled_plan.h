@@ -35,6 +35,7 @@ struct Step {
   tiled::OpKernel op = nullptr;
   int op_src[3] = {0, 1, 2};  // which source feeds each operand of `op`
   FinishKernel finish = nullptr;
+  FusedKernel fused = nullptr;  // a per-channel step's op and finish in one, where there is one
   FinishParams params;
 };
 

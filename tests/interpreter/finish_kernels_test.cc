@@ -1,7 +1,8 @@
 // The tiled executor's result-pipeline kernels (tiled_kernels.h Finish) against semantics.h,
 // bit for bit: RoundEvenBounded against sem::RoundEven over the floats it is meant for, and
 // every Finish kernel with the bounded quantizer against the scalar pipeline (shift, _sat,
-// Store) on values where float32 breaks, for the baseline and the AVX2 kernels.
+// Store) on values where float32 breaks, and every fused operation-and-finish kernel against
+// the operation's kernel followed by the Finish kernel, for the baseline and the AVX2 kernels.
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -136,6 +137,55 @@ TEST(TiledFinishTest, BoundedFinishKernelsMatchThePipelineBitForBit) {
     }
   }
   EXPECT_EQ(compared, 3 * 6 * int(tables.size()));
+}
+
+TEST(TiledFinishTest, FusedKernelsMatchTheOperationThenTheFinishKernel) {
+  std::vector<const KernelTable*> tables = {&BaselineKernels()};
+  if (Avx2Kernels()) tables.push_back(Avx2Kernels());
+  fuzz::Rng rng(91);
+  const float special[] = {0.0f,     -0.0f,     1e-40f, -1e-40f, 0.5f, 0.5f / 255, NAN,
+                           INFINITY, -INFINITY, 1.0f,   -1.0f,   2.0f, 1e30f};
+  alignas(64) float src[3][kTile];
+  for (auto& lanes : src)
+    for (float& x : lanes)
+      x = rng.Chance(1, 4) ? special[rng.Below(sizeof special / sizeof special[0])]
+                           : rng.Uniform(-2.5f, 2.5f);
+  auto model = ResolveNumericModel("fixed8", 11);
+  ASSERT_TRUE(model);
+  const sem::QuantizeStep step = sem::QuantizeStepOf(model->scale);
+  FinishParams p;
+  p.shift = 2;
+  p.lo = model->range_min;
+  p.hi = model->range_max;
+  p.scale = model->scale;
+  p.step_hi = step.hi;
+  p.step_lo = step.lo;
+  int compared = 0, absent = 0;
+  for (const KernelTable* k : tables)
+    for (int op = 0; op < kNumOps; ++op)
+      for (int shift = 0; shift < 2; ++shift)
+        for (int sat = 0; sat < 2; ++sat)
+          for (int clamp = 0; clamp < 2; ++clamp)
+            for (int q = 0; q < 2; ++q) {
+              const FusedKernel fused = k->fused[op][shift][sat][clamp][q];
+              if (q && !sat && !clamp) {
+                EXPECT_EQ(fused, nullptr);
+                ++absent;
+                continue;
+              }
+              ASSERT_NE(fused, nullptr);
+              alignas(64) float want[kTile], got[kTile];
+              k->ops[op](src[0], src[1], src[2], want);
+              k->finish[shift][sat][clamp][q ? kEvenBounded : 0](want, p);
+              fused(src[0], src[1], src[2], got, p);
+              for (int i = 0; i < kTile; ++i)
+                ASSERT_EQ(Bits(got[i]), Bits(want[i]))
+                    << "op " << op << " shift " << shift << " sat " << sat << " clamp " << clamp
+                    << " q " << q << " lane " << i;
+              ++compared;
+            }
+  EXPECT_EQ(compared, int(tables.size()) * kNumOps * 14);
+  EXPECT_EQ(absent, int(tables.size()) * kNumOps * 2);
 }
 
 }  // namespace

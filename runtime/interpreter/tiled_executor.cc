@@ -37,9 +37,12 @@ using tiled::Plan;
 using tiled::SrcPlan;
 using tiled::Step;
 
-// One 4-vector register for a tile of pixels, channel-major (structure of arrays).
+// One 4-vector register for a tile of pixels, channel-major (structure of arrays): its four
+// channels are arrays of kTile floats in the executor's pool, so that a result is committed
+// to its register by swapping arrays instead of copying them. Each array of the pool belongs
+// to exactly one channel of one Vec at any time.
 struct Vec {
-  alignas(64) float c[4][kTile];
+  float* c[4];
 };
 
 struct Lanes {
@@ -101,11 +104,27 @@ class TileExecutor {
   alignas(64) uint8_t discarded_[kTile]{};
   alignas(64) float depth_[kTile]{};
   Vec color_{};
+  static constexpr int kNumVecs =
+      6 + 6 + kNumColors + kNumConstants + kNumTexcoords + ir::kMaxSources + 2 + 1 + 1;
+  alignas(64) float pool_[4 * kNumVecs][kTile]{};
   alignas(64) uint8_t code_[4][kTile]{};
 };
 
 TileExecutor::TileExecutor(const Plan& plan, const Prepared& prep)
     : plan_(plan), prep_(prep), model_(*prep.model) {
+  int next = 0;
+  for (Vec* group : {r_, t_, v_, c_, tc_, src_, result_, &coord_, &color_}) {
+    const int count = group == r_ || group == t_ ? 6
+                      : group == v_              ? kNumColors
+                      : group == c_              ? kNumConstants
+                      : group == tc_             ? kNumTexcoords
+                      : group == src_            ? ir::kMaxSources
+                      : group == result_         ? 2
+                                                 : 1;
+    for (int i = 0; i < count; ++i)
+      for (int ch = 0; ch < 4; ++ch) group[i].c[ch] = pool_[next++];
+  }
+  PS1X_CHECK(next == 4 * kNumVecs, "every array of the pool belongs to one register");
   // Constants, and inputs that are the same at every pixel, are loaded once: no instruction
   // writes c# or TC(i), and a v# only where `written_v` says so.
   for (int i = 0; i < kNumConstants; ++i)
@@ -140,10 +159,12 @@ void TileExecutor::Load(size_t first, int n) {
   }
   const uint8_t used_t = plan_.used[size_t(RegFile::kTexture)];
   for (int i = 0; i < 6; ++i)
-    if (used_t & (1u << i)) std::memcpy(&t_[i], &tc_[i], sizeof(Vec));
+    if (used_t & (1u << i))
+      for (int ch = 0; ch < 4; ++ch) std::memcpy(t_[i].c[ch], tc_[i].c[ch], sizeof(float) * kTile);
   const uint8_t used_r = plan_.used[size_t(RegFile::kTemp)];
   for (int i = 0; i < 6; ++i)
-    if (used_r & (1u << i)) std::memset(&r_[i], 0, sizeof(Vec));
+    if (used_r & (1u << i))
+      for (int ch = 0; ch < 4; ++ch) std::memset(r_[i].c[ch], 0, sizeof(float) * kTile);
   if (plan_.any_texture) std::memset(pad_, 0, sizeof(pad_));
   std::memset(discarded_, 0, sizeof(discarded_));
   std::memset(depth_, 0, sizeof(depth_));
@@ -215,12 +236,21 @@ void TileExecutor::Arith(const Step& st, Vec& res) {
 void TileExecutor::Commit(const Step& st, Vec& res) {
   if (st.direct) return;
   Vec& dst = Reg(st.inst->dst.reg);
-  // A dot product is finished once, in the last channel's array, and written to every
-  // channel of the mask (the same value the per-channel pipeline would give each).
-  const bool dot = st.kind == Kind::kDp3 || st.kind == Kind::kDp4;
+  const uint8_t mask = st.inst->dst.mask;
+  if (st.kind == Kind::kDp3 || st.kind == Kind::kDp4) {
+    // A dot product is finished once, in the last channel's array, and written to every
+    // channel of the mask (the same value the per-channel pipeline would give each): copied
+    // to all but the last, which takes the array itself.
+    if (!mask) return;
+    int last = 3;
+    while (!(mask & (1 << last))) --last;
+    for (int c = 0; c < last; ++c)
+      if (mask & (1 << c)) std::memcpy(dst.c[c], res.c[3], sizeof(float) * kTile);
+    std::swap(dst.c[last], res.c[3]);
+    return;
+  }
   for (int c = 0; c < 4; ++c)
-    if (st.inst->dst.mask & (1 << c))
-      std::memcpy(dst.c[c], res.c[dot ? 3 : c], sizeof(float) * kTile);
+    if (mask & (1 << c)) std::swap(dst.c[c], res.c[c]);
 }
 
 void TileExecutor::ReadSource(const SrcPlan& src, Vec& dst) {
@@ -468,7 +498,7 @@ void TileExecutor::Texture(const Step& step, int n) {
     step.finish(res.c[ch], step.params);
   }
   for (int ch = 0; ch < 4; ++ch)
-    if (inst.dst.mask & (1 << ch)) std::memcpy(dst.c[ch], res.c[ch], sizeof(float) * kTile);
+    if (inst.dst.mask & (1 << ch)) std::swap(dst.c[ch], res.c[ch]);
 }
 
 void TileExecutor::Run(size_t first, int n, Output* out) {

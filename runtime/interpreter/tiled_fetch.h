@@ -14,7 +14,7 @@ namespace ps1x::interp::tiled {
 /// (a fixed count, so that the loop vectorizes; lanes past the pixels are not read). On the bit
 /// patterns: |x| < kMinNormal is (bits & 0x7fffffff) < 0x00800000, false for NaN as the float
 /// compare is (its magnitude bits are above infinity's), and an integer select vectorizes.
-inline void SampleCoordinates(const float (*src)[kTile], float (*dst)[kTile]) {
+inline void SampleCoordinates(const float* const* src, float* const* dst) {
   static_assert(std::bit_cast<uint32_t>(sem::kMinNormal) == 0x00800000u);
   for (int ch = 0; ch < 4; ++ch) {
     uint32_t u[kTile];

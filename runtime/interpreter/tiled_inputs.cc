@@ -39,7 +39,7 @@ TileInputs MakeTileInputs(const Inputs& in) {
 }
 
 bool LoadInput(const KernelTable& k, const PixelInput& in, const GradientTable* table, int width,
-               size_t first, int n, float (&dst)[4][kTile]) {
+               size_t first, int n, float* const* dst) {
   if (!in.pixels.empty()) {
     static_assert(sizeof(Float4) == 4 * sizeof(float));
     const Float4* px = in.pixels.data() + first;

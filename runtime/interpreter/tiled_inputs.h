@@ -37,6 +37,6 @@ TileInputs MakeTileInputs(const Inputs& in);
 /// [first, first + n): from its pixel array, else, where it is a gradient, from `table` (its
 /// table). Returns false, writing nothing, when the input is its constant `value`.
 bool LoadInput(const KernelTable& k, const PixelInput& in, const GradientTable* table, int width,
-               size_t first, int n, float (&dst)[4][kTile]);
+               size_t first, int n, float* const* dst);
 
 }  // namespace ps1x::interp::tiled

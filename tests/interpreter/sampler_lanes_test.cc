@@ -271,7 +271,9 @@ TEST(SampleCoordinatesTest, MatchesSampleCoordinateOnEveryClassOfValue) {
   alignas(64) float dst[4][kTile];
   for (int ch = 0; ch < 4; ++ch)
     for (int i = 0; i < kCount; ++i) src[ch][i] = std::bit_cast<float>(bits[(i + 3 * ch) % kCount]);
-  SampleCoordinates(src, dst);
+  const float* const in[4] = {src[0], src[1], src[2], src[3]};
+  float* const out[4] = {dst[0], dst[1], dst[2], dst[3]};
+  SampleCoordinates(in, out);
   for (int ch = 0; ch < 4; ++ch) {
     for (int i = 0; i < kTile; ++i)
       EXPECT_EQ(std::bit_cast<uint32_t>(dst[ch][i]),

@@ -71,4 +71,14 @@ bool LoadInput(const KernelTable& k, const PixelInput& in, const GradientTable* 
   return true;
 }
 
+bool LoadGradientTile(GradientFinishKernel f, const FinishParams& p, const PixelInput& in,
+                      const GradientTable* table, int width, size_t first, int n,
+                      float* const* dst) {
+  if (!f || !in.pixels.empty() || !in.gradient || !table || n != kTile) return false;
+  const size_t w = size_t(width), y = first / w, x = first % w;
+  if (x + kTile > w) return false;
+  for (int c = 0; c < 4; ++c) f(&table->col[c][x], table->row[c][y], dst[c], p);
+  return true;
+}
+
 }  // namespace ps1x::interp::tiled

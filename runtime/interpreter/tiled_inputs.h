@@ -39,4 +39,11 @@ TileInputs MakeTileInputs(const Inputs& in);
 bool LoadInput(const KernelTable& k, const PixelInput& in, const GradientTable* table, int width,
                size_t first, int n, float* const* dst);
 
+/// LoadInput followed by `f` over each channel, for an input given as a gradient (no pixel
+/// array) over a full tile that lies in one row: the gradient's kernel and `f` in one pass
+/// (GradientFinishKernel). Returns false, writing nothing, for any other input or tile.
+bool LoadGradientTile(GradientFinishKernel f, const FinishParams& p, const PixelInput& in,
+                      const GradientTable* table, int width, size_t first, int n,
+                      float* const* dst);
+
 }  // namespace ps1x::interp::tiled

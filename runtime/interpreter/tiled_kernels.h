@@ -77,6 +77,9 @@ using GatherKernel = void (*)(const float* aos, float* x, float* y, float* z, fl
 /// One channel of a gradient input over a full tile within one row: out[i] = col[i] + row
 /// (tiled_inputs.h).
 using GradientKernel = void (*)(const float* col, float row, float* out);
+/// GradientKernel followed by a FinishKernel, in one pass.
+using GradientFinishKernel = void (*)(const float* col, float row, float* out,
+                                      const FinishParams& p);
 /// OutputKernel for a full tile and all four channels, written as Float4 values (unless
 /// `color` is null) and as codes, both interleaved by pixel.
 using OutputTileKernel = void (*)(const float* const* r0, const uint8_t* discarded,
@@ -95,6 +98,9 @@ struct KernelTable {
   OutputKernel output;
   GatherKernel gather;
   GradientKernel gradient_tile;
+  // A colour input's load (semantics.h: _sat, then the quantization) fused into the gradient
+  // kernel: [0] without quantization, [1] with kEvenBounded.
+  GradientFinishKernel gradient_color[2];
   OutputTileKernel output_tile;
 };
 

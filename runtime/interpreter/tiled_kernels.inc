@@ -142,6 +142,14 @@ PS1X_KERNEL_ATTR void GradientTile(const float* __restrict col, float row, float
   for (int i = 0; i < kTile; ++i) out[i] = col[i] + row;
 }
 
+// GradientTile, then Finish<false, true, false, Q> (a colour input's load), in one pass.
+template <int Q>
+PS1X_KERNEL_ATTR void GradientColorTile(const float* __restrict col, float row,
+                                        float* __restrict out, const FinishParams& params) {
+  const FinishParams p = params;
+  for (int i = 0; i < kTile; ++i) out[i] = FinishValue<false, true, false, Q>(col[i] + row, p);
+}
+
 // The output of a full tile straight into the image's arrays: r0 (or the clear colour where
 // discarded) as Float4 values and as UNORM8 codes. Each channel is first computed into
 // arrays of its own (unit-stride loops that vectorize), then one pass per array interleaves
@@ -270,6 +278,8 @@ KernelTable MakeTable() {
   t.output = &Output;
   t.gather = &Gather;
   t.gradient_tile = &GradientTile;
+  t.gradient_color[0] = &GradientColorTile<0>;
+  t.gradient_color[1] = &GradientColorTile<kEvenBounded>;
   t.output_tile = &OutputTile;
   return t;
 }

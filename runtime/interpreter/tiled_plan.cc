@@ -136,7 +136,10 @@ Plan MakePlan(const Prepared& prep, const KernelTable& k) {
   plan.k = &k;
   const NumericModel& m = *prep.model;
   plan.quantize = QuantizeParams(m);
-  plan.load_color = k.finish[0][1][0][BoundedQuantizerOf(m, m.quantize_color_inputs, true, false)];
+  const int color_q = BoundedQuantizerOf(m, m.quantize_color_inputs, true, false);
+  plan.load_color = k.finish[0][1][0][color_q];
+  if (color_q == 0 || color_q == tiled::kEvenBounded)
+    plan.color_gradient = k.gradient_color[color_q != 0];
   if (int q = QuantizerOf(m, m.quantize_texture_fetches); q != 0)
     plan.fetch_quantize = k.finish[0][0][0][q];
   plan.texcoord_quantize = m.quantize_texcoords && m.quantizes();

@@ -47,8 +47,9 @@ struct Plan {
   uint8_t tc_used = 0;            // TC(i) sets the program reads
   uint8_t written_v = 0;          // v# registers some instruction writes
   FinishKernel load_color = nullptr;
-  FinishKernel fetch_quantize = nullptr;  // null: fetches are not quantized
-  FinishParams quantize;                  // the model's Quantize (and range)
+  GradientFinishKernel color_gradient = nullptr;  // load_color fused, where there is one
+  FinishKernel fetch_quantize = nullptr;          // null: fetches are not quantized
+  FinishParams quantize;                          // the model's Quantize (and range)
   bool texcoord_quantize = false;
   bool any_texture = false;
   tiled::TileInputs inputs;  // the gradient inputs' tables

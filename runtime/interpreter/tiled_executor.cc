@@ -315,7 +315,7 @@ void TileExecutor::Texture(const Step& step, int n) {
         project(v);
         stash(i, v);
       }
-      if (!projects) tiled::SampleCoordinates(tc_[stage % kNumTexcoords].c, coord_.c);
+      if (!projects) tiled::SampleCoordinates(*plan_.k, tc_[stage % kNumTexcoords].c, coord_.c);
       fetched = true;
       break;
     case Opcode::kTexcoord:
@@ -455,7 +455,7 @@ void TileExecutor::Texture(const Step& step, int n) {
     case Opcode::kTexcrd: {
       const SrcMod mod = inst.num_src > 0 ? inst.src[0].mod : SrcMod::kNone;
       const bool direct = inst.op == Opcode::kTexld && mod == SrcMod::kNone;
-      if (direct) tiled::SampleCoordinates(s.c, coord_.c);
+      if (direct) tiled::SampleCoordinates(*plan_.k, s.c, coord_.c);
       for (int i = 0; i < n && !direct; ++i) {
         src_at(i, v);
         if (mod == SrcMod::kDz) sem::ProjectiveDivide(v, v[2]);

@@ -80,6 +80,8 @@ using GradientKernel = void (*)(const float* col, float row, float* out);
 /// GradientKernel followed by a FinishKernel, in one pass.
 using GradientFinishKernel = void (*)(const float* col, float row, float* out,
                                       const FinishParams& p);
+/// out[i] = sem::SampleCoordinate(in[i]) over a tile (tiled_fetch.h).
+using CoordinateKernel = void (*)(const float* in, float* out);
 /// OutputKernel for a full tile and all four channels, written as Float4 values (unless
 /// `color` is null) and as codes, both interleaved by pixel.
 using OutputTileKernel = void (*)(const float* const* r0, const uint8_t* discarded,
@@ -98,6 +100,7 @@ struct KernelTable {
   OutputKernel output;
   GatherKernel gather;
   GradientKernel gradient_tile;
+  CoordinateKernel sample_coordinates;
   // A colour input's load (semantics.h: _sat, then the quantization) fused into the gradient
   // kernel: [0] without quantization, [1] with kEvenBounded.
   GradientFinishKernel gradient_color[2];

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "frontend/semantics/semantics.h"
+#include "runtime/interpreter/tiled_fetch.h"
 #include "runtime/interpreter/tiled_kernels.h"
 
 namespace ps1x::interp::tiled::PS1X_KERNEL_NS {
@@ -128,8 +129,8 @@ PS1X_KERNEL_ATTR void Output(const float* __restrict x, const uint8_t* __restric
 }
 
 // A full tile of Float4 values (AoS) into four channel arrays.
-PS1X_KERNEL_ATTR void Gather(const float* __restrict aos, float* __restrict x, float* __restrict y,
-                             float* __restrict z, float* __restrict w) {
+PS1X_KERNEL_ATTR void Gather(const float* __restrict aos, float* __restrict x,
+                             float* __restrict y, float* __restrict z, float* __restrict w) {
   for (int i = 0; i < kTile; ++i) {
     x[i] = aos[4 * i];
     y[i] = aos[4 * i + 1];
@@ -138,8 +139,13 @@ PS1X_KERNEL_ATTR void Gather(const float* __restrict aos, float* __restrict x, f
   }
 }
 
-PS1X_KERNEL_ATTR void GradientTile(const float* __restrict col, float row, float* __restrict out) {
+PS1X_KERNEL_ATTR void GradientTile(const float* __restrict col, float row,
+                                   float* __restrict out) {
   for (int i = 0; i < kTile; ++i) out[i] = col[i] + row;
+}
+
+PS1X_KERNEL_ATTR void SampleCoordinateTile(const float* __restrict in, float* __restrict out) {
+  for (int i = 0; i < kTile; ++i) out[i] = SampleCoordinateBits(in[i]);
 }
 
 // GradientTile, then Finish<false, true, false, Q> (a colour input's load), in one pass.
@@ -189,8 +195,8 @@ PS1X_KERNEL_ATTR void OutputTile(const float* const* r0, const uint8_t* __restri
   }
   if constexpr (std::endian::native == std::endian::little) {
     for (int i = 0; i < kTile; ++i) {
-      const uint32_t word = uint32_t(q[0][i]) | uint32_t(q[1][i]) << 8 | uint32_t(q[2][i]) << 16 |
-                            uint32_t(q[3][i]) << 24;
+      const uint32_t word = uint32_t(q[0][i]) | uint32_t(q[1][i]) << 8 |
+                            uint32_t(q[2][i]) << 16 | uint32_t(q[3][i]) << 24;
       std::memcpy(code + 4 * i, &word, sizeof(word));
     }
   } else {
@@ -278,6 +284,7 @@ KernelTable MakeTable() {
   t.output = &Output;
   t.gather = &Gather;
   t.gradient_tile = &GradientTile;
+  t.sample_coordinates = &SampleCoordinateTile;
   t.gradient_color[0] = &GradientColorTile<0>;
   t.gradient_color[1] = &GradientColorTile<kEvenBounded>;
   t.output_tile = &OutputTile;

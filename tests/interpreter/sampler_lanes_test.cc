@@ -4,6 +4,7 @@
 // preparation (tiled_fetch.h) against sem::SampleCoordinate.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -273,18 +274,24 @@ TEST(SampleCoordinatesTest, MatchesSampleCoordinateOnEveryClassOfValue) {
     for (int i = 0; i < kCount; ++i) src[ch][i] = std::bit_cast<float>(bits[(i + 3 * ch) % kCount]);
   const float* const in[4] = {src[0], src[1], src[2], src[3]};
   float* const out[4] = {dst[0], dst[1], dst[2], dst[3]};
-  SampleCoordinates(in, out);
-  for (int ch = 0; ch < 4; ++ch) {
-    for (int i = 0; i < kTile; ++i)
-      EXPECT_EQ(std::bit_cast<uint32_t>(dst[ch][i]),
-                std::bit_cast<uint32_t>(sem::SampleCoordinate(src[ch][i])))
-          << "input 0x" << std::hex << std::bit_cast<uint32_t>(src[ch][i]);
+  std::vector<const KernelTable*> tables = {&BaselineKernels()};
+  if (Avx2Kernels()) tables.push_back(Avx2Kernels());
+  for (const KernelTable* k : tables) {
+    std::fill_n(&dst[0][0], 4 * kTile, 1.0f);
+    SampleCoordinates(*k, in, out);
+    for (int ch = 0; ch < 4; ++ch) {
+      for (int i = 0; i < kTile; ++i)
+        EXPECT_EQ(std::bit_cast<uint32_t>(dst[ch][i]),
+                  std::bit_cast<uint32_t>(sem::SampleCoordinate(src[ch][i])))
+            << "input 0x" << std::hex << std::bit_cast<uint32_t>(src[ch][i]);
+    }
+    // Spot checks by hand: a negative denormal and -0 read +0, the smallest normal and NaN
+    // stay.
+    EXPECT_EQ(std::bit_cast<uint32_t>(dst[0][3]), 0u);
+    EXPECT_EQ(std::bit_cast<uint32_t>(dst[0][1]), 0u);
+    EXPECT_EQ(std::bit_cast<uint32_t>(dst[0][7]), 0x80800000u);
+    EXPECT_EQ(std::bit_cast<uint32_t>(dst[0][12]), 0xffc00000u);
   }
-  // Spot checks by hand: a negative denormal and -0 read +0, the smallest normal and NaN stay.
-  EXPECT_EQ(std::bit_cast<uint32_t>(dst[0][3]), 0u);
-  EXPECT_EQ(std::bit_cast<uint32_t>(dst[0][1]), 0u);
-  EXPECT_EQ(std::bit_cast<uint32_t>(dst[0][7]), 0x80800000u);
-  EXPECT_EQ(std::bit_cast<uint32_t>(dst[0][12]), 0xffc00000u);
 }
 
 }  // namespace

@@ -160,37 +160,41 @@ PS1X_KERNEL_ATTR void GradientColorTile(const float* __restrict col, float row,
 // discarded) as Float4 values and as UNORM8 codes. Each channel is first computed into
 // arrays of its own (unit-stride loops that vectorize), then one pass per array interleaves
 // the four channels by pixel with contiguous stores (the codes as one 32-bit word a pixel).
-PS1X_KERNEL_ATTR void OutputTile(const float* const* r0, const uint8_t* __restrict discarded,
-                                 const float* clear, float* __restrict color,
-                                 uint8_t* __restrict code) {
-  alignas(64) float v[4][kTile];
+// Color: write the Float4 values; Discards: some lane of the tile is discarded (without one,
+// the values are r0's own arrays and no clear-colour select runs).
+template <bool Color, bool Discards>
+PS1X_KERNEL_ATTR void OutputTileOf(const float* const* r0, const uint8_t* __restrict discarded,
+                                   const float* clear, float* __restrict color,
+                                   uint8_t* __restrict code) {
+  alignas(64) float v[Discards && Color ? 4 : 1][kTile];
   alignas(64) uint8_t q[4][kTile];
-  uint8_t any_discarded = 0;
-  for (int i = 0; i < kTile; ++i) any_discarded |= discarded[i];
+  const float* values[4] = {r0[0], r0[1], r0[2], r0[3]};
   for (int ch = 0; ch < 4; ++ch) {
     const float* __restrict x = r0[ch];
-    const float c = clear[ch];
-    float* __restrict vc = v[ch];
     uint8_t* __restrict qc = q[ch];
-    if (!any_discarded) {
+    if constexpr (!Discards) {
+      for (int i = 0; i < kTile; ++i) qc[i] = Unorm8(x[i]);
+    } else {
+      const float c = clear[ch];
+      float* __restrict vc = v[Color ? ch : 0];
       for (int i = 0; i < kTile; ++i) {
-        vc[i] = x[i];
-        qc[i] = Unorm8(x[i]);
+        const float f = discarded[i] ? c : x[i];
+        if constexpr (Color) vc[i] = f;
+        qc[i] = Unorm8(f);
       }
-      continue;
-    }
-    for (int i = 0; i < kTile; ++i) {
-      const float f = discarded[i] ? c : x[i];
-      vc[i] = f;
-      qc[i] = Unorm8(f);
+      if constexpr (Color) values[ch] = vc;
     }
   }
-  if (color) {
+  if constexpr (Color) {
+    const float* __restrict v0 = values[0];
+    const float* __restrict v1 = values[1];
+    const float* __restrict v2 = values[2];
+    const float* __restrict v3 = values[3];
     for (int i = 0; i < kTile; ++i) {
-      color[4 * i] = v[0][i];
-      color[4 * i + 1] = v[1][i];
-      color[4 * i + 2] = v[2][i];
-      color[4 * i + 3] = v[3][i];
+      color[4 * i] = v0[i];
+      color[4 * i + 1] = v1[i];
+      color[4 * i + 2] = v2[i];
+      color[4 * i + 3] = v3[i];
     }
   }
   if constexpr (std::endian::native == std::endian::little) {
@@ -203,6 +207,19 @@ PS1X_KERNEL_ATTR void OutputTile(const float* const* r0, const uint8_t* __restri
     for (int i = 0; i < kTile; ++i)
       for (int ch = 0; ch < 4; ++ch) code[4 * i + ch] = q[ch][i];
   }
+}
+
+PS1X_KERNEL_ATTR void OutputTile(const float* const* r0, const uint8_t* __restrict discarded,
+                                 const float* clear, float* __restrict color,
+                                 uint8_t* __restrict code) {
+  uint8_t any_discarded = 0;
+  for (int i = 0; i < kTile; ++i) any_discarded |= discarded[i];
+  if (color)
+    (any_discarded ? OutputTileOf<true, true> : OutputTileOf<true, false>)(r0, discarded, clear,
+                                                                           color, code);
+  else
+    (any_discarded ? OutputTileOf<false, true> : OutputTileOf<false, false>)(r0, discarded, clear,
+                                                                             color, code);
 }
 
 template <bool Shift, bool Sat, bool RangeClamp>

@@ -55,8 +55,9 @@ tiled::Op PerChannelOp(Opcode op) {
   PS1X_UNREACHABLE("not a per-channel arithmetic opcode");
 }
 
-// `store_q`: the quantizer of the step's Finish (its fused kernel where there is one).
-void PlanArith(const Prepared& prep, const KernelTable& k, int store_q, Step* st) {
+// `clamp`, `store_q`: the range clamp and the quantizer of the step's Finish (for its fused
+// kernel where there is one).
+void PlanArith(const Prepared& prep, const KernelTable& k, bool clamp, int store_q, Step* st) {
   const ir::Instruction& inst = *st->inst;
   const NumericModel& m = *prep.model;
   const uint8_t mask = inst.dst.mask;
@@ -84,7 +85,7 @@ void PlanArith(const Prepared& prep, const KernelTable& k, int store_q, Step* st
       }
       st->op = k.ops[int(op)];
       if (store_q == 0 || store_q == tiled::kEvenBounded)
-        st->fused = k.fused[int(op)][inst.shift != 0][inst.saturate][m.clamp_range][store_q != 0];
+        st->fused = k.fused[int(op)][inst.shift != 0][inst.saturate][clamp][store_q != 0];
       for (int s = 0; s < inst.num_src; ++s) st->src[s].channels = mask;
       if (op == tiled::Op::kMov && st->op_src[0] == 1) {
         st->src[0].channels = 0;
@@ -116,15 +117,18 @@ Step PlanStep(const Prepared& prep, const KernelTable& k, Plan* plan, const ir::
   }
   st.params = plan->quantize;
   st.params.shift = sem::ShiftFactor(inst.shift);
-  const int store_q =
-      BoundedQuantizerOf(m, m.quantize_register_writes, inst.saturate, m.clamp_range);
-  st.finish = k.finish[inst.shift != 0][inst.saturate][m.clamp_range][store_q];
+  // _sat leaves a value in [+0, 1] (never -0 or NaN: Saturate(-0) = +0), which a range clamp
+  // whose min is below 0 and whose max is at least 1 returns unchanged, bit for bit; such a
+  // clamp is left out.
+  const bool clamp = m.clamp_range && !(inst.saturate && m.range_min < 0.0f && m.range_max >= 1.0f);
+  const int store_q = BoundedQuantizerOf(m, m.quantize_register_writes, inst.saturate, clamp);
+  st.finish = k.finish[inst.shift != 0][inst.saturate][clamp][store_q];
   if (ir::IsTexture(inst.op)) {
     st.kind = Kind::kTexture;
     plan->any_texture = true;
     if (inst.dst.reg.index < 8) plan->tc_used |= uint8_t(1u << inst.dst.reg.index);
   } else {
-    PlanArith(prep, k, store_q, &st);
+    PlanArith(prep, k, clamp, store_q, &st);
   }
   return st;
 }

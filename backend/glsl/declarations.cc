@@ -1,5 +1,7 @@
 #include "backend/glsl/declarations.h"
 
+#include <cmath>
+
 #include "backend/glsl/instructions.h"
 #include "backend/glsl/operands.h"
 #include "backend/glsl/post_shader.h"
@@ -110,10 +112,20 @@ std::string PrintDeclarations(const backend::Reflection& r) {
 std::string PrintPrologue(const LoweredProgram& l, const backend::Reflection& r,
                           NumericEmitter& num) {
   std::string out;
-  for (int i = 0; i < 2; ++i)
-    if (l.colors & (1u << i))
-      out +=
-          "  precise vec4 V" + std::to_string(i) + " = " + num.LoadColor(ColorInputName(i)) + ";\n";
+  if (l.codes)
+    out += "  // QX: the codes of X (grid value X = code / " + FloatLiteral(num.model().scale) +
+           "), for the instructions that run on codes\n";
+  for (int i = 0; i < 2; ++i) {
+    if (!(l.colors & (1u << i))) continue;
+    const std::string n = std::to_string(i);
+    if (l.codes && num.model().quantize_color_inputs) {
+      // The same operations as the loaded colour, its code kept.
+      out += "  precise vec4 QV" + n + " = " + num.CodeOf(num.Saturate(ColorInputName(i))) +
+             ";\n  precise vec4 V" + n + " = " + num.ValueOf("QV" + n) + ";\n";
+    } else {
+      out += "  precise vec4 V" + n + " = " + num.LoadColor(ColorInputName(i)) + ";\n";
+    }
+  }
   for (int i = 0; i < backend::kMaxConstants; ++i) {
     if (!(l.constants & (1u << i))) continue;
     const std::string n = std::to_string(i);
@@ -127,11 +139,26 @@ std::string PrintPrologue(const LoweredProgram& l, const backend::Reflection& r,
     else
       out += "  precise vec4 C" + n + " = " +
              num.LoadConstant(std::string(ConstantInstance(r)) + ".c[" + n + "]") + ";\n";
+    if (!l.codes || !num.model().quantize_constants) continue;
+    if (l.defs[i]) {
+      std::array<float, 4> k;
+      for (int c = 0; c < 4; ++c)
+        k[size_t(c)] = float(std::nearbyint(double((*l.defs[i])[size_t(c)]) * num.model().scale));
+      out += "  precise vec4 QC" + n + " = " + Vec4Literal(k) + ";\n";
+    } else {
+      out += "  precise vec4 QC" + n + " = " + num.CodeOf("C" + n) + ";\n";
+    }
   }
-  for (int i = 0; i < 6; ++i)
-    if (l.temps & (1u << i)) out += "  precise vec4 R" + std::to_string(i) + " = vec4(0.0);\n";
-  for (int i = 0; i < 6; ++i)
-    if (l.textures & (1u << i)) out += "  precise vec4 T" + std::to_string(i) + " = vec4(0.0);\n";
+  for (int i = 0; i < 6; ++i) {
+    if (!(l.temps & (1u << i))) continue;
+    out += "  precise vec4 R" + std::to_string(i) + " = vec4(0.0);\n";
+    if (l.codes) out += "  precise vec4 QR" + std::to_string(i) + " = vec4(0.0);\n";
+  }
+  for (int i = 0; i < 6; ++i) {
+    if (!(l.textures & (1u << i))) continue;
+    out += "  precise vec4 T" + std::to_string(i) + " = vec4(0.0);\n";
+    if (l.codes) out += "  precise vec4 QT" + std::to_string(i) + " = vec4(0.0);\n";
+  }
   if (r.discards) out += std::string("  bool ") + kKilledFlag + " = false;\n";
   return out;
 }

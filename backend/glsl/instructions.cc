@@ -3,6 +3,7 @@
 #include "backend/glsl/operands.h"
 #include "backend/glsl/trace.h"
 #include "frontend/ir/printer.h"
+#include "frontend/semantics/code_domain.h"
 #include "frontend/semantics/semantics.h"
 #include "frontend/support/check.h"
 
@@ -84,9 +85,116 @@ struct Printer {
     if (stored != r) Line(r + " = " + stored + ";");
   }
 
+  const sem::StorePlan* PlanOf(const ir::Instruction& inst) const {
+    const size_t i = size_t(&inst - program.instructions.data());
+    return i < lowered.stores.size() ? &lowered.stores[i] : nullptr;
+  }
+
+  bool OnCodes(const ir::Instruction& inst) const {
+    const sem::StorePlan* plan = PlanOf(inst);
+    return plan && plan->codes;
+  }
+
+  // The write of `r` (values, or codes when the instruction ran on codes); where the shader
+  // keeps codes, the register's twin too (a register value is then always a grid value).
   void Commit(const ir::Instruction& inst, const std::string& r) {
     const std::string mask = MaskSuffix(inst.dst.mask);
-    Line(RegisterName(inst.dst.reg, version) + mask + " = " + r + mask + ";");
+    const std::string reg = RegisterName(inst.dst.reg, version);
+    if (OnCodes(inst)) {
+      // The value in a precise variable of its own first: glslang does not carry `precise`
+      // into an expression assigned to some components of a variable, and a device could then
+      // turn fma(k, hi, k * lo) into k * (hi + lo).
+      Line("Q" + reg + mask + " = " + r + mask + ";");
+      Line("precise vec4 " + r + "v = " + num.ValueOf(r) + ";");
+      Line(reg + mask + " = " + r + "v" + mask + ";");
+      return;
+    }
+    Line(reg + mask + " = " + r + mask + ";");
+    if (lowered.codes) Line("Q" + reg + mask + " = " + num.CodeOf(r) + mask + ";");
+  }
+
+  // Arithmetic `inst` on integer codes (frontend/semantics/code_domain.h) into `precise vec4
+  // r`: whole numbers (exact in float32) and, for the products, one multiply by the float
+  // nearest to 1/S before the rounding; then _sat and the range clamp as bounds of codes.
+  void ArithCodes(const ir::Instruction& inst, const std::string& r, const std::string& p) {
+    const float scale = num.model().scale;
+    const std::string S = FloatLiteral(scale);
+    const std::string inv = FloatLiteral(float(1.0 / double(scale)));
+    auto src = [&](int i, bool reused = false) {
+      std::string e = SourceCodeExpr(inst.src[size_t(i)], version, S);
+      if (!reused || !SourceNeedsTemporary(inst.src[size_t(i)])) return e;
+      const std::string name = p + std::to_string(i);
+      Line("precise vec4 " + name + " = " + e + ";");
+      return name;
+    };
+    const bool whole = sem::CodeResultIsWhole(inst.op);
+    std::string e;
+    switch (inst.op) {
+      case Opcode::kMov:
+        e = src(0);
+        break;
+      case Opcode::kAdd:
+        e = "(" + src(0) + " + " + src(1) + ")";
+        break;
+      case Opcode::kSub:
+        e = "(" + src(0) + " - " + src(1) + ")";
+        break;
+      case Opcode::kMul:
+        e = "((" + src(0) + " * " + src(1) + ") * " + inv + ")";
+        break;
+      case Opcode::kMad:
+        e = "(((" + src(0) + " * " + src(1) + ") + (" + src(2) + " * " + S + ")) * " + inv + ")";
+        break;
+      case Opcode::kLrp: {
+        std::string f = src(0, true);
+        e = "(((" + f + " * " + src(1) + ") + ((" + S + " - " + f + ") * " + src(2) + ")) * " +
+            inv + ")";
+        break;
+      }
+      case Opcode::kDp3:
+      case Opcode::kDp4: {
+        std::string a = src(0, true), b = src(1, true);
+        e = "vec4((" + (inst.op == Opcode::kDp3 ? Dp3(a, b) : Dp4(a, b)) + ") * " + inv + ")";
+        break;
+      }
+      case Opcode::kCnd: {
+        const bool quirk = num.model().quirk_coissued_cnd_selects_src1 && version < 14 &&
+                           inst.coissue && !(inst.dst.mask & ir::kMaskA);
+        if (quirk) {
+          e = src(1);
+          Line("// co-issued cnd without alpha: selects src1 (quirk)");
+        } else {
+          std::string a = src(0);
+          e = "mix(" + src(2) + ", " + src(1) + ", greaterThan(" + a + ", vec4(" +
+              FloatLiteral(scale / 2) + ")))";
+        }
+        break;
+      }
+      case Opcode::kCmp: {
+        std::string a = src(0);
+        e = "mix(" + src(2) + ", " + src(1) + ", greaterThan(" + a + ", vec4(-0.5)))";
+        break;
+      }
+      default:
+        PS1X_UNREACHABLE("an instruction that does not run on codes");
+    }
+    Line(whole ? "// on codes: whole numbers, exact" : "// on codes: N / " + S + ", never a tie");
+    Line("precise vec4 " + r + " = " + e + ";");
+    if (inst.shift != 0)
+      Line(r + " = " + r + " * " + FloatLiteral(sem::ShiftFactor(inst.shift)) + ";");
+    if (!whole) Line(r + " = roundEven(" + r + ");");
+    if (inst.saturate) Line(r + " = min(max(" + r + ", vec4(0.0)), vec4(" + S + "));");
+    const sem::StorePlan* plan = PlanOf(inst);
+    if (std::string why = num.OmittedSteps(plan->clamp, !whole); !why.empty()) Line("// " + why);
+    // The range clamp, each side only where the value can pass it.
+    if (plan->clamp && num.model().clamp_range) {
+      std::string c = r;
+      if (plan->clamp_below)
+        c = "max(" + c + ", vec4(" + FloatLiteral(num.model().range_min * scale) + "))";
+      if (plan->clamp_above)
+        c = "min(" + c + ", vec4(" + FloatLiteral(num.model().range_max * scale) + "))";
+      if (c != r) Line(r + " = " + c + ";");
+    }
   }
 
   // Computes arithmetic `inst` into `precise vec4 r`, source temporaries named `p`0..2.
@@ -460,8 +568,11 @@ struct Printer {
       // Both halves of a pair are computed from the registers before the pair, then written.
       static const char* kResult[2] = {"ra", "rb"};
       static const char* kPrefix[2] = {"a", "b"};
-      for (size_t k = 0; k < g.count; ++k)
-        Arith(program.instructions[g.first + k], kResult[k], kPrefix[k]);
+      for (size_t k = 0; k < g.count; ++k) {
+        const ir::Instruction& inst = program.instructions[g.first + k];
+        OnCodes(inst) ? ArithCodes(inst, kResult[k], kPrefix[k])
+                      : Arith(inst, kResult[k], kPrefix[k]);
+      }
       for (size_t k = 0; k < g.count; ++k) Commit(program.instructions[g.first + k], kResult[k]);
     }
     Line("}", 1);

@@ -34,6 +34,7 @@ LoweredProgram Lower(const ir::Program& program, const NumericModel& model, bool
     sem::ProgramPlan plan = sem::PlanProgram(program, model);
     l.stores = std::move(plan.stores);
     l.output_on_grid = plan.output_on_grid;
+    for (const sem::StorePlan& store : l.stores) l.codes = l.codes || store.codes;
   }
   return l;
 }

@@ -40,6 +40,9 @@ struct LoweredProgram {
   /// With `optimize`: r0 ends on the UNORM8 grid (sem::EndsOnOutputGrid), so the output's
   /// quantization is left out where nothing after the shader needs the code.
   bool output_on_grid = false;
+  /// Some instruction runs on integer codes (sem::StorePlan::codes): every register variable
+  /// X then has a twin QX holding its codes, kept up to date by every write.
+  bool codes = false;
 };
 
 LoweredProgram Lower(const ir::Program& program, const NumericModel& model, bool optimize);

@@ -167,6 +167,18 @@ std::string NumericEmitter::SaturateScalar(std::string_view x) {
   return Call(&use_saturate_scalar_, "ps1x_saturate1", x);
 }
 
+std::string NumericEmitter::CodeOf(std::string_view x) const {
+  return "roundEven(" + std::string(x) + " * " + FloatLiteral(model_.scale) + ")";
+}
+
+std::string NumericEmitter::ValueOf(std::string_view k) const {
+  if (!fused_) return DequantizeExpr(model_.scale, k);
+  const sem::QuantizeStep step = sem::QuantizeStepOf(model_.scale);
+  const std::string v(k);
+  return "fma(" + v + ", vec4(" + FloatLiteral(step.hi) + "), " + v + " * " +
+         FloatLiteral(step.lo) + ")";
+}
+
 std::string NumericEmitter::Helpers() const {
   std::string out;
   const std::string scale = FloatLiteral(model_.scale);

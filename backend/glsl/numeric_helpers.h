@@ -50,6 +50,13 @@ class NumericEmitter {
   /// Clamp to [0, 1] of a float (depth, texbeml luminance).
   std::string SaturateScalar(std::string_view float_expr);
 
+  /// Code domain (frontend/semantics/code_domain.h): the code of a grid value,
+  /// `roundEven(x * S)`, which is exact for every grid value of the range.
+  std::string CodeOf(std::string_view vec4_expr) const;
+  /// The grid value of codes `k`, as the in-range quantization computes it (the fused form
+  /// where it is exact, else DequantizeExpr).
+  std::string ValueOf(std::string_view k) const;
+
   /// The helper function definitions used so far, in a fixed order, each preceded by a
   /// comment stating its contract. Empty when none is used.
   std::string Helpers() const;

@@ -72,6 +72,32 @@ std::string SourceExpr(const ir::SrcOperand& src, int version_code) {
   PS1X_UNREACHABLE("unknown source modifier");
 }
 
+std::string SourceCodeExpr(const ir::SrcOperand& src, int version_code, const std::string& scale) {
+  const std::string k = "Q" + RegisterName(src.reg, version_code) + SwizzleSuffix(src.swizzle);
+  switch (src.mod) {
+    case ir::SrcMod::kNone:
+      return k;
+    case ir::SrcMod::kNeg:
+      return "(-" + k + ")";
+    case ir::SrcMod::kBx2:
+      return "((2.0 * " + k + ") - " + scale + ")";
+    case ir::SrcMod::kBx2Neg:
+      return "(-((2.0 * " + k + ") - " + scale + "))";
+    case ir::SrcMod::kComp:
+      return "(" + scale + " - " + k + ")";
+    case ir::SrcMod::kX2:
+      return "(2.0 * " + k + ")";
+    case ir::SrcMod::kX2Neg:
+      return "(-(2.0 * " + k + "))";
+    case ir::SrcMod::kBias:
+    case ir::SrcMod::kBiasNeg:
+    case ir::SrcMod::kDz:
+    case ir::SrcMod::kDw:
+      break;
+  }
+  PS1X_UNREACHABLE("a source modifier without a code form");
+}
+
 bool SourceNeedsTemporary(const ir::SrcOperand& src) {
   return src.swizzle != ir::kSwizzleIdentity ||
          (src.mod != ir::SrcMod::kNone && src.mod != ir::SrcMod::kDz && src.mod != ir::SrcMod::kDw);

@@ -30,6 +30,12 @@ std::string MaskSuffix(ir::WriteMask mask);
 /// `2.0 * x`, negation last). `_dz`/`_dw` leave the value alone (texld/texcrd divide).
 std::string SourceExpr(const ir::SrcOperand& src, int version_code);
 
+/// The codes of a source operand (frontend/semantics/code_domain.h): the register's twin
+/// `Q<name>`, swizzled, with the modifier as a map of whole codes for scale `scale` (neg `-k`,
+/// bx2 `(2.0 * k) - S`, comp `S - k`, x2 `2.0 * k`). Only for the modifiers code_domain.h
+/// admits.
+std::string SourceCodeExpr(const ir::SrcOperand& src, int version_code, const std::string& scale);
+
 /// Whether SourceExpr is more than a variable name (a modifier or swizzle applies), so that
 /// an instruction reading it more than once should hold it in a variable.
 bool SourceNeedsTemporary(const ir::SrcOperand& src);

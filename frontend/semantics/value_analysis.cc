@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "frontend/ir/opcodes.h"
+#include "frontend/semantics/code_domain.h"
 #include "frontend/semantics/semantics.h"
 
 namespace ps1x::sem {
@@ -128,7 +129,8 @@ class Analysis {
   using Reg = std::array<ValueFacts, 4>;
 
   std::vector<StorePlan> Run() {
-    std::vector<StorePlan> plans(p_.instructions.size(), StorePlan{false, false});
+    std::vector<StorePlan> plans(p_.instructions.size(),
+                                 StorePlan{false, false, false, false, false});
     size_t i = 0;
     while (i < p_.instructions.size()) {
       const size_t count = i + 1 < p_.instructions.size() && p_.instructions[i + 1].coissue ? 2 : 1;
@@ -168,31 +170,40 @@ class Analysis {
     return nullptr;
   }
 
-  ValueFacts Source(const ir::SrcOperand& s, int channel) {
+  // The register component source `s` reads for result channel `channel`, before the modifier.
+  ValueFacts Raw(const ir::SrcOperand& s, int channel) {
     const Reg* reg = File(s.reg);
     if (!reg) return ValueFacts::Unknown();
-    const ValueFacts x = (*reg)[size_t(ir::SwizzleComponent(s.swizzle, channel))];
-    return ModifiedFacts(x, s.mod, m_, grid_);
+    return (*reg)[size_t(ir::SwizzleComponent(s.swizzle, channel))];
+  }
+
+  ValueFacts Source(const ir::SrcOperand& s, int channel) {
+    return ModifiedFacts(Raw(s, channel), s.mod, m_, grid_);
   }
 
   StorePlan Plan(const ir::Instruction& inst, Reg* result) {
     const bool quantize = m_.quantize_register_writes && m_.quantizes();
     const StorePlan full{m_.clamp_range, quantize};
     result->fill(ValueFacts::Unknown());
-    if (!inst.has_dst || inst.op == Opcode::kNop) return StorePlan{false, false};
+    if (!inst.has_dst || inst.op == Opcode::kNop)
+      return StorePlan{false, false, false, false, false};
     if (ir::IsTexture(inst.op)) return full;
-    ValueFacts src[3][4];
+    ValueFacts src[3][4], raw[3][4];
     for (int s = 0; s < inst.num_src && s < 3; ++s)
-      for (int c = 0; c < 4; ++c) src[s][c] = Source(inst.src[size_t(s)], c);
-    StorePlan plan{false, false};
+      for (int c = 0; c < 4; ++c) {
+        raw[s][c] = Raw(inst.src[size_t(s)], c);
+        src[s][c] = Source(inst.src[size_t(s)], c);
+      }
+    StorePlan plan{false, false, RunsOnCodes(inst, raw, m_), false, false};
     for (int c = 0; c < 4; ++c) {
       const ValueFacts x = ResultFacts(inst, src, c, grid_);
       (*result)[size_t(c)] = x;
       if (!(inst.dst.mask & (1u << c))) continue;
-      if (m_.clamp_range && (!Bounded(x) || x.lo < m_.range_min || x.hi > m_.range_max))
-        plan.clamp = true;
+      if (m_.clamp_range && (!Bounded(x) || x.lo < m_.range_min)) plan.clamp_below = true;
+      if (m_.clamp_range && (!Bounded(x) || x.hi > m_.range_max)) plan.clamp_above = true;
       if (quantize && !x.on_grid) plan.quantize = true;
     }
+    plan.clamp = plan.clamp_below || plan.clamp_above;
     return plan;
   }
 

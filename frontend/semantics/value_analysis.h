@@ -71,6 +71,11 @@ GridFacts CheckGrid(const NumericModel& model);
 struct StorePlan {
   bool clamp = true;     ///< the range clamp can change the value
   bool quantize = true;  ///< the quantization can change the value
+  bool codes = false;    ///< the instruction may run on integer codes (code_domain.h)
+  /// Which side of the range clamp can change the value (both when `clamp` and the value is
+  /// not known to be bounded; neither without `clamp`).
+  bool clamp_below = true;
+  bool clamp_above = true;
 };
 
 /// One StorePlan per instruction of `program` (index = instruction index), for a program that

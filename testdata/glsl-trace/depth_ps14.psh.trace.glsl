@@ -52,9 +52,13 @@ vec4 ps1x_constant(vec4 x) {
 }
 
 void main() {
+  // QX: the codes of X (grid value X = code / 255.0), for the instructions that run on codes
   precise vec4 C1 = ps1x_constant(ps1x_u.c[1]);
+  precise vec4 QC1 = roundEven(C1 * 255.0);
   precise vec4 R0 = vec4(0.0);
+  precise vec4 QR0 = vec4(0.0);
   precise vec4 R5 = vec4(0.0);
+  precise vec4 QR5 = vec4(0.0);
   // trace: the registers of pixel (0, 0) into ps1x_trace.regs
   bool ps1x_trace_here = all(equal(gl_FragCoord.xy, vec2(0.5, 0.5)));
   if (ps1x_trace_here) {
@@ -71,6 +75,7 @@ void main() {
     precise vec4 r = ps1x_quantize(v);
     r = ps1x_store(r);
     R0.xyz = r.xyz;
+    QR0.xyz = roundEven(r * 255.0).xyz;
   }
   if (ps1x_trace_here) {
     ps1x_trace.regs[17] = R0;
@@ -85,6 +90,7 @@ void main() {
     precise vec4 r = ps1x_quantize(v);
     r = ps1x_store(r);
     R5.xyz = r.xyz;
+    QR5.xyz = roundEven(r * 255.0).xyz;
   }
   if (ps1x_trace_here) {
     ps1x_trace.regs[33] = R0;
@@ -108,13 +114,19 @@ void main() {
   // mul r0.rgb, r0, c1
   // +mov r0.a, c1
   {
-    precise vec4 ra = (R0 * C1);
+    // on codes: N / 255.0, never a tie
+    precise vec4 ra = ((QR0 * QC1) * 0.003921569);
+    ra = roundEven(ra);
     // no range clamp: within [-1.0, 1.0]
-    ra = ps1x_quantize_r(ra);
-    precise vec4 rb = C1;
+    // on codes: whole numbers, exact
+    precise vec4 rb = QC1;
     // stored as it is: within [-1.0, 1.0] and on the grid
-    R0.xyz = ra.xyz;
-    R0.w = rb.w;
+    QR0.xyz = ra.xyz;
+    precise vec4 rav = fma(ra, vec4(0.003921509), ra * 5.983839e-08);
+    R0.xyz = rav.xyz;
+    QR0.w = rb.w;
+    precise vec4 rbv = fma(rb, vec4(0.003921509), rb * 5.983839e-08);
+    R0.w = rbv.w;
   }
   if (ps1x_trace_here) {
     ps1x_trace.regs[65] = R0;

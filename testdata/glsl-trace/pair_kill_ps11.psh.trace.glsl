@@ -39,19 +39,19 @@ vec4 ps1x_store(vec4 x) {
   precise vec4 q = ps1x_quantize_r(c);
   return q;
 }
-// v#: saturated, then quantized
-vec4 ps1x_color(vec4 x) {
-  precise vec4 c = ps1x_saturate(x);
-  precise vec4 q = ps1x_quantize_r(c);
-  return q;
-}
 
 void main() {
-  precise vec4 V0 = ps1x_color(ps1x_v0);
+  // QX: the codes of X (grid value X = code / 255.0), for the instructions that run on codes
+  precise vec4 QV0 = roundEven(ps1x_saturate(ps1x_v0) * 255.0);
+  precise vec4 V0 = fma(QV0, vec4(0.003921509), QV0 * 5.983839e-08);
   precise vec4 C0 = vec4(0.5019608, 0.2509804, 1.0, 0.7490196);  // def, loaded
+  precise vec4 QC0 = vec4(128.0, 64.0, 255.0, 191.0);
   precise vec4 R0 = vec4(0.0);
+  precise vec4 QR0 = vec4(0.0);
   precise vec4 R1 = vec4(0.0);
+  precise vec4 QR1 = vec4(0.0);
   precise vec4 T0 = vec4(0.0);
+  precise vec4 QT0 = vec4(0.0);
   bool ps1x_killed = false;
   // trace: the registers of pixel (1, 2) into ps1x_trace.regs
   bool ps1x_trace_here = all(equal(gl_FragCoord.xy, vec2(1.5, 2.5)));
@@ -69,6 +69,7 @@ void main() {
     precise vec4 r = ps1x_quantize(textureLod(ps1x_s0, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).xy, 0.0));
     r = ps1x_store(r);
     T0 = r;
+    QT0 = roundEven(r * 255.0);
   }
   if (ps1x_trace_here) {
     ps1x_trace.regs[17] = R0;
@@ -90,10 +91,13 @@ void main() {
   }
   // mul r0, t0, c0
   {
-    precise vec4 ra = (T0 * C0);
+    // on codes: N / 255.0, never a tie
+    precise vec4 ra = ((QT0 * QC0) * 0.003921569);
+    ra = roundEven(ra);
     // no range clamp: within [-1.0, 1.0]
-    ra = ps1x_quantize_r(ra);
-    R0 = ra;
+    QR0 = ra;
+    precise vec4 rav = fma(ra, vec4(0.003921509), ra * 5.983839e-08);
+    R0 = rav;
   }
   if (ps1x_trace_here) {
     ps1x_trace.regs[49] = R0;
@@ -105,12 +109,19 @@ void main() {
   // add r1.rgb, r0, v0
   // +mov r1.a, v0.a
   {
-    precise vec4 ra = (R0 + V0);
-    ra = ps1x_store(ra);
-    precise vec4 rb = V0.wwww;
+    // on codes: whole numbers, exact
+    precise vec4 ra = (QR0 + QV0);
+    // no quantization: on the grid
+    ra = min(ra, vec4(255.0));
+    // on codes: whole numbers, exact
+    precise vec4 rb = QV0.wwww;
     // stored as it is: within [-1.0, 1.0] and on the grid
-    R1.xyz = ra.xyz;
-    R1.w = rb.w;
+    QR1.xyz = ra.xyz;
+    precise vec4 rav = fma(ra, vec4(0.003921509), ra * 5.983839e-08);
+    R1.xyz = rav.xyz;
+    QR1.w = rb.w;
+    precise vec4 rbv = fma(rb, vec4(0.003921509), rb * 5.983839e-08);
+    R1.w = rbv.w;
   }
   if (ps1x_trace_here) {
     ps1x_trace.regs[65] = R0;
@@ -126,9 +137,13 @@ void main() {
   }
   // lrp r0, r1, r0, c0
   {
-    precise vec4 ra = ((R1 * R0) + ((1.0 - R1) * C0));
-    ra = ps1x_store(ra);
-    R0 = ra;
+    // on codes: N / 255.0, never a tie
+    precise vec4 ra = (((QR1 * QR0) + ((255.0 - QR1) * QC0)) * 0.003921569);
+    ra = roundEven(ra);
+    ra = min(ra, vec4(255.0));
+    QR0 = ra;
+    precise vec4 rav = fma(ra, vec4(0.003921509), ra * 5.983839e-08);
+    R0 = rav;
   }
   if (ps1x_trace_here) {
     ps1x_trace.regs[97] = R0;

@@ -45,41 +45,52 @@ vec4 ps1x_constant(vec4 x) {
   precise vec4 q = ps1x_quantize_r(c);
   return q;
 }
-// v#: saturated, then quantized
-vec4 ps1x_color(vec4 x) {
-  precise vec4 c = ps1x_saturate(x);
-  precise vec4 q = ps1x_quantize_r(c);
-  return q;
-}
 
 void main() {
-  precise vec4 V0 = ps1x_color(ps1x_v0);
-  precise vec4 V1 = ps1x_color(ps1x_v1);
+  // QX: the codes of X (grid value X = code / 255.0), for the instructions that run on codes
+  precise vec4 QV0 = roundEven(ps1x_saturate(ps1x_v0) * 255.0);
+  precise vec4 V0 = fma(QV0, vec4(0.003921509), QV0 * 5.983839e-08);
+  precise vec4 QV1 = roundEven(ps1x_saturate(ps1x_v1) * 255.0);
+  precise vec4 V1 = fma(QV1, vec4(0.003921509), QV1 * 5.983839e-08);
   precise vec4 C0 = vec4(0.5019608, 0.2509804, 1.0, -1.0);  // def, loaded
+  precise vec4 QC0 = vec4(128.0, 64.0, 255.0, -255.0);
   precise vec4 C1 = vec4(0.101960786, 0.2, 0.29803923, 0.4);  // def, loaded
+  precise vec4 QC1 = vec4(26.0, 51.0, 76.0, 102.0);
   precise vec4 C2 = ps1x_constant(ps1x_u.c[2]);
+  precise vec4 QC2 = roundEven(C2 * 255.0);
   precise vec4 R0 = vec4(0.0);
+  precise vec4 QR0 = vec4(0.0);
   precise vec4 R1 = vec4(0.0);
+  precise vec4 QR1 = vec4(0.0);
   precise vec4 T0 = vec4(0.0);
+  precise vec4 QT0 = vec4(0.0);
   // tex t0
   {
     precise vec4 c = ps1x_tc0;
     precise vec4 r = ps1x_quantize(textureLod(ps1x_s0, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).xy, 0.0));
     r = ps1x_store(r);
     T0 = r;
+    QT0 = roundEven(r * 255.0);
   }
   // mov r1, c0
   {
-    precise vec4 ra = C0;
+    // on codes: whole numbers, exact
+    precise vec4 ra = QC0;
     // stored as it is: within [-1.0, 1.0] and on the grid
-    R1 = ra;
+    QR1 = ra;
+    precise vec4 rav = fma(ra, vec4(0.003921509), ra * 5.983839e-08);
+    R1 = rav;
   }
   // add_x2 r1, r1, t0
   {
-    precise vec4 ra = (R1 + T0);
+    // on codes: whole numbers, exact
+    precise vec4 ra = (QR1 + QT0);
     ra = ra * 2.0;
-    ra = ps1x_store(ra);
-    R1 = ra;
+    // no quantization: on the grid
+    ra = min(max(ra, vec4(-255.0)), vec4(255.0));
+    QR1 = ra;
+    precise vec4 rav = fma(ra, vec4(0.003921509), ra * 5.983839e-08);
+    R1 = rav;
   }
   // sub_d2 r0, t0, c1
   {
@@ -88,41 +99,60 @@ void main() {
     // no range clamp: within [-1.0, 1.0]
     ra = ps1x_quantize_r(ra);
     R0 = ra;
+    QR0 = roundEven(ra * 255.0);
   }
   // mul_x4 r0, r0, v0
   {
-    precise vec4 ra = (R0 * V0);
+    // on codes: N / 255.0, never a tie
+    precise vec4 ra = ((QR0 * QV0) * 0.003921569);
     ra = ra * 4.0;
-    ra = ps1x_store(ra);
-    R0 = ra;
+    ra = roundEven(ra);
+    ra = min(max(ra, vec4(-255.0)), vec4(255.0));
+    QR0 = ra;
+    precise vec4 rav = fma(ra, vec4(0.003921509), ra * 5.983839e-08);
+    R0 = rav;
   }
   // mad_sat r1, r1, v1, c2
   {
-    precise vec4 ra = ((R1 * V1) + C2);
-    ra = ps1x_saturate(ra);
+    // on codes: N / 255.0, never a tie
+    precise vec4 ra = (((QR1 * QV1) + (QC2 * 255.0)) * 0.003921569);
+    ra = roundEven(ra);
+    ra = min(max(ra, vec4(0.0)), vec4(255.0));
     // no range clamp: within [-1.0, 1.0]
-    ra = ps1x_quantize_r(ra);
-    R1 = ra;
+    QR1 = ra;
+    precise vec4 rav = fma(ra, vec4(0.003921509), ra * 5.983839e-08);
+    R1 = rav;
   }
   // lrp r0, v0, r0, r1
   {
-    precise vec4 ra = ((V0 * R0) + ((1.0 - V0) * R1));
-    ra = ps1x_store(ra);
-    R0 = ra;
+    // on codes: N / 255.0, never a tie
+    precise vec4 ra = (((QV0 * QR0) + ((255.0 - QV0) * QR1)) * 0.003921569);
+    ra = roundEven(ra);
+    ra = min(ra, vec4(255.0));
+    QR0 = ra;
+    precise vec4 rav = fma(ra, vec4(0.003921509), ra * 5.983839e-08);
+    R0 = rav;
   }
   // dp3_x2 r1, r0, c1
   {
-    precise vec4 ra = vec4(((R0.x * C1.x) + (R0.y * C1.y)) + (R0.z * C1.z));
+    // on codes: N / 255.0, never a tie
+    precise vec4 ra = vec4((((QR0.x * QC1.x) + (QR0.y * QC1.y)) + (QR0.z * QC1.z)) * 0.003921569);
     ra = ra * 2.0;
-    ra = ps1x_store(ra);
-    R1 = ra;
+    ra = roundEven(ra);
+    ra = min(max(ra, vec4(-255.0)), vec4(255.0));
+    QR1 = ra;
+    precise vec4 rav = fma(ra, vec4(0.003921509), ra * 5.983839e-08);
+    R1 = rav;
   }
   // nop
   // cnd r0, r0.a, r1, t0
   {
-    precise vec4 ra = mix(T0, R1, greaterThan(R0.wwww, vec4(0.5)));
+    // on codes: whole numbers, exact
+    precise vec4 ra = mix(QT0, QR1, greaterThan(QR0.wwww, vec4(127.5)));
     // stored as it is: within [-1.0, 1.0] and on the grid
-    R0 = ra;
+    QR0 = ra;
+    precise vec4 rav = fma(ra, vec4(0.003921509), ra * 5.983839e-08);
+    R0 = rav;
   }
   // output: r0 to RGBA8 UNORM (r0 is on the 8-bit grid)
   precise vec4 o = ps1x_saturate(R0);

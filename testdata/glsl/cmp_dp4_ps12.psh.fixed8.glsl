@@ -44,44 +44,57 @@ vec4 ps1x_constant(vec4 x) {
   precise vec4 q = ps1x_quantize_r(c);
   return q;
 }
-// v#: saturated, then quantized
-vec4 ps1x_color(vec4 x) {
-  precise vec4 c = ps1x_saturate(x);
-  precise vec4 q = ps1x_quantize_r(c);
-  return q;
-}
 
 void main() {
-  precise vec4 V0 = ps1x_color(ps1x_v0);
+  // QX: the codes of X (grid value X = code / 255.0), for the instructions that run on codes
+  precise vec4 QV0 = roundEven(ps1x_saturate(ps1x_v0) * 255.0);
+  precise vec4 V0 = fma(QV0, vec4(0.003921509), QV0 * 5.983839e-08);
   precise vec4 C0 = vec4(-0.5019608, 0.0, 0.5019608, -0.0);  // def, loaded
+  precise vec4 QC0 = vec4(-128.0, 0.0, 128.0, -0.0);
   precise vec4 C1 = ps1x_constant(ps1x_u.c[1]);
+  precise vec4 QC1 = roundEven(C1 * 255.0);
   precise vec4 R0 = vec4(0.0);
+  precise vec4 QR0 = vec4(0.0);
   precise vec4 R1 = vec4(0.0);
+  precise vec4 QR1 = vec4(0.0);
   precise vec4 T0 = vec4(0.0);
+  precise vec4 QT0 = vec4(0.0);
   // tex t0
   {
     precise vec4 c = ps1x_tc0;
     precise vec4 r = ps1x_quantize(textureLod(ps1x_s0, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).xy, 0.0));
     r = ps1x_store(r);
     T0 = r;
+    QT0 = roundEven(r * 255.0);
   }
   // sub r0, t0, c0
   {
-    precise vec4 ra = (T0 - C0);
-    ra = ps1x_store(ra);
-    R0 = ra;
+    // on codes: whole numbers, exact
+    precise vec4 ra = (QT0 - QC0);
+    // no quantization: on the grid
+    ra = min(max(ra, vec4(-255.0)), vec4(255.0));
+    QR0 = ra;
+    precise vec4 rav = fma(ra, vec4(0.003921509), ra * 5.983839e-08);
+    R0 = rav;
   }
   // cmp r1, r0, t0, v0
   {
-    precise vec4 ra = mix(V0, T0, greaterThan(R0, vec4(-1.1754944e-38)));
+    // on codes: whole numbers, exact
+    precise vec4 ra = mix(QV0, QT0, greaterThan(QR0, vec4(-0.5)));
     // stored as it is: within [-1.0, 1.0] and on the grid
-    R1 = ra;
+    QR1 = ra;
+    precise vec4 rav = fma(ra, vec4(0.003921509), ra * 5.983839e-08);
+    R1 = rav;
   }
   // dp4 r0, r1, c1
   {
-    precise vec4 ra = vec4((((R1.x * C1.x) + (R1.y * C1.y)) + (R1.z * C1.z)) + (R1.w * C1.w));
-    ra = ps1x_store(ra);
-    R0 = ra;
+    // on codes: N / 255.0, never a tie
+    precise vec4 ra = vec4(((((QR1.x * QC1.x) + (QR1.y * QC1.y)) + (QR1.z * QC1.z)) + (QR1.w * QC1.w)) * 0.003921569);
+    ra = roundEven(ra);
+    ra = min(max(ra, vec4(-255.0)), vec4(255.0));
+    QR0 = ra;
+    precise vec4 rav = fma(ra, vec4(0.003921509), ra * 5.983839e-08);
+    R0 = rav;
   }
   // output: r0 to RGBA8 UNORM (r0 is on the 8-bit grid)
   precise vec4 o = ps1x_saturate(R0);

@@ -36,72 +36,98 @@ vec4 ps1x_store(vec4 x) {
   precise vec4 q = ps1x_quantize_r(c);
   return q;
 }
-// v#: saturated, then quantized
-vec4 ps1x_color(vec4 x) {
-  precise vec4 c = ps1x_saturate(x);
-  precise vec4 q = ps1x_quantize_r(c);
-  return q;
-}
 
 void main() {
-  precise vec4 V0 = ps1x_color(ps1x_v0);
-  precise vec4 V1 = ps1x_color(ps1x_v1);
+  // QX: the codes of X (grid value X = code / 255.0), for the instructions that run on codes
+  precise vec4 QV0 = roundEven(ps1x_saturate(ps1x_v0) * 255.0);
+  precise vec4 V0 = fma(QV0, vec4(0.003921509), QV0 * 5.983839e-08);
+  precise vec4 QV1 = roundEven(ps1x_saturate(ps1x_v1) * 255.0);
+  precise vec4 V1 = fma(QV1, vec4(0.003921509), QV1 * 5.983839e-08);
   precise vec4 R0 = vec4(0.0);
+  precise vec4 QR0 = vec4(0.0);
   precise vec4 R1 = vec4(0.0);
+  precise vec4 QR1 = vec4(0.0);
   precise vec4 T0 = vec4(0.0);
+  precise vec4 QT0 = vec4(0.0);
   // tex t0
   {
     precise vec4 c = ps1x_tc0;
     precise vec4 r = ps1x_quantize(textureLod(ps1x_s0, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).xy, 0.0));
     r = ps1x_store(r);
     T0 = r;
+    QT0 = roundEven(r * 255.0);
   }
   // mov r0, t0
   {
-    precise vec4 ra = T0;
+    // on codes: whole numbers, exact
+    precise vec4 ra = QT0;
     // stored as it is: within [-1.0, 1.0] and on the grid
-    R0 = ra;
+    QR0 = ra;
+    precise vec4 rav = fma(ra, vec4(0.003921509), ra * 5.983839e-08);
+    R0 = rav;
   }
   // dp3 r1.rgb, r0_bx2, v0_bx2
   // +mul r1.a, r0.a, v0.a
   {
-    precise vec4 a0 = (2.0 * (R0 - 0.5));
-    precise vec4 a1 = (2.0 * (V0 - 0.5));
-    precise vec4 ra = vec4(((a0.x * a1.x) + (a0.y * a1.y)) + (a0.z * a1.z));
-    ra = ps1x_store(ra);
-    precise vec4 rb = (R0.wwww * V0.wwww);
+    precise vec4 a0 = ((2.0 * QR0) - 255.0);
+    precise vec4 a1 = ((2.0 * QV0) - 255.0);
+    // on codes: N / 255.0, never a tie
+    precise vec4 ra = vec4((((a0.x * a1.x) + (a0.y * a1.y)) + (a0.z * a1.z)) * 0.003921569);
+    ra = roundEven(ra);
+    ra = min(max(ra, vec4(-255.0)), vec4(255.0));
+    // on codes: N / 255.0, never a tie
+    precise vec4 rb = ((QR0.wwww * QV0.wwww) * 0.003921569);
+    rb = roundEven(rb);
     // no range clamp: within [-1.0, 1.0]
-    rb = ps1x_quantize_r(rb);
-    R1.xyz = ra.xyz;
-    R1.w = rb.w;
+    QR1.xyz = ra.xyz;
+    precise vec4 rav = fma(ra, vec4(0.003921509), ra * 5.983839e-08);
+    R1.xyz = rav.xyz;
+    QR1.w = rb.w;
+    precise vec4 rbv = fma(rb, vec4(0.003921509), rb * 5.983839e-08);
+    R1.w = rbv.w;
   }
   // mov r0.rgb, r1.a
   // +mov r0.a, r0.b
   {
-    precise vec4 ra = R1.wwww;
+    // on codes: whole numbers, exact
+    precise vec4 ra = QR1.wwww;
     // stored as it is: within [-1.0, 1.0] and on the grid
-    precise vec4 rb = R0.zzzz;
+    // on codes: whole numbers, exact
+    precise vec4 rb = QR0.zzzz;
     // stored as it is: within [-1.0, 1.0] and on the grid
-    R0.xyz = ra.xyz;
-    R0.w = rb.w;
+    QR0.xyz = ra.xyz;
+    precise vec4 rav = fma(ra, vec4(0.003921509), ra * 5.983839e-08);
+    R0.xyz = rav.xyz;
+    QR0.w = rb.w;
+    precise vec4 rbv = fma(rb, vec4(0.003921509), rb * 5.983839e-08);
+    R0.w = rbv.w;
   }
   // mov r1.a, r0.a
   // +cnd r1.rgb, r0.a, t0, v1
   {
-    precise vec4 ra = R0.wwww;
+    // on codes: whole numbers, exact
+    precise vec4 ra = QR0.wwww;
     // stored as it is: within [-1.0, 1.0] and on the grid
     // co-issued cnd without alpha: selects src1 (quirk)
-    precise vec4 rb = T0;
+    // on codes: whole numbers, exact
+    precise vec4 rb = QT0;
     // stored as it is: within [-1.0, 1.0] and on the grid
-    R1.w = ra.w;
-    R1.xyz = rb.xyz;
+    QR1.w = ra.w;
+    precise vec4 rav = fma(ra, vec4(0.003921509), ra * 5.983839e-08);
+    R1.w = rav.w;
+    QR1.xyz = rb.xyz;
+    precise vec4 rbv = fma(rb, vec4(0.003921509), rb * 5.983839e-08);
+    R1.xyz = rbv.xyz;
   }
   // mul r0, r0, r1
   {
-    precise vec4 ra = (R0 * R1);
+    // on codes: N / 255.0, never a tie
+    precise vec4 ra = ((QR0 * QR1) * 0.003921569);
+    ra = roundEven(ra);
     // no range clamp: within [-1.0, 1.0]
-    ra = ps1x_quantize_r(ra);
-    R0 = ra;
+    QR0 = ra;
+    precise vec4 rav = fma(ra, vec4(0.003921509), ra * 5.983839e-08);
+    R0 = rav;
   }
   // output: r0 to RGBA8 UNORM (r0 is on the 8-bit grid)
   precise vec4 o = ps1x_saturate(R0);

@@ -46,26 +46,28 @@ vec4 ps1x_constant(vec4 x) {
   precise vec4 q = ps1x_quantize_r(c);
   return q;
 }
-// v#: saturated, then quantized
-vec4 ps1x_color(vec4 x) {
-  precise vec4 c = ps1x_saturate(x);
-  precise vec4 q = ps1x_quantize_r(c);
-  return q;
-}
 
 void main() {
-  precise vec4 V0 = ps1x_color(ps1x_v0);
+  // QX: the codes of X (grid value X = code / 255.0), for the instructions that run on codes
+  precise vec4 QV0 = roundEven(ps1x_saturate(ps1x_v0) * 255.0);
+  precise vec4 V0 = fma(QV0, vec4(0.003921509), QV0 * 5.983839e-08);
   precise vec4 C3 = ps1x_constant(ps1x_u.c[3]);
+  precise vec4 QC3 = roundEven(C3 * 255.0);
   precise vec4 R0 = vec4(0.0);
+  precise vec4 QR0 = vec4(0.0);
   precise vec4 R1 = vec4(0.0);
+  precise vec4 QR1 = vec4(0.0);
   precise vec4 T0 = vec4(0.0);
+  precise vec4 QT0 = vec4(0.0);
   precise vec4 T1 = vec4(0.0);
+  precise vec4 QT1 = vec4(0.0);
   // tex t0
   {
     precise vec4 c = ps1x_tc0;
     precise vec4 r = ps1x_quantize(textureLod(ps1x_s0, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).xy, 0.0));
     r = ps1x_store(r);
     T0 = r;
+    QT0 = roundEven(r * 255.0);
   }
   // tex t1
   {
@@ -73,53 +75,80 @@ void main() {
     precise vec4 r = ps1x_quantize(textureLod(ps1x_s1, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).xy, 0.0));
     r = ps1x_store(r);
     T1 = r;
+    QT1 = roundEven(r * 255.0);
   }
   // mov r0, -t0
   {
-    precise vec4 ra = (-T0);
+    // on codes: whole numbers, exact
+    precise vec4 ra = (-QT0);
     // stored as it is: within [-1.0, 1.0] and on the grid
-    R0 = ra;
+    QR0 = ra;
+    precise vec4 rav = fma(ra, vec4(0.003921509), ra * 5.983839e-08);
+    R0 = rav;
   }
   // add r1, t0_bias, -t1_bias
   {
     precise vec4 ra = ((T0 - 0.5) + (-(T1 - 0.5)));
     ra = ps1x_store(ra);
     R1 = ra;
+    QR1 = roundEven(ra * 255.0);
   }
   // add r1, r1, t0_bx2
   {
-    precise vec4 ra = (R1 + (2.0 * (T0 - 0.5)));
-    ra = ps1x_store(ra);
-    R1 = ra;
+    // on codes: whole numbers, exact
+    precise vec4 ra = (QR1 + ((2.0 * QT0) - 255.0));
+    // no quantization: on the grid
+    ra = min(max(ra, vec4(-255.0)), vec4(255.0));
+    QR1 = ra;
+    precise vec4 rav = fma(ra, vec4(0.003921509), ra * 5.983839e-08);
+    R1 = rav;
   }
   // add r1, r1, -t1_bx2
   {
-    precise vec4 ra = (R1 + (-(2.0 * (T1 - 0.5))));
-    ra = ps1x_store(ra);
-    R1 = ra;
+    // on codes: whole numbers, exact
+    precise vec4 ra = (QR1 + (-((2.0 * QT1) - 255.0)));
+    // no quantization: on the grid
+    ra = min(max(ra, vec4(-255.0)), vec4(255.0));
+    QR1 = ra;
+    precise vec4 rav = fma(ra, vec4(0.003921509), ra * 5.983839e-08);
+    R1 = rav;
   }
   // sub r1, 1 - r1, 1 - v0
   {
-    precise vec4 ra = ((1.0 - R1) - (1.0 - V0));
-    ra = ps1x_store(ra);
-    R1 = ra;
+    // on codes: whole numbers, exact
+    precise vec4 ra = ((255.0 - QR1) - (255.0 - QV0));
+    // no quantization: on the grid
+    ra = min(ra, vec4(255.0));
+    QR1 = ra;
+    precise vec4 rav = fma(ra, vec4(0.003921509), ra * 5.983839e-08);
+    R1 = rav;
   }
   // mul r0.rgb, r1, t0.a
   // +mov r0.a, t1.b
   {
-    precise vec4 ra = (R1 * T0.wwww);
+    // on codes: N / 255.0, never a tie
+    precise vec4 ra = ((QR1 * QT0.wwww) * 0.003921569);
+    ra = roundEven(ra);
     // no range clamp: within [-1.0, 1.0]
-    ra = ps1x_quantize_r(ra);
-    precise vec4 rb = T1.zzzz;
+    // on codes: whole numbers, exact
+    precise vec4 rb = QT1.zzzz;
     // stored as it is: within [-1.0, 1.0] and on the grid
-    R0.xyz = ra.xyz;
-    R0.w = rb.w;
+    QR0.xyz = ra.xyz;
+    precise vec4 rav = fma(ra, vec4(0.003921509), ra * 5.983839e-08);
+    R0.xyz = rav.xyz;
+    QR0.w = rb.w;
+    precise vec4 rbv = fma(rb, vec4(0.003921509), rb * 5.983839e-08);
+    R0.w = rbv.w;
   }
   // add r0, r0, c3
   {
-    precise vec4 ra = (R0 + C3);
-    ra = ps1x_store(ra);
-    R0 = ra;
+    // on codes: whole numbers, exact
+    precise vec4 ra = (QR0 + QC3);
+    // no quantization: on the grid
+    ra = min(max(ra, vec4(-255.0)), vec4(255.0));
+    QR0 = ra;
+    precise vec4 rav = fma(ra, vec4(0.003921509), ra * 5.983839e-08);
+    R0 = rav;
   }
   // output: r0 to RGBA8 UNORM (r0 is on the 8-bit grid)
   precise vec4 o = ps1x_saturate(R0);

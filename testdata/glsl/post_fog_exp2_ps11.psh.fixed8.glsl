@@ -16,29 +16,21 @@ vec4 ps1x_saturate(vec4 x) {
   precise vec4 y = min(max(x, vec4(0.0)), vec4(1.0));
   return y;
 }
-// Quantize(x) for x within the register range, round half to even. r * hi (hi = 0.003921509) is exact
-// for every code r, so fma(r, hi, r * lo) = (r * hi) + (r * lo), fused or not
-vec4 ps1x_quantize_r(vec4 x) {
-  precise vec4 v = x * 255.0;
-  precise vec4 r = roundEven(v);
-  precise vec4 q = fma(r, vec4(0.003921509), r * 5.983839e-08);
-  return q;
-}
-// v#: saturated, then quantized
-vec4 ps1x_color(vec4 x) {
-  precise vec4 c = ps1x_saturate(x);
-  precise vec4 q = ps1x_quantize_r(c);
-  return q;
-}
 
 void main() {
-  precise vec4 V0 = ps1x_color(ps1x_v0);
+  // QX: the codes of X (grid value X = code / 255.0), for the instructions that run on codes
+  precise vec4 QV0 = roundEven(ps1x_saturate(ps1x_v0) * 255.0);
+  precise vec4 V0 = fma(QV0, vec4(0.003921509), QV0 * 5.983839e-08);
   precise vec4 R0 = vec4(0.0);
+  precise vec4 QR0 = vec4(0.0);
   // mov r0, v0
   {
-    precise vec4 ra = V0;
+    // on codes: whole numbers, exact
+    precise vec4 ra = QV0;
     // stored as it is: within [-1.0, 1.0] and on the grid
-    R0 = ra;
+    QR0 = ra;
+    precise vec4 rav = fma(ra, vec4(0.003921509), ra * 5.983839e-08);
+    R0 = rav;
   }
   // output: r0 to RGBA8 UNORM
   precise vec4 o = ps1x_saturate(R0);

@@ -46,15 +46,20 @@ vec4 ps1x_store(vec4 x) {
 }
 
 void main() {
+  // QX: the codes of X (grid value X = code / 255.0), for the instructions that run on codes
   precise vec4 R0 = vec4(0.0);
+  precise vec4 QR0 = vec4(0.0);
   precise vec4 T0 = vec4(0.0);
+  precise vec4 QT0 = vec4(0.0);
   precise vec4 T1 = vec4(0.0);
+  precise vec4 QT1 = vec4(0.0);
   // tex t0
   {
     precise vec4 c = ps1x_tc0;
     precise vec4 r = ps1x_quantize(textureLod(ps1x_s0, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).xy, 0.0));
     r = ps1x_store(r);
     T0 = r;
+    QT0 = roundEven(r * 255.0);
   }
   // texbem t1, t0
   {
@@ -65,12 +70,16 @@ void main() {
     precise vec4 r = ps1x_quantize(textureLod(ps1x_s1, mix(b, vec4(0.0), lessThan(abs(b), vec4(1.1754944e-38))).xy, 0.0));
     r = ps1x_store(r);
     T1 = r;
+    QT1 = roundEven(r * 255.0);
   }
   // mov r0, t1
   {
-    precise vec4 ra = T1;
+    // on codes: whole numbers, exact
+    precise vec4 ra = QT1;
     // stored as it is: within [-1.0, 1.0] and on the grid
-    R0 = ra;
+    QR0 = ra;
+    precise vec4 rav = fma(ra, vec4(0.003921509), ra * 5.983839e-08);
+    R0 = rav;
   }
   // output: r0 to RGBA8 UNORM
   precise vec4 o = ps1x_saturate(R0);

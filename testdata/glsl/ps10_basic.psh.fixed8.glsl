@@ -37,25 +37,26 @@ vec4 ps1x_store(vec4 x) {
   precise vec4 q = ps1x_quantize_r(c);
   return q;
 }
-// v#: saturated, then quantized
-vec4 ps1x_color(vec4 x) {
-  precise vec4 c = ps1x_saturate(x);
-  precise vec4 q = ps1x_quantize_r(c);
-  return q;
-}
 
 void main() {
-  precise vec4 V0 = ps1x_color(ps1x_v0);
+  // QX: the codes of X (grid value X = code / 255.0), for the instructions that run on codes
+  precise vec4 QV0 = roundEven(ps1x_saturate(ps1x_v0) * 255.0);
+  precise vec4 V0 = fma(QV0, vec4(0.003921509), QV0 * 5.983839e-08);
   precise vec4 R0 = vec4(0.0);
+  precise vec4 QR0 = vec4(0.0);
   precise vec4 R1 = vec4(0.0);
+  precise vec4 QR1 = vec4(0.0);
   precise vec4 T0 = vec4(0.0);
+  precise vec4 QT0 = vec4(0.0);
   precise vec4 T1 = vec4(0.0);
+  precise vec4 QT1 = vec4(0.0);
   // tex t0
   {
     precise vec4 c = ps1x_tc0;
     precise vec4 r = ps1x_quantize(textureLod(ps1x_s0, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).xy, 0.0));
     r = ps1x_store(r);
     T0 = r;
+    QT0 = roundEven(r * 255.0);
   }
   // tex t1
   {
@@ -63,29 +64,44 @@ void main() {
     precise vec4 r = ps1x_quantize(textureLod(ps1x_s1, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).xy, 0.0));
     r = ps1x_store(r);
     T1 = r;
+    QT1 = roundEven(r * 255.0);
   }
   // mov r1, t1
   {
-    precise vec4 ra = T1;
+    // on codes: whole numbers, exact
+    precise vec4 ra = QT1;
     // stored as it is: within [-1.0, 1.0] and on the grid
-    R1 = ra;
+    QR1 = ra;
+    precise vec4 rav = fma(ra, vec4(0.003921509), ra * 5.983839e-08);
+    R1 = rav;
   }
   // mul r0.rgb, t0, r1
   // +add r0.a, t0, r1
   {
-    precise vec4 ra = (T0 * R1);
+    // on codes: N / 255.0, never a tie
+    precise vec4 ra = ((QT0 * QR1) * 0.003921569);
+    ra = roundEven(ra);
     // no range clamp: within [-1.0, 1.0]
-    ra = ps1x_quantize_r(ra);
-    precise vec4 rb = (T0 + R1);
-    rb = ps1x_store(rb);
-    R0.xyz = ra.xyz;
-    R0.w = rb.w;
+    // on codes: whole numbers, exact
+    precise vec4 rb = (QT0 + QR1);
+    // no quantization: on the grid
+    rb = min(max(rb, vec4(-255.0)), vec4(255.0));
+    QR0.xyz = ra.xyz;
+    precise vec4 rav = fma(ra, vec4(0.003921509), ra * 5.983839e-08);
+    R0.xyz = rav.xyz;
+    QR0.w = rb.w;
+    precise vec4 rbv = fma(rb, vec4(0.003921509), rb * 5.983839e-08);
+    R0.w = rbv.w;
   }
   // mad r0, r0, v0, r1
   {
-    precise vec4 ra = ((R0 * V0) + R1);
-    ra = ps1x_store(ra);
-    R0 = ra;
+    // on codes: N / 255.0, never a tie
+    precise vec4 ra = (((QR0 * QV0) + (QR1 * 255.0)) * 0.003921569);
+    ra = roundEven(ra);
+    ra = min(max(ra, vec4(-255.0)), vec4(255.0));
+    QR0 = ra;
+    precise vec4 rav = fma(ra, vec4(0.003921509), ra * 5.983839e-08);
+    R0 = rav;
   }
   // output: r0 to RGBA8 UNORM (r0 is on the 8-bit grid)
   precise vec4 o = ps1x_saturate(R0);

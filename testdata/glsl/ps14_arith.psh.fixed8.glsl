@@ -30,38 +30,36 @@ vec4 ps1x_quantize_r(vec4 x) {
   precise vec4 q = fma(r, vec4(0.003921509), r * 5.983839e-08);
   return q;
 }
-// RangeClamp(x): a register write whose value is on the grid
-vec4 ps1x_range(vec4 x) {
-  precise vec4 c = min(max(x, vec4(-1.0)), vec4(1.0));
-  return c;
-}
 // Store(x): every register write, clamped to [-1.0, 1.0], then quantized
 vec4 ps1x_store(vec4 x) {
   precise vec4 c = min(max(x, vec4(-1.0)), vec4(1.0));
   precise vec4 q = ps1x_quantize_r(c);
   return q;
 }
-// v#: saturated, then quantized
-vec4 ps1x_color(vec4 x) {
-  precise vec4 c = ps1x_saturate(x);
-  precise vec4 q = ps1x_quantize_r(c);
-  return q;
-}
 
 void main() {
-  precise vec4 V0 = ps1x_color(ps1x_v0);
+  // QX: the codes of X (grid value X = code / 255.0), for the instructions that run on codes
+  precise vec4 QV0 = roundEven(ps1x_saturate(ps1x_v0) * 255.0);
+  precise vec4 V0 = fma(QV0, vec4(0.003921509), QV0 * 5.983839e-08);
   precise vec4 C0 = vec4(0.6, 0.4, 0.5019608, -0.101960786);  // def, loaded
+  precise vec4 QC0 = vec4(153.0, 102.0, 128.0, -26.0);
   precise vec4 R0 = vec4(0.0);
+  precise vec4 QR0 = vec4(0.0);
   precise vec4 R1 = vec4(0.0);
+  precise vec4 QR1 = vec4(0.0);
   precise vec4 R2 = vec4(0.0);
+  precise vec4 QR2 = vec4(0.0);
   precise vec4 R3 = vec4(0.0);
+  precise vec4 QR3 = vec4(0.0);
   precise vec4 R4 = vec4(0.0);
+  precise vec4 QR4 = vec4(0.0);
   // texld r0, t0
   {
     precise vec4 v = ps1x_tc0;
     precise vec4 r = ps1x_quantize(textureLod(ps1x_s0, mix(v, vec4(0.0), lessThan(abs(v), vec4(1.1754944e-38))).xy, 0.0));
     r = ps1x_store(r);
     R0 = r;
+    QR0 = roundEven(r * 255.0);
   }
   // texcrd r1.rgb, t1
   {
@@ -69,19 +67,26 @@ void main() {
     precise vec4 r = ps1x_quantize(v);
     r = ps1x_store(r);
     R1.xyz = r.xyz;
+    QR1.xyz = roundEven(r * 255.0).xyz;
   }
   // cnd r2, c0, r0, v0
   {
-    precise vec4 ra = mix(V0, R0, greaterThan(C0, vec4(0.5)));
+    // on codes: whole numbers, exact
+    precise vec4 ra = mix(QV0, QR0, greaterThan(QC0, vec4(127.5)));
     // stored as it is: within [-1.0, 1.0] and on the grid
-    R2 = ra;
+    QR2 = ra;
+    precise vec4 rav = fma(ra, vec4(0.003921509), ra * 5.983839e-08);
+    R2 = rav;
   }
   // cmp r3, c0.b, r2, -r0_x2
   {
-    precise vec4 ra = mix((-(2.0 * R0)), R2, greaterThan(C0.zzzz, vec4(-1.1754944e-38)));
+    // on codes: whole numbers, exact
+    precise vec4 ra = mix((-(2.0 * QR0)), QR2, greaterThan(QC0.zzzz, vec4(-0.5)));
     // no quantization: on the grid
-    ra = ps1x_range(ra);
-    R3 = ra;
+    ra = min(max(ra, vec4(-255.0)), vec4(255.0));
+    QR3 = ra;
+    precise vec4 rav = fma(ra, vec4(0.003921509), ra * 5.983839e-08);
+    R3 = rav;
   }
   // dp4_d4 r4.rg, r2, r3
   {
@@ -90,19 +95,27 @@ void main() {
     // no range clamp: within [-1.0, 1.0]
     ra = ps1x_quantize_r(ra);
     R4.xy = ra.xy;
+    QR4.xy = roundEven(ra * 255.0).xy;
   }
   // mad_x4_sat r0.rgb, r1, r4.r, r2
   // +sub r0.a, r2.g, c0
   {
-    precise vec4 ra = ((R1 * R4.xxxx) + R2);
+    // on codes: N / 255.0, never a tie
+    precise vec4 ra = (((QR1 * QR4.xxxx) + (QR2 * 255.0)) * 0.003921569);
     ra = ra * 4.0;
-    ra = ps1x_saturate(ra);
+    ra = roundEven(ra);
+    ra = min(max(ra, vec4(0.0)), vec4(255.0));
     // no range clamp: within [-1.0, 1.0]
-    ra = ps1x_quantize_r(ra);
-    precise vec4 rb = (R2.yyyy - C0);
-    rb = ps1x_store(rb);
-    R0.xyz = ra.xyz;
-    R0.w = rb.w;
+    // on codes: whole numbers, exact
+    precise vec4 rb = (QR2.yyyy - QC0);
+    // no quantization: on the grid
+    rb = min(rb, vec4(255.0));
+    QR0.xyz = ra.xyz;
+    precise vec4 rav = fma(ra, vec4(0.003921509), ra * 5.983839e-08);
+    R0.xyz = rav.xyz;
+    QR0.w = rb.w;
+    precise vec4 rbv = fma(rb, vec4(0.003921509), rb * 5.983839e-08);
+    R0.w = rbv.w;
   }
   // output: r0 to RGBA8 UNORM (r0 is on the 8-bit grid)
   precise vec4 o = ps1x_saturate(R0);

@@ -40,18 +40,17 @@ vec4 ps1x_store(vec4 x) {
   precise vec4 q = ps1x_quantize_r(c);
   return q;
 }
-// v#: saturated, then quantized
-vec4 ps1x_color(vec4 x) {
-  precise vec4 c = ps1x_saturate(x);
-  precise vec4 q = ps1x_quantize_r(c);
-  return q;
-}
 
 void main() {
-  precise vec4 V0 = ps1x_color(ps1x_v0);
+  // QX: the codes of X (grid value X = code / 255.0), for the instructions that run on codes
+  precise vec4 QV0 = roundEven(ps1x_saturate(ps1x_v0) * 255.0);
+  precise vec4 V0 = fma(QV0, vec4(0.003921509), QV0 * 5.983839e-08);
   precise vec4 R0 = vec4(0.0);
+  precise vec4 QR0 = vec4(0.0);
   precise vec4 R1 = vec4(0.0);
+  precise vec4 QR1 = vec4(0.0);
   precise vec4 R5 = vec4(0.0);
+  precise vec4 QR5 = vec4(0.0);
   bool ps1x_killed = false;
   // texcrd r5.rgb, t0
   {
@@ -59,6 +58,7 @@ void main() {
     precise vec4 r = ps1x_quantize(v);
     r = ps1x_store(r);
     R5.xyz = r.xyz;
+    QR5.xyz = roundEven(r * 255.0).xyz;
   }
   // texcrd r1.rgb, t1
   {
@@ -66,6 +66,7 @@ void main() {
     precise vec4 r = ps1x_quantize(v);
     r = ps1x_store(r);
     R1.xyz = r.xyz;
+    QR1.xyz = roundEven(r * 255.0).xyz;
   }
   // texkill r1
   {
@@ -82,9 +83,12 @@ void main() {
   }
   // mov r0, v0
   {
-    precise vec4 ra = V0;
+    // on codes: whole numbers, exact
+    precise vec4 ra = QV0;
     // stored as it is: within [-1.0, 1.0] and on the grid
-    R0 = ra;
+    QR0 = ra;
+    precise vec4 rav = fma(ra, vec4(0.003921509), ra * 5.983839e-08);
+    R0 = rav;
   }
   if (ps1x_killed) discard;
   // output: r0 to RGBA8 UNORM (r0 is on the 8-bit grid)

@@ -46,27 +46,30 @@ vec4 ps1x_store(vec4 x) {
   precise vec4 q = ps1x_quantize_r(c);
   return q;
 }
-// v#: saturated, then quantized
-vec4 ps1x_color(vec4 x) {
-  precise vec4 c = ps1x_saturate(x);
-  precise vec4 q = ps1x_quantize_r(c);
-  return q;
-}
 
 void main() {
-  precise vec4 V0 = ps1x_color(ps1x_v0);
+  // QX: the codes of X (grid value X = code / 255.0), for the instructions that run on codes
+  precise vec4 QV0 = roundEven(ps1x_saturate(ps1x_v0) * 255.0);
+  precise vec4 V0 = fma(QV0, vec4(0.003921509), QV0 * 5.983839e-08);
   precise vec4 C0 = vec4(0.5019608, 0.2509804, 0.1254902, 1.0);  // def, loaded
+  precise vec4 QC0 = vec4(128.0, 64.0, 32.0, 255.0);
   precise vec4 R0 = vec4(0.0);
+  precise vec4 QR0 = vec4(0.0);
   precise vec4 R1 = vec4(0.0);
+  precise vec4 QR1 = vec4(0.0);
   precise vec4 R2 = vec4(0.0);
+  precise vec4 QR2 = vec4(0.0);
   precise vec4 R3 = vec4(0.0);
+  precise vec4 QR3 = vec4(0.0);
   precise vec4 R4 = vec4(0.0);
+  precise vec4 QR4 = vec4(0.0);
   // texld r1, t1
   {
     precise vec4 v = ps1x_tc1;
     precise vec4 r = ps1x_quantize(textureLod(ps1x_s1, mix(v, vec4(0.0), lessThan(abs(v), vec4(1.1754944e-38))).xy, 0.0));
     r = ps1x_store(r);
     R1 = r;
+    QR1 = roundEven(r * 255.0);
   }
   // texcrd r2.rgb, t0
   {
@@ -74,6 +77,7 @@ void main() {
     precise vec4 r = ps1x_quantize(v);
     r = ps1x_store(r);
     R2.xyz = r.xyz;
+    QR2.xyz = roundEven(r * 255.0).xyz;
   }
   // texcrd r4.rgb, t2.xyw
   {
@@ -81,6 +85,7 @@ void main() {
     precise vec4 r = ps1x_quantize(v);
     r = ps1x_store(r);
     R4.xyz = r.xyz;
+    QR4.xyz = roundEven(r * 255.0).xyz;
   }
   // bem r2.rg, r2, r1
   {
@@ -88,13 +93,18 @@ void main() {
     precise vec4 ra = vec4(R2.x + ((am.x * R1.x) + (am.z * R1.y)), R2.y + ((am.y * R1.x) + (am.w * R1.y)), 0.0, 0.0);
     ra = ps1x_store(ra);
     R2.xy = ra.xy;
+    QR2.xy = roundEven(ra * 255.0).xy;
   }
   // mul_x8 r4.rgb, r4, c0
   {
-    precise vec4 ra = (R4 * C0);
+    // on codes: N / 255.0, never a tie
+    precise vec4 ra = ((QR4 * QC0) * 0.003921569);
     ra = ra * 8.0;
-    ra = ps1x_store(ra);
-    R4.xyz = ra.xyz;
+    ra = roundEven(ra);
+    ra = min(max(ra, vec4(-255.0)), vec4(255.0));
+    QR4.xyz = ra.xyz;
+    precise vec4 rav = fma(ra, vec4(0.003921509), ra * 5.983839e-08);
+    R4.xyz = rav.xyz;
   }
   // phase
   // texld r0, r2
@@ -103,6 +113,7 @@ void main() {
     precise vec4 r = ps1x_quantize(textureLod(ps1x_s0, mix(v, vec4(0.0), lessThan(abs(v), vec4(1.1754944e-38))).xy, 0.0));
     r = ps1x_store(r);
     R0 = r;
+    QR0 = roundEven(r * 255.0);
   }
   // texld r4, r4_dz.xyz
   {
@@ -112,6 +123,7 @@ void main() {
     precise vec4 r = ps1x_quantize(textureLod(ps1x_s4, mix(v, vec4(0.0), lessThan(abs(v), vec4(1.1754944e-38))).xy, 0.0));
     r = ps1x_store(r);
     R4 = r;
+    QR4 = roundEven(r * 255.0);
   }
   // texld r3, t3_dw.xyw
   {
@@ -121,6 +133,7 @@ void main() {
     precise vec4 r = ps1x_quantize(textureLod(ps1x_s3, mix(v, vec4(0.0), lessThan(abs(v), vec4(1.1754944e-38))).xy, 0.0));
     r = ps1x_store(r);
     R3 = r;
+    QR3 = roundEven(r * 255.0);
   }
   // mul_d8 r0.rgb, r0, r3.g
   {
@@ -129,17 +142,25 @@ void main() {
     // no range clamp: within [-1.0, 1.0]
     ra = ps1x_quantize_r(ra);
     R0.xyz = ra.xyz;
+    QR0.xyz = roundEven(ra * 255.0).xyz;
   }
   // lrp r0.rgb, v0.r, r0, r4_x2
   // +mov r0.a, c0
   {
-    precise vec4 a0 = V0.xxxx;
-    precise vec4 ra = ((a0 * R0) + ((1.0 - a0) * (2.0 * R4)));
-    ra = ps1x_store(ra);
-    precise vec4 rb = C0;
+    precise vec4 a0 = QV0.xxxx;
+    // on codes: N / 255.0, never a tie
+    precise vec4 ra = (((a0 * QR0) + ((255.0 - a0) * (2.0 * QR4))) * 0.003921569);
+    ra = roundEven(ra);
+    ra = min(max(ra, vec4(-255.0)), vec4(255.0));
+    // on codes: whole numbers, exact
+    precise vec4 rb = QC0;
     // stored as it is: within [-1.0, 1.0] and on the grid
-    R0.xyz = ra.xyz;
-    R0.w = rb.w;
+    QR0.xyz = ra.xyz;
+    precise vec4 rav = fma(ra, vec4(0.003921509), ra * 5.983839e-08);
+    R0.xyz = rav.xyz;
+    QR0.w = rb.w;
+    precise vec4 rbv = fma(rb, vec4(0.003921509), rb * 5.983839e-08);
+    R0.w = rbv.w;
   }
   // output: r0 to RGBA8 UNORM (r0 is on the 8-bit grid)
   precise vec4 o = ps1x_saturate(R0);

@@ -42,11 +42,17 @@ vec4 ps1x_store(vec4 x) {
 }
 
 void main() {
+  // QX: the codes of X (grid value X = code / 255.0), for the instructions that run on codes
   precise vec4 R0 = vec4(0.0);
+  precise vec4 QR0 = vec4(0.0);
   precise vec4 T0 = vec4(0.0);
+  precise vec4 QT0 = vec4(0.0);
   precise vec4 T1 = vec4(0.0);
+  precise vec4 QT1 = vec4(0.0);
   precise vec4 T2 = vec4(0.0);
+  precise vec4 QT2 = vec4(0.0);
   precise vec4 T3 = vec4(0.0);
+  precise vec4 QT3 = vec4(0.0);
   // tex t0
   {
     precise vec4 c = ps1x_tc0;
@@ -55,6 +61,7 @@ void main() {
     precise vec4 r = ps1x_quantize(textureLod(ps1x_s0, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).xy, 0.0));
     r = ps1x_store(r);
     T0 = r;
+    QT0 = roundEven(r * 255.0);
   }
   // tex t1
   {
@@ -64,6 +71,7 @@ void main() {
     precise vec4 r = ps1x_quantize(textureLod(ps1x_s1, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).xyz, 0.0));
     r = ps1x_store(r);
     T1 = r;
+    QT1 = roundEven(r * 255.0);
   }
   // tex t2
   {
@@ -71,6 +79,7 @@ void main() {
     precise vec4 r = ps1x_quantize(textureLod(ps1x_s2, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).xyz, 0.0));
     r = ps1x_store(r);
     T2 = r;
+    QT2 = roundEven(r * 255.0);
   }
   // tex t3
   {
@@ -80,19 +89,27 @@ void main() {
     precise vec4 r = ps1x_quantize(textureLod(ps1x_s3, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).x, 0.0));
     r = ps1x_store(r);
     T3 = r;
+    QT3 = roundEven(r * 255.0);
   }
   // mul r0, t0, t1
   {
-    precise vec4 ra = (T0 * T1);
+    // on codes: N / 255.0, never a tie
+    precise vec4 ra = ((QT0 * QT1) * 0.003921569);
+    ra = roundEven(ra);
     // no range clamp: within [-1.0, 1.0]
-    ra = ps1x_quantize_r(ra);
-    R0 = ra;
+    QR0 = ra;
+    precise vec4 rav = fma(ra, vec4(0.003921509), ra * 5.983839e-08);
+    R0 = rav;
   }
   // mad r0, t2, t3, r0
   {
-    precise vec4 ra = ((T2 * T3) + R0);
-    ra = ps1x_store(ra);
-    R0 = ra;
+    // on codes: N / 255.0, never a tie
+    precise vec4 ra = (((QT2 * QT3) + (QR0 * 255.0)) * 0.003921569);
+    ra = roundEven(ra);
+    ra = min(max(ra, vec4(-255.0)), vec4(255.0));
+    QR0 = ra;
+    precise vec4 rav = fma(ra, vec4(0.003921509), ra * 5.983839e-08);
+    R0 = rav;
   }
   // output: r0 to RGBA8 UNORM (r0 is on the 8-bit grid)
   precise vec4 o = ps1x_saturate(R0);

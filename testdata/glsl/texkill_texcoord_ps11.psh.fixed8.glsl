@@ -36,8 +36,11 @@ vec4 ps1x_store(vec4 x) {
 }
 
 void main() {
+  // QX: the codes of X (grid value X = code / 255.0), for the instructions that run on codes
   precise vec4 R0 = vec4(0.0);
+  precise vec4 QR0 = vec4(0.0);
   precise vec4 T1 = vec4(0.0);
+  precise vec4 QT1 = vec4(0.0);
   bool ps1x_killed = false;
   // texkill t0
   {
@@ -49,12 +52,16 @@ void main() {
     r = ps1x_quantize(r);
     r = ps1x_store(r);
     T1 = r;
+    QT1 = roundEven(r * 255.0);
   }
   // mov r0, t1
   {
-    precise vec4 ra = T1;
+    // on codes: whole numbers, exact
+    precise vec4 ra = QT1;
     // stored as it is: within [-1.0, 1.0] and on the grid
-    R0 = ra;
+    QR0 = ra;
+    precise vec4 rav = fma(ra, vec4(0.003921509), ra * 5.983839e-08);
+    R0 = rav;
   }
   if (ps1x_killed) discard;
   // output: r0 to RGBA8 UNORM (r0 is on the 8-bit grid)

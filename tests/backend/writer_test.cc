@@ -96,7 +96,8 @@ TEST(Writer, ShiftThenSaturateThenStore) {
 // the whole Store everywhere.
 TEST(Writer, StoresKeepOnlyTheStepsThatCanChangeTheValue) {
   const std::string shader = "ps.1.1\nmov r1, v0\nmov r0, r1\nmul r1, r0, v1\nadd r0, r1, r0\n";
-  const std::string optimized = Glsl(shader, "fixed8");
+  // fixed8's grid with rounding half up: the same plans, on values (no code domain).
+  const std::string optimized = Glsl(shader, "range=1,step=1/255,round=up");
   EXPECT_TRUE(Has(optimized,
                   "// mov r0, r1\n  {\n    precise vec4 ra = R1;\n"
                   "    // stored as it is: within [-1.0, 1.0] and on the grid\n"
@@ -113,6 +114,41 @@ TEST(Writer, StoresKeepOnlyTheStepsThatCanChangeTheValue) {
   EXPECT_FALSE(Has(literal, "stored as it is") || Has(literal, "no range clamp"));
   // A shader none of whose writes needs a Store declares no Store helper.
   EXPECT_FALSE(Has(Glsl("ps.1.1\nmov r0, v0\n", "fixed8"), "ps1x_store"));
+}
+
+// fixed8 (S = 255, odd): the same instructions on integer codes (code_domain.h). mov: a whole
+// code as it is; mul: the product of codes times the float nearest to 1/255, rounded, no clamp;
+// add: a sum of codes in [0, 510], exact, clamped to the range's upper code only. Every write
+// keeps value and code.
+TEST(Writer, Fixed8ArithmeticRunsOnCodes) {
+  const std::string shader = "ps.1.1\nmov r1, v0\nmov r0, r1\nmul r1, r0, v1\nadd r0, r1, r0\n";
+  const std::string g = Glsl(shader, "fixed8");
+  EXPECT_TRUE(Has(g, "precise vec4 QV0 = roundEven(ps1x_saturate(ps1x_v0) * 255.0);")) << g;
+  EXPECT_TRUE(Has(g, "precise vec4 V0 = fma(QV0, vec4(0.003921509), QV0 * 5.983839e-08);")) << g;
+  EXPECT_TRUE(Has(g,
+                  "// mov r0, r1\n  {\n    // on codes: whole numbers, exact\n"
+                  "    precise vec4 ra = QR1;\n"
+                  "    // stored as it is: within [-1.0, 1.0] and on the grid\n"
+                  "    QR0 = ra;\n"))
+      << g;
+  EXPECT_TRUE(Has(g,
+                  "    precise vec4 ra = ((QR0 * QV1) * 0.003921569);\n"
+                  "    ra = roundEven(ra);\n    // no range clamp: within [-1.0, 1.0]\n"))
+      << g;
+  EXPECT_TRUE(Has(g,
+                  "    precise vec4 ra = (QR1 + QR0);\n    // no quantization: on the grid\n"
+                  "    ra = min(ra, vec4(255.0));\n"))
+      << g;
+  EXPECT_TRUE(Has(g,
+                  "    precise vec4 rav = fma(ra, vec4(0.003921509), ra * 5.983839e-08);\n"
+                  "    R0 = rav;\n"))
+      << g;
+  // Values where codes have ties (_bias, _d2), and everywhere without the analysis.
+  const std::string bias = Glsl("ps.1.1\nmul r0, v0_bias, v1\nadd_d2 r0, r0, v1\n", "fixed8");
+  EXPECT_FALSE(Has(bias, "on codes")) << bias;
+  EXPECT_FALSE(Has(bias, "QR0")) << bias;
+  EXPECT_FALSE(Has(Glsl(shader, "fixed8", false), "QR0"));
+  EXPECT_FALSE(Has(Glsl(shader, "fixed12"), "QR0"));
 }
 
 TEST(Writer, CoissuedHalvesReadBeforeEitherWrites) {
@@ -134,7 +170,7 @@ TEST(Writer, CoissuedCndQuirkOnlyInQuirkProfiles) {
       "ps.1.1\nmov r0, v0\nmov r1.a, r0.a\n+cnd r1.rgb, r0.a, v0, v1\nmov r0, r1\n";
   // fixed8 enables quirk_coissued_cnd_selects_src1: the colour cnd becomes a copy of src1.
   const std::string quirk = Glsl(text, "fixed8");
-  EXPECT_TRUE(Has(quirk, "precise vec4 rb = V0;")) << quirk;
+  EXPECT_TRUE(Has(quirk, "precise vec4 rb = QV0;")) << quirk;  // on codes
   EXPECT_FALSE(Has(quirk, "greaterThan")) << quirk;
   const std::string plain = Glsl(text, "float");
   EXPECT_TRUE(Has(plain, "precise vec4 rb = mix(V1, V0, greaterThan(R0.wwww, vec4(0.5)));"))

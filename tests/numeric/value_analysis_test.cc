@@ -186,6 +186,31 @@ TEST(ValueAnalysisTest, HandDerivedPlansInFixed8) {
             (P{true, true}));
 }
 
+// Which side of the clamp a write needs, and which writes run on codes (code_domain.h), with
+// r1 = v0 in [0, 1] and r2 = c0 in [-1, 1].
+TEST(ValueAnalysisTest, HandDerivedClampSidesAndCodesInFixed8) {
+  const NumericModel m = Model("fixed8", 11);
+  auto sides = [&](const ir::Instruction& i) {
+    const StorePlan p = Only(i, m);
+    return std::array{p.clamp, p.clamp_below, p.clamp_above, p.codes};
+  };
+  using A = std::array<bool, 4>;
+  // r1 + r1 in [0, 2]: only the upper bound; r2 - r1 in [-2, 1]: only the lower.
+  EXPECT_EQ(sides(Inst(Opcode::kAdd, 0, {Src(RegFile::kTemp, 1), Src(RegFile::kTemp, 1)})),
+            (A{true, false, true, true}));
+  EXPECT_EQ(sides(Inst(Opcode::kSub, 0, {Src(RegFile::kTemp, 2), Src(RegFile::kTemp, 1)})),
+            (A{true, true, false, true}));
+  // A product within the range: no clamp, on codes.
+  EXPECT_EQ(sides(Inst(Opcode::kMul, 0, {Src(RegFile::kTemp, 1), Src(RegFile::kTemp, 2)})),
+            (A{false, false, false, true}));
+  // _bias makes halves of codes, _d2 too: on values.
+  EXPECT_FALSE(sides(Inst(Opcode::kMov, 0, {Src(RegFile::kTemp, 1, ir::SrcMod::kBias)}))[3]);
+  EXPECT_FALSE(sides(Inst(Opcode::kMov, 0, {Src(RegFile::kTemp, 2)}, -1))[3]);
+  // No code domain in fixed12 (an even scale).
+  EXPECT_FALSE(
+      Only(Inst(Opcode::kMov, 0, {Src(RegFile::kTemp, 1)}), Model("fixed12", 14), 4).codes);
+}
+
 // fixed12's step 1/4096 over [-1, 1] (exact): sums, differences and the modifiers of grid
 // values stay on the grid; products do not.
 TEST(ValueAnalysisTest, HandDerivedPlansWithAPowerOfTwoStep) {

@@ -144,8 +144,9 @@ void TileExecutor::Load(size_t first, int n) {
     if (!(used_v & (1u << i))) continue;
     const PixelInput& input = in.colors[i];
     const tiled::GradientTable* g = plan_.inputs.colors[i] ? &*plan_.inputs.colors[i] : nullptr;
-    if (tiled::LoadGradientTile(plan_.color_gradient, plan_.quantize, input, g, in.width, first, n,
-                                v_[i].c))
+    const auto& finished = plan_.finished_colors[i];
+    if (tiled::LoadGradientTile(plan_.color_gradient, plan_.quantize, input, g,
+                                finished ? &*finished : nullptr, in.width, first, n, v_[i].c))
       continue;
     if (!tiled::LoadInput(*plan_.k, input, g, in.width, first, n, v_[i].c)) {
       if (plan_.written_v & (1u << i))

@@ -1,6 +1,9 @@
 #include "runtime/interpreter/tiled_inputs.h"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <cstring>
 
 namespace ps1x::interp::tiled {
 
@@ -71,13 +74,57 @@ bool LoadInput(const KernelTable& k, const PixelInput& in, const GradientTable* 
   return true;
 }
 
+namespace {
+
+bool AllSame(const std::vector<float>& v) {
+  for (float x : v)
+    if (std::bit_cast<uint32_t>(x) != std::bit_cast<uint32_t>(v[0])) return false;
+  return true;
+}
+
+// `v` extended with its last value to a whole number of tiles.
+std::vector<float> PaddedToTiles(const std::vector<float>& v) {
+  std::vector<float> p = v;
+  p.resize((v.size() + kTile - 1) / kTile * kTile, v.back());
+  return p;
+}
+
+}  // namespace
+
+FinishedGradient FinishGradient(const KernelTable& k, int q, const FinishParams& p,
+                                const GradientTable& t) {
+  FinishedGradient f;
+  for (int c = 0; c < 4; ++c) {
+    if (t.col[c].empty() || t.row[c].empty()) continue;
+    if (AllSame(t.col[c])) {
+      const std::vector<float> row = PaddedToTiles(t.row[c]);
+      f.by_row[c].resize(row.size());
+      for (size_t y = 0; y < row.size(); y += kTile)
+        k.gradient_color_rows[q](t.col[c][0], &row[y], &f.by_row[c][y], p);
+    } else if (AllSame(t.row[c])) {
+      const std::vector<float> col = PaddedToTiles(t.col[c]);
+      f.by_col[c].resize(col.size());
+      for (size_t x = 0; x < col.size(); x += kTile)
+        k.gradient_color[q](&col[x], t.row[c][0], &f.by_col[c][x], p);
+    }
+  }
+  return f;
+}
+
 bool LoadGradientTile(GradientFinishKernel f, const FinishParams& p, const PixelInput& in,
-                      const GradientTable* table, int width, size_t first, int n,
-                      float* const* dst) {
+                      const GradientTable* table, const FinishedGradient* finished, int width,
+                      size_t first, int n, float* const* dst) {
   if (!f || !in.pixels.empty() || !in.gradient || !table || n != kTile) return false;
   const size_t w = size_t(width), y = first / w, x = first % w;
   if (x + kTile > w) return false;
-  for (int c = 0; c < 4; ++c) f(&table->col[c][x], table->row[c][y], dst[c], p);
+  for (int c = 0; c < 4; ++c) {
+    if (finished && !finished->by_row[c].empty())
+      std::fill_n(dst[c], kTile, finished->by_row[c][y]);
+    else if (finished && !finished->by_col[c].empty())
+      std::memcpy(dst[c], &finished->by_col[c][x], sizeof(float) * kTile);
+    else
+      f(&table->col[c][x], table->row[c][y], dst[c], p);
+  }
   return true;
 }
 

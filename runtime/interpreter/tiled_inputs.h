@@ -39,11 +39,26 @@ TileInputs MakeTileInputs(const Inputs& in);
 bool LoadInput(const KernelTable& k, const PixelInput& in, const GradientTable* table, int width,
                size_t first, int n, float* const* dst);
 
+/// A colour input's gradient with its load (_sat, quantization: kernel gradient_color[q] of a
+/// KernelTable) applied ahead along one axis, per channel where the other axis's term is the
+/// same float everywhere: by_row[c][y] = finish(col[c][0] + row[c][y]) where every col[c][x]
+/// is col[c][0] (bit for bit), else by_col[c][x] = finish(col[c][x] + row[c][0]) where every
+/// row[c][y] is row[c][0]; both empty for a channel that varies along both axes. The values
+/// come from the same kernels as the per-tile ones, on the same terms.
+struct FinishedGradient {
+  std::array<std::vector<float>, 4> by_col;
+  std::array<std::vector<float>, 4> by_row;
+};
+
+FinishedGradient FinishGradient(const KernelTable& k, int q, const FinishParams& p,
+                                const GradientTable& t);
+
 /// LoadInput followed by `f` over each channel, for an input given as a gradient (no pixel
 /// array) over a full tile that lies in one row: the gradient's kernel and `f` in one pass
-/// (GradientFinishKernel). Returns false, writing nothing, for any other input or tile.
+/// (GradientFinishKernel), or the values of `finished` (FinishGradient for `f`; may be null)
+/// where it has them. Returns false, writing nothing, for any other input or tile.
 bool LoadGradientTile(GradientFinishKernel f, const FinishParams& p, const PixelInput& in,
-                      const GradientTable* table, int width, size_t first, int n,
-                      float* const* dst);
+                      const GradientTable* table, const FinishedGradient* finished, int width,
+                      size_t first, int n, float* const* dst);
 
 }  // namespace ps1x::interp::tiled

@@ -80,6 +80,8 @@ using GradientKernel = void (*)(const float* col, float row, float* out);
 /// GradientKernel followed by a FinishKernel, in one pass.
 using GradientFinishKernel = void (*)(const float* col, float row, float* out,
                                       const FinishParams& p);
+/// GradientFinishKernel with the terms' roles swapped: out[i] = finish(col + row[i]).
+using GradientRowsKernel = void (*)(float col, const float* row, float* out, const FinishParams& p);
 /// out[i] = sem::SampleCoordinate(in[i]) over a tile (tiled_fetch.h).
 using CoordinateKernel = void (*)(const float* in, float* out);
 /// OutputKernel for a full tile and all four channels, written as Float4 values (unless
@@ -104,6 +106,7 @@ struct KernelTable {
   // A colour input's load (semantics.h: _sat, then the quantization) fused into the gradient
   // kernel: [0] without quantization, [1] with kEvenBounded.
   GradientFinishKernel gradient_color[2];
+  GradientRowsKernel gradient_color_rows[2];
   OutputTileKernel output_tile;
 };
 

@@ -156,6 +156,14 @@ PS1X_KERNEL_ATTR void GradientColorTile(const float* __restrict col, float row,
   for (int i = 0; i < kTile; ++i) out[i] = FinishValue<false, true, false, Q>(col[i] + row, p);
 }
 
+// GradientColorTile along a column: one col term, a tile of row terms (the same sum col + row).
+template <int Q>
+PS1X_KERNEL_ATTR void GradientColorRows(float col, const float* __restrict row,
+                                        float* __restrict out, const FinishParams& params) {
+  const FinishParams p = params;
+  for (int i = 0; i < kTile; ++i) out[i] = FinishValue<false, true, false, Q>(col + row[i], p);
+}
+
 // The output of a full tile straight into the image's arrays: r0 (or the clear colour where
 // discarded) as Float4 values and as UNORM8 codes. Each channel is first computed into
 // arrays of its own (unit-stride loops that vectorize), then one pass per array interleaves
@@ -304,6 +312,8 @@ KernelTable MakeTable() {
   t.sample_coordinates = &SampleCoordinateTile;
   t.gradient_color[0] = &GradientColorTile<0>;
   t.gradient_color[1] = &GradientColorTile<kEvenBounded>;
+  t.gradient_color_rows[0] = &GradientColorRows<0>;
+  t.gradient_color_rows[1] = &GradientColorRows<kEvenBounded>;
   t.output_tile = &OutputTile;
   return t;
 }

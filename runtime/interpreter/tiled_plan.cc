@@ -148,6 +148,10 @@ Plan MakePlan(const Prepared& prep, const KernelTable& k) {
     plan.fetch_quantize = k.finish[0][0][0][q];
   plan.texcoord_quantize = m.quantize_texcoords && m.quantizes();
   plan.inputs = tiled::MakeTileInputs(*prep.inputs);
+  for (int i = 0; i < kNumColors; ++i)
+    if (plan.color_gradient && plan.inputs.colors[i])
+      plan.finished_colors[i] =
+          FinishGradient(k, color_q != 0, plan.quantize, *plan.inputs.colors[i]);
   const auto& insts = prep.program->instructions;
   for (size_t i = 0; i < insts.size(); ++i) {
     const ir::Instruction& inst = insts[i];

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "frontend/ir/program.h"
@@ -53,6 +54,8 @@ struct Plan {
   bool texcoord_quantize = false;
   bool any_texture = false;
   tiled::TileInputs inputs;  // the gradient inputs' tables
+  // The colour gradients finished ahead along an axis (where color_gradient is set).
+  std::array<std::optional<FinishedGradient>, kNumColors> finished_colors;
 };
 
 /// Plans `prep`'s program for the kernels of `k`.

@@ -63,6 +63,15 @@ TEST(InterpInputs, GradientGivesTheValuesOfItsPixelArray) {
         g[i].bottom_left = RandomCorner(rng, -r, r);
         g[i].gradient = true;
       }
+      // Channels of the colours that vary along one axis only, or not at all (the tiled
+      // executor finishes those ahead): channel ch of colour i varies along x and y (mode 0),
+      // x only (1), y only (2) or neither (3), for mode (ch + i) % 4.
+      for (int i = 0; i < 2; ++i)
+        for (int ch = 0; ch < 4; ++ch) {
+          const int mode = (ch + i) % 4;
+          if (mode == 1 || mode == 3) g[i].bottom_left[ch] = g[i].top_left[ch];
+          if (mode == 2 || mode == 3) g[i].top_right[ch] = g[i].top_left[ch];
+        }
       std::vector<Float4> pixels[5];
       Inputs array, gradient;
       PixelInput* array_in[5] = {&array.colors[0], &array.colors[1], &array.texcoords[0],

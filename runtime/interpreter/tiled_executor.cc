@@ -161,17 +161,17 @@ void TileExecutor::Load(size_t first, int n) {
     if (plan_.tc_used & (1u << i))
       tiled::LoadInput(*plan_.k, in.texcoords[i], g ? &*g : nullptr, in.width, first, n, tc_[i].c);
   }
-  const uint8_t used_t = plan_.used[size_t(RegFile::kTexture)];
+  const uint8_t start_t = plan_.starts[size_t(RegFile::kTexture)];
   for (int i = 0; i < 6; ++i)
-    if (used_t & (1u << i))
+    if (start_t & (1u << i))
       for (int ch = 0; ch < 4; ++ch) std::memcpy(t_[i].c[ch], tc_[i].c[ch], sizeof(float) * kTile);
-  const uint8_t used_r = plan_.used[size_t(RegFile::kTemp)];
+  const uint8_t start_r = plan_.starts[size_t(RegFile::kTemp)];
   for (int i = 0; i < 6; ++i)
-    if (used_r & (1u << i))
+    if (start_r & (1u << i))
       for (int ch = 0; ch < 4; ++ch) std::memset(r_[i].c[ch], 0, sizeof(float) * kTile);
   if (plan_.any_texture) std::memset(pad_, 0, sizeof(pad_));
   std::memset(discarded_, 0, sizeof(discarded_));
-  std::memset(depth_, 0, sizeof(depth_));
+  if (prep_.writes_depth) std::memset(depth_, 0, sizeof(depth_));
 }
 
 void TileExecutor::Arith(const Step& st, Vec& res) {

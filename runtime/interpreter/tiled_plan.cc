@@ -133,6 +133,52 @@ Step PlanStep(const Prepared& prep, const KernelTable& k, Plan* plan, const ir::
   return st;
 }
 
+// Whether a texture step writes its destination (TileExecutor::Texture).
+bool TextureWrites(Opcode op) {
+  return op != Opcode::kTexkill && op != Opcode::kTexm3x2pad && op != Opcode::kTexm3x3pad &&
+         op != Opcode::kTexm3x2depth && op != Opcode::kTexdepth;
+}
+
+// Plan::starts: a register needs its starting value unless the first instruction (or
+// co-issued pair) that names it writes all four of its channels and reads none of it; a
+// texture step that does not write its destination counts as reading it.
+void PlanStarts(Plan* plan) {
+  std::array<uint8_t, 4> decided{};
+  const std::vector<Step>& steps = plan->steps;
+  for (size_t i = 0; i < steps.size();) {
+    const size_t end = steps[i].pair_first ? i + 2 : i + 1;
+    std::array<uint8_t, 4> read{};
+    uint8_t written[4][8] = {};
+    auto mark = [](std::array<uint8_t, 4>& bits, const ir::Register& r) {
+      if (r.index < 8) bits[size_t(r.file)] |= uint8_t(1u << r.index);
+    };
+    for (size_t j = i; j < end; ++j) {
+      const Step& st = steps[j];
+      const ir::Instruction& inst = *st.inst;
+      for (int s = 0; s < inst.num_src; ++s)
+        if (st.kind == Kind::kTexture || st.src[s].channels) mark(read, st.src[s].reg);
+      if (st.kind != Kind::kTexture || TextureWrites(inst.op)) {
+        if (inst.dst.reg.index < 8)
+          written[size_t(inst.dst.reg.file)][inst.dst.reg.index] |= inst.dst.mask;
+      } else {
+        mark(read, inst.dst.reg);
+      }
+    }
+    for (RegFile f : {RegFile::kTemp, RegFile::kTexture})
+      for (int r = 0; r < 8; ++r) {
+        const uint8_t bit = uint8_t(1u << r);
+        const uint8_t w = written[size_t(f)][r];
+        if ((decided[size_t(f)] & bit) || (!(read[size_t(f)] & bit) && !w)) continue;
+        decided[size_t(f)] |= bit;
+        if ((read[size_t(f)] & bit) || w != 0xF) plan->starts[size_t(f)] |= bit;
+      }
+    i = end;
+  }
+  // A register named nowhere in the steps (none, as `used` comes from them) keeps its start.
+  for (RegFile f : {RegFile::kTemp, RegFile::kTexture})
+    plan->starts[size_t(f)] |= plan->used[size_t(f)] & uint8_t(~decided[size_t(f)]);
+}
+
 }  // namespace
 
 Plan MakePlan(const Prepared& prep, const KernelTable& k) {
@@ -175,6 +221,7 @@ Plan MakePlan(const Prepared& prep, const KernelTable& k) {
   }
   // Every TC(i) behind a t# the program names is loaded, and t# starts as TC(i).
   plan.tc_used |= plan.used[size_t(RegFile::kTexture)];
+  PlanStarts(&plan);
   return plan;
 }
 

@@ -45,8 +45,11 @@ struct Plan {
   const KernelTable* k = nullptr;
   std::vector<Step> steps;
   std::array<uint8_t, 4> used{};  // per RegFile, bit i: register i is referenced
-  uint8_t tc_used = 0;            // TC(i) sets the program reads
-  uint8_t written_v = 0;          // v# registers some instruction writes
+  // Per RegFile (r# and t#), bit i: a step may read register i's starting value (r#: 0, t#:
+  // its coordinates), which each tile then loads.
+  std::array<uint8_t, 4> starts{};
+  uint8_t tc_used = 0;    // TC(i) sets the program reads
+  uint8_t written_v = 0;  // v# registers some instruction writes
   FinishKernel load_color = nullptr;
   GradientFinishKernel color_gradient = nullptr;  // load_color fused, where there is one
   FinishKernel fetch_quantize = nullptr;          // null: fetches are not quantized

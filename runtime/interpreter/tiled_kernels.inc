@@ -165,55 +165,40 @@ PS1X_KERNEL_ATTR void GradientColorRows(float col, const float* __restrict row,
 }
 
 // The output of a full tile straight into the image's arrays: r0 (or the clear colour where
-// discarded) as Float4 values and as UNORM8 codes. Each channel is first computed into
-// arrays of its own (unit-stride loops that vectorize), then one pass per array interleaves
-// the four channels by pixel with contiguous stores (the codes as one 32-bit word a pixel).
-// Color: write the Float4 values; Discards: some lane of the tile is discarded (without one,
-// the values are r0's own arrays and no clear-colour select runs).
+// discarded) as Float4 values and as UNORM8 codes, in one pass over the pixels that reads the
+// four channel arrays and stores each pixel's values and codes contiguously. Color: write the Float4 values; Discards: some lane of the tile is discarded (without one,
+// the values are r0's own arrays and no clear-colour select runs). The codes of a pixel are
+// computed as 32-bit lanes and stored as one word (the byte of channel ch at offset ch).
 template <bool Color, bool Discards>
 PS1X_KERNEL_ATTR void OutputTileOf(const float* const* r0, const uint8_t* __restrict discarded,
                                    const float* clear, float* __restrict color,
                                    uint8_t* __restrict code) {
-  alignas(64) float v[Discards && Color ? 4 : 1][kTile];
-  alignas(64) uint8_t q[4][kTile];
-  const float* values[4] = {r0[0], r0[1], r0[2], r0[3]};
-  for (int ch = 0; ch < 4; ++ch) {
-    const float* __restrict x = r0[ch];
-    uint8_t* __restrict qc = q[ch];
-    if constexpr (!Discards) {
-      for (int i = 0; i < kTile; ++i) qc[i] = Unorm8(x[i]);
-    } else {
-      const float c = clear[ch];
-      float* __restrict vc = v[Color ? ch : 0];
-      for (int i = 0; i < kTile; ++i) {
-        const float f = discarded[i] ? c : x[i];
-        if constexpr (Color) vc[i] = f;
-        qc[i] = Unorm8(f);
-      }
-      if constexpr (Color) values[ch] = vc;
+  const float* __restrict x0 = r0[0];
+  const float* __restrict x1 = r0[1];
+  const float* __restrict x2 = r0[2];
+  const float* __restrict x3 = r0[3];
+  const float c0 = clear[0], c1 = clear[1], c2 = clear[2], c3 = clear[3];
+  constexpr bool kLittle = std::endian::native == std::endian::little;
+  constexpr int kS0 = kLittle ? 0 : 24, kS1 = kLittle ? 8 : 16, kS2 = kLittle ? 16 : 8,
+                kS3 = kLittle ? 24 : 0;
+  for (int i = 0; i < kTile; ++i) {
+    float f0 = x0[i], f1 = x1[i], f2 = x2[i], f3 = x3[i];
+    if constexpr (Discards) {
+      const bool d = discarded[i] != 0;
+      f0 = d ? c0 : f0;
+      f1 = d ? c1 : f1;
+      f2 = d ? c2 : f2;
+      f3 = d ? c3 : f3;
     }
-  }
-  if constexpr (Color) {
-    const float* __restrict v0 = values[0];
-    const float* __restrict v1 = values[1];
-    const float* __restrict v2 = values[2];
-    const float* __restrict v3 = values[3];
-    for (int i = 0; i < kTile; ++i) {
-      color[4 * i] = v0[i];
-      color[4 * i + 1] = v1[i];
-      color[4 * i + 2] = v2[i];
-      color[4 * i + 3] = v3[i];
+    if constexpr (Color) {
+      color[4 * i] = f0;
+      color[4 * i + 1] = f1;
+      color[4 * i + 2] = f2;
+      color[4 * i + 3] = f3;
     }
-  }
-  if constexpr (std::endian::native == std::endian::little) {
-    for (int i = 0; i < kTile; ++i) {
-      const uint32_t word = uint32_t(q[0][i]) | uint32_t(q[1][i]) << 8 |
-                            uint32_t(q[2][i]) << 16 | uint32_t(q[3][i]) << 24;
-      std::memcpy(code + 4 * i, &word, sizeof(word));
-    }
-  } else {
-    for (int i = 0; i < kTile; ++i)
-      for (int ch = 0; ch < 4; ++ch) code[4 * i + ch] = q[ch][i];
+    const uint32_t word = uint32_t(Unorm8(f0)) << kS0 | uint32_t(Unorm8(f1)) << kS1 |
+                          uint32_t(Unorm8(f2)) << kS2 | uint32_t(Unorm8(f3)) << kS3;
+    std::memcpy(code + 4 * i, &word, sizeof(word));
   }
 }
 

@@ -457,6 +457,15 @@ void TileExecutor::Texture(const Step& step, int n) {
       const SrcMod mod = inst.num_src > 0 ? inst.src[0].mod : SrcMod::kNone;
       const bool direct = inst.op == Opcode::kTexld && mod == SrcMod::kNone;
       if (direct) tiled::SampleCoordinates(*plan_.k, s.c, coord_.c);
+      if (inst.op == Opcode::kTexcrd && mod != SrcMod::kDz && mod != SrcMod::kDw) {
+        // The source's channels become the result (the scratch arrays change hands), each
+        // quantized as a texture coordinate over the whole tile.
+        for (int ch = 0; ch < 4; ++ch) {
+          std::swap(res.c[ch], src_[0].c[ch]);
+          if (plan_.texcoord_kernel) plan_.texcoord_kernel(res.c[ch], plan_.quantize);
+        }
+        break;
+      }
       for (int i = 0; i < n && !direct; ++i) {
         src_at(i, v);
         if (mod == SrcMod::kDz) sem::ProjectiveDivide(v, v[2]);

@@ -193,6 +193,8 @@ Plan MakePlan(const Prepared& prep, const KernelTable& k) {
   if (int q = QuantizerOf(m, m.quantize_texture_fetches); q != 0)
     plan.fetch_quantize = k.finish[0][0][0][q];
   plan.texcoord_quantize = m.quantize_texcoords && m.quantizes();
+  if (plan.texcoord_quantize)
+    plan.texcoord_kernel = k.finish[0][0][0][QuantizerOf(m, m.quantize_texcoords)];
   plan.inputs = tiled::MakeTileInputs(*prep.inputs);
   for (int i = 0; i < kNumColors; ++i)
     if (plan.color_gradient && plan.inputs.colors[i])

@@ -55,6 +55,7 @@ struct Plan {
   FinishKernel fetch_quantize = nullptr;          // null: fetches are not quantized
   FinishParams quantize;                          // the model's Quantize (and range)
   bool texcoord_quantize = false;
+  FinishKernel texcoord_kernel = nullptr;  // the texcoord quantization, where there is one
   bool any_texture = false;
   tiled::TileInputs inputs;  // the gradient inputs' tables
   // The colour gradients finished ahead along an axis (where color_gradient is set).

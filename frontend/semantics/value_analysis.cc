@@ -181,13 +181,44 @@ class Analysis {
     return ModifiedFacts(Raw(s, channel), s.mod, m_, grid_);
   }
 
+  // A texture instruction whose result is a quantized fetch or texture coordinate (semantics.h
+  // Fetched, TexcoordValue: Dequantize(Round(x * S)), a grid value or +-inf/NaN) keeps only its
+  // clamp: the range's bounds are grid values, so the clamped result is one and the Store's
+  // quantization returns it unchanged. The others keep the whole Store.
+  StorePlan TexturePlan(Opcode op, StorePlan full) const {
+    bool quantized = false;
+    switch (op) {
+      case Opcode::kTex:
+      case Opcode::kTexbem:
+      case Opcode::kTexreg2ar:
+      case Opcode::kTexreg2gb:
+      case Opcode::kTexreg2rgb:
+      case Opcode::kTexm3x2tex:
+      case Opcode::kTexm3x3tex:
+      case Opcode::kTexm3x3spec:
+      case Opcode::kTexm3x3vspec:
+      case Opcode::kTexdp3tex:
+      case Opcode::kTexld:
+        quantized = m_.quantize_texture_fetches;
+        break;
+      case Opcode::kTexcoord:
+      case Opcode::kTexcrd:
+        quantized = m_.quantize_texcoords;
+        break;
+      default:
+        break;
+    }
+    if (quantized && m_.quantizes() && m_.clamp_range && grid_.fixed_point) full.quantize = false;
+    return full;
+  }
+
   StorePlan Plan(const ir::Instruction& inst, Reg* result) {
     const bool quantize = m_.quantize_register_writes && m_.quantizes();
     const StorePlan full{m_.clamp_range, quantize};
     result->fill(ValueFacts::Unknown());
     if (!inst.has_dst || inst.op == Opcode::kNop)
       return StorePlan{false, false, false, false, false};
-    if (ir::IsTexture(inst.op)) return full;
+    if (ir::IsTexture(inst.op)) return TexturePlan(inst.op, full);
     ValueFacts src[3][4], raw[3][4];
     for (int s = 0; s < inst.num_src && s < 3; ++s)
       for (int c = 0; c < 4; ++c) {

@@ -14,7 +14,8 @@
 // NaN (the clamp returns such a value unchanged); its quantization is dropped when the
 // clamped value is on the grid (Quantize returns a grid value unchanged, GridFacts). Only -0 and +0
 // may then differ, which no output shows (semantics.h: -0 is never visible). What the analysis
-// cannot bound stays unknown and keeps the whole Store; texture instructions always keep it.
+// cannot bound stays unknown and keeps the whole Store; texture instructions keep it, except the
+// quantization of a fetch or texture coordinate the model already quantized.
 #pragma once
 
 #include <array>
@@ -80,7 +81,9 @@ struct StorePlan {
 
 /// One StorePlan per instruction of `program` (index = instruction index), for a program that
 /// ir::Verify accepts at kExecutable. Instructions that write nothing, and every step the
-/// model does not enable, get false. Texture instructions keep every enabled step.
+/// model does not enable, get false. Texture instructions keep every enabled step, except
+/// the quantization of a result the model quantized as it was fetched (or as a texcoord/texcrd
+/// value) when the range clamp makes it a grid value.
 std::vector<StorePlan> PlanStores(const ir::Program& program, const NumericModel& model);
 
 /// PlanStores and EndsOnOutputGrid from one walk over the program (what the GLSL writer needs).

@@ -65,7 +65,8 @@ void main() {
   {
     precise vec4 c = ps1x_tc0;
     precise vec4 r = ps1x_quantize(textureLod(ps1x_s0, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).xy, 0.0));
-    r = ps1x_store(r);
+    // no quantization: on the grid
+    r = ps1x_range(r);
     T0 = r;
   }
   // texbeml t1, t0

@@ -34,6 +34,11 @@ vec4 ps1x_quantize_r(vec4 x) {
   precise vec4 q = fma(r, vec4(0.003921509), r * 5.983839e-08);
   return q;
 }
+// RangeClamp(x): a register write whose value is on the grid
+vec4 ps1x_range(vec4 x) {
+  precise vec4 c = min(max(x, vec4(-1.0)), vec4(1.0));
+  return c;
+}
 // Store(x): every register write, clamped to [-1.0, 1.0], then quantized
 vec4 ps1x_store(vec4 x) {
   precise vec4 c = min(max(x, vec4(-1.0)), vec4(1.0));
@@ -65,7 +70,8 @@ void main() {
   {
     precise vec4 c = ps1x_tc0;
     precise vec4 r = ps1x_quantize(textureLod(ps1x_s0, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).xy, 0.0));
-    r = ps1x_store(r);
+    // no quantization: on the grid
+    r = ps1x_range(r);
     T0 = r;
     QT0 = roundEven(r * 255.0);
   }
@@ -73,7 +79,8 @@ void main() {
   {
     precise vec4 c = ps1x_tc1;
     precise vec4 r = ps1x_quantize(textureLod(ps1x_s1, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).xy, 0.0));
-    r = ps1x_store(r);
+    // no quantization: on the grid
+    r = ps1x_range(r);
     T1 = r;
     QT1 = roundEven(r * 255.0);
   }

@@ -30,19 +30,10 @@ vec4 ps1x_quantize(vec4 x) {
   precise vec4 q = (r * 0.003921509) + (r * 5.983839e-08);
   return q;
 }
-// Quantize(x) for x within the register range, round half to even. r * hi (hi = 0.003921509) is exact
-// for every code r, so fma(r, hi, r * lo) = (r * hi) + (r * lo), fused or not
-vec4 ps1x_quantize_r(vec4 x) {
-  precise vec4 v = x * 255.0;
-  precise vec4 r = roundEven(v);
-  precise vec4 q = fma(r, vec4(0.003921509), r * 5.983839e-08);
-  return q;
-}
-// Store(x): every register write, clamped to [-1.0, 1.0], then quantized
-vec4 ps1x_store(vec4 x) {
+// RangeClamp(x): a register write whose value is on the grid
+vec4 ps1x_range(vec4 x) {
   precise vec4 c = min(max(x, vec4(-1.0)), vec4(1.0));
-  precise vec4 q = ps1x_quantize_r(c);
-  return q;
+  return c;
 }
 
 void main() {
@@ -57,7 +48,8 @@ void main() {
   {
     precise vec4 c = ps1x_tc0;
     precise vec4 r = ps1x_quantize(textureLod(ps1x_s0, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).xy, 0.0));
-    r = ps1x_store(r);
+    // no quantization: on the grid
+    r = ps1x_range(r);
     T0 = r;
     QT0 = roundEven(r * 255.0);
   }
@@ -68,7 +60,8 @@ void main() {
     precise vec4 m = ps1x_u.bumpenv[1];
     precise vec4 b = vec4(c.x + ((m.x * s.x) + (m.z * s.y)), c.y + ((m.y * s.x) + (m.w * s.y)), 0.0, 1.0);
     precise vec4 r = ps1x_quantize(textureLod(ps1x_s1, mix(b, vec4(0.0), lessThan(abs(b), vec4(1.1754944e-38))).xy, 0.0));
-    r = ps1x_store(r);
+    // no quantization: on the grid
+    r = ps1x_range(r);
     T1 = r;
     QT1 = roundEven(r * 255.0);
   }

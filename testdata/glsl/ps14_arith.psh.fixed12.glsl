@@ -52,14 +52,16 @@ void main() {
   {
     precise vec4 v = ps1x_tc0;
     precise vec4 r = ps1x_quantize(textureLod(ps1x_s0, mix(v, vec4(0.0), lessThan(abs(v), vec4(1.1754944e-38))).xy, 0.0));
-    r = ps1x_store(r);
+    // no quantization: on the grid
+    r = ps1x_range(r);
     R0 = r;
   }
   // texcrd r1.rgb, t1
   {
     precise vec4 v = ps1x_tc1;
     precise vec4 r = ps1x_quantize(v);
-    r = ps1x_store(r);
+    // no quantization: on the grid
+    r = ps1x_range(r);
     R1.xyz = r.xyz;
   }
   // cnd r2, c0, r0, v0

@@ -26,11 +26,10 @@ vec4 ps1x_quantize(vec4 x) {
   precise vec4 q = r * 0.00024414062;
   return q;
 }
-// Store(x): every register write, clamped to [-8.0, 7.999756], then quantized
-vec4 ps1x_store(vec4 x) {
+// RangeClamp(x): a register write whose value is on the grid
+vec4 ps1x_range(vec4 x) {
   precise vec4 c = min(max(x, vec4(-8.0)), vec4(7.999756));
-  precise vec4 q = ps1x_quantize(c);
-  return q;
+  return c;
 }
 // v#: saturated, then quantized
 vec4 ps1x_color(vec4 x) {
@@ -49,14 +48,16 @@ void main() {
   {
     precise vec4 v = ps1x_tc0;
     precise vec4 r = ps1x_quantize(v);
-    r = ps1x_store(r);
+    // no quantization: on the grid
+    r = ps1x_range(r);
     R5.xyz = r.xyz;
   }
   // texcrd r1.rgb, t1
   {
     precise vec4 v = ps1x_tc1;
     precise vec4 r = ps1x_quantize(v);
-    r = ps1x_store(r);
+    // no quantization: on the grid
+    r = ps1x_range(r);
     R1.xyz = r.xyz;
   }
   // texkill r1

@@ -26,19 +26,10 @@ vec4 ps1x_quantize(vec4 x) {
   precise vec4 q = (r * 0.003921509) + (r * 5.983839e-08);
   return q;
 }
-// Quantize(x) for x within the register range, round half to even. r * hi (hi = 0.003921509) is exact
-// for every code r, so fma(r, hi, r * lo) = (r * hi) + (r * lo), fused or not
-vec4 ps1x_quantize_r(vec4 x) {
-  precise vec4 v = x * 255.0;
-  precise vec4 r = roundEven(v);
-  precise vec4 q = fma(r, vec4(0.003921509), r * 5.983839e-08);
-  return q;
-}
-// Store(x): every register write, clamped to [-1.0, 1.0], then quantized
-vec4 ps1x_store(vec4 x) {
+// RangeClamp(x): a register write whose value is on the grid
+vec4 ps1x_range(vec4 x) {
   precise vec4 c = min(max(x, vec4(-1.0)), vec4(1.0));
-  precise vec4 q = ps1x_quantize_r(c);
-  return q;
+  return c;
 }
 
 void main() {
@@ -56,7 +47,8 @@ void main() {
   {
     precise vec4 v = ps1x_tc0;
     precise vec4 r = ps1x_quantize(v);
-    r = ps1x_store(r);
+    // no quantization: on the grid
+    r = ps1x_range(r);
     R5.xyz = r.xyz;
     QR5.xyz = roundEven(r * 255.0).xyz;
   }
@@ -64,7 +56,8 @@ void main() {
   {
     precise vec4 v = ps1x_tc1;
     precise vec4 r = ps1x_quantize(v);
-    r = ps1x_store(r);
+    // no quantization: on the grid
+    r = ps1x_range(r);
     R1.xyz = r.xyz;
     QR1.xyz = roundEven(r * 255.0).xyz;
   }

@@ -32,6 +32,11 @@ vec4 ps1x_quantize(vec4 x) {
   precise vec4 q = r * 0.00024414062;
   return q;
 }
+// RangeClamp(x): a register write whose value is on the grid
+vec4 ps1x_range(vec4 x) {
+  precise vec4 c = min(max(x, vec4(-8.0)), vec4(7.999756));
+  return c;
+}
 // Store(x): every register write, clamped to [-8.0, 7.999756], then quantized
 vec4 ps1x_store(vec4 x) {
   precise vec4 c = min(max(x, vec4(-8.0)), vec4(7.999756));
@@ -57,21 +62,24 @@ void main() {
   {
     precise vec4 v = ps1x_tc1;
     precise vec4 r = ps1x_quantize(textureLod(ps1x_s1, mix(v, vec4(0.0), lessThan(abs(v), vec4(1.1754944e-38))).xy, 0.0));
-    r = ps1x_store(r);
+    // no quantization: on the grid
+    r = ps1x_range(r);
     R1 = r;
   }
   // texcrd r2.rgb, t0
   {
     precise vec4 v = ps1x_tc0;
     precise vec4 r = ps1x_quantize(v);
-    r = ps1x_store(r);
+    // no quantization: on the grid
+    r = ps1x_range(r);
     R2.xyz = r.xyz;
   }
   // texcrd r4.rgb, t2.xyw
   {
     precise vec4 v = ps1x_tc2.xyww;
     precise vec4 r = ps1x_quantize(v);
-    r = ps1x_store(r);
+    // no quantization: on the grid
+    r = ps1x_range(r);
     R4.xyz = r.xyz;
   }
   // bem r2.rg, r2, r1
@@ -93,7 +101,8 @@ void main() {
   {
     precise vec4 v = R2;
     precise vec4 r = ps1x_quantize(textureLod(ps1x_s0, mix(v, vec4(0.0), lessThan(abs(v), vec4(1.1754944e-38))).xy, 0.0));
-    r = ps1x_store(r);
+    // no quantization: on the grid
+    r = ps1x_range(r);
     R0 = r;
   }
   // texld r4, r4_dz.xyz
@@ -102,7 +111,8 @@ void main() {
     precise float d = v.z;
     v.xy = (abs(d) < 1.1754944e-38) ? vec2(1.0) : (v.xy / vec2(d));
     precise vec4 r = ps1x_quantize(textureLod(ps1x_s4, mix(v, vec4(0.0), lessThan(abs(v), vec4(1.1754944e-38))).xy, 0.0));
-    r = ps1x_store(r);
+    // no quantization: on the grid
+    r = ps1x_range(r);
     R4 = r;
   }
   // texld r3, t3_dw.xyw
@@ -111,7 +121,8 @@ void main() {
     precise float d = v.w;
     v.xy = (abs(d) < 1.1754944e-38) ? vec2(1.0) : (v.xy / vec2(d));
     precise vec4 r = ps1x_quantize(textureLod(ps1x_s3, mix(v, vec4(0.0), lessThan(abs(v), vec4(1.1754944e-38))).xy, 0.0));
-    r = ps1x_store(r);
+    // no quantization: on the grid
+    r = ps1x_range(r);
     R3 = r;
   }
   // mul_d8 r0.rgb, r0, r3.g

@@ -40,6 +40,11 @@ vec4 ps1x_quantize_r(vec4 x) {
   precise vec4 q = fma(r, vec4(0.003921509), r * 5.983839e-08);
   return q;
 }
+// RangeClamp(x): a register write whose value is on the grid
+vec4 ps1x_range(vec4 x) {
+  precise vec4 c = min(max(x, vec4(-1.0)), vec4(1.0));
+  return c;
+}
 // Store(x): every register write, clamped to [-1.0, 1.0], then quantized
 vec4 ps1x_store(vec4 x) {
   precise vec4 c = min(max(x, vec4(-1.0)), vec4(1.0));
@@ -67,7 +72,8 @@ void main() {
   {
     precise vec4 v = ps1x_tc1;
     precise vec4 r = ps1x_quantize(textureLod(ps1x_s1, mix(v, vec4(0.0), lessThan(abs(v), vec4(1.1754944e-38))).xy, 0.0));
-    r = ps1x_store(r);
+    // no quantization: on the grid
+    r = ps1x_range(r);
     R1 = r;
     QR1 = roundEven(r * 255.0);
   }
@@ -75,7 +81,8 @@ void main() {
   {
     precise vec4 v = ps1x_tc0;
     precise vec4 r = ps1x_quantize(v);
-    r = ps1x_store(r);
+    // no quantization: on the grid
+    r = ps1x_range(r);
     R2.xyz = r.xyz;
     QR2.xyz = roundEven(r * 255.0).xyz;
   }
@@ -83,7 +90,8 @@ void main() {
   {
     precise vec4 v = ps1x_tc2.xyww;
     precise vec4 r = ps1x_quantize(v);
-    r = ps1x_store(r);
+    // no quantization: on the grid
+    r = ps1x_range(r);
     R4.xyz = r.xyz;
     QR4.xyz = roundEven(r * 255.0).xyz;
   }
@@ -111,7 +119,8 @@ void main() {
   {
     precise vec4 v = R2;
     precise vec4 r = ps1x_quantize(textureLod(ps1x_s0, mix(v, vec4(0.0), lessThan(abs(v), vec4(1.1754944e-38))).xy, 0.0));
-    r = ps1x_store(r);
+    // no quantization: on the grid
+    r = ps1x_range(r);
     R0 = r;
     QR0 = roundEven(r * 255.0);
   }
@@ -121,7 +130,8 @@ void main() {
     precise float d = v.z;
     v.xy = (abs(d) < 1.1754944e-38) ? vec2(1.0) : (v.xy / vec2(d));
     precise vec4 r = ps1x_quantize(textureLod(ps1x_s4, mix(v, vec4(0.0), lessThan(abs(v), vec4(1.1754944e-38))).xy, 0.0));
-    r = ps1x_store(r);
+    // no quantization: on the grid
+    r = ps1x_range(r);
     R4 = r;
     QR4 = roundEven(r * 255.0);
   }
@@ -131,7 +141,8 @@ void main() {
     precise float d = v.w;
     v.xy = (abs(d) < 1.1754944e-38) ? vec2(1.0) : (v.xy / vec2(d));
     precise vec4 r = ps1x_quantize(textureLod(ps1x_s3, mix(v, vec4(0.0), lessThan(abs(v), vec4(1.1754944e-38))).xy, 0.0));
-    r = ps1x_store(r);
+    // no quantization: on the grid
+    r = ps1x_range(r);
     R3 = r;
     QR3 = roundEven(r * 255.0);
   }

@@ -26,6 +26,11 @@ vec4 ps1x_quantize(vec4 x) {
   precise vec4 q = r * 0.00024414062;
   return q;
 }
+// RangeClamp(x): a register write whose value is on the grid
+vec4 ps1x_range(vec4 x) {
+  precise vec4 c = min(max(x, vec4(-8.0)), vec4(7.999756));
+  return c;
+}
 // Store(x): every register write, clamped to [-8.0, 7.999756], then quantized
 vec4 ps1x_store(vec4 x) {
   precise vec4 c = min(max(x, vec4(-8.0)), vec4(7.999756));
@@ -45,7 +50,8 @@ void main() {
     precise float q = c.w;
     c.xyz = (abs(q) < 1.1754944e-38) ? vec3(1.0) : (c.xyz / vec3(q));
     precise vec4 r = ps1x_quantize(textureLod(ps1x_s0, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).xy, 0.0));
-    r = ps1x_store(r);
+    // no quantization: on the grid
+    r = ps1x_range(r);
     T0 = r;
   }
   // tex t1
@@ -54,14 +60,16 @@ void main() {
     precise float q = c.z;
     c.xyz = (abs(q) < 1.1754944e-38) ? vec3(1.0) : (c.xyz / vec3(q));
     precise vec4 r = ps1x_quantize(textureLod(ps1x_s1, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).xyz, 0.0));
-    r = ps1x_store(r);
+    // no quantization: on the grid
+    r = ps1x_range(r);
     T1 = r;
   }
   // tex t2
   {
     precise vec4 c = ps1x_tc2;
     precise vec4 r = ps1x_quantize(textureLod(ps1x_s2, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).xyz, 0.0));
-    r = ps1x_store(r);
+    // no quantization: on the grid
+    r = ps1x_range(r);
     T2 = r;
   }
   // tex t3
@@ -70,7 +78,8 @@ void main() {
     precise float q = c.y;
     c.xyz = (abs(q) < 1.1754944e-38) ? vec3(1.0) : (c.xyz / vec3(q));
     precise vec4 r = ps1x_quantize(textureLod(ps1x_s3, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).x, 0.0));
-    r = ps1x_store(r);
+    // no quantization: on the grid
+    r = ps1x_range(r);
     T3 = r;
   }
   // mul r0, t0, t1

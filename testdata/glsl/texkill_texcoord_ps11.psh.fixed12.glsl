@@ -20,11 +20,10 @@ vec4 ps1x_quantize(vec4 x) {
   precise vec4 q = r * 0.00024414062;
   return q;
 }
-// Store(x): every register write, clamped to [-8.0, 7.999756], then quantized
-vec4 ps1x_store(vec4 x) {
+// RangeClamp(x): a register write whose value is on the grid
+vec4 ps1x_range(vec4 x) {
   precise vec4 c = min(max(x, vec4(-8.0)), vec4(7.999756));
-  precise vec4 q = ps1x_quantize(c);
-  return q;
+  return c;
 }
 
 void main() {
@@ -39,7 +38,8 @@ void main() {
   {
     precise vec4 r = vec4(ps1x_saturate(ps1x_tc1).xyz, 1.0);
     r = ps1x_quantize(r);
-    r = ps1x_store(r);
+    // no quantization: on the grid
+    r = ps1x_range(r);
     T1 = r;
   }
   // mov r0, t1

@@ -20,19 +20,10 @@ vec4 ps1x_quantize(vec4 x) {
   precise vec4 q = (r * 0.003921509) + (r * 5.983839e-08);
   return q;
 }
-// Quantize(x) for x within the register range, round half to even. r * hi (hi = 0.003921509) is exact
-// for every code r, so fma(r, hi, r * lo) = (r * hi) + (r * lo), fused or not
-vec4 ps1x_quantize_r(vec4 x) {
-  precise vec4 v = x * 255.0;
-  precise vec4 r = roundEven(v);
-  precise vec4 q = fma(r, vec4(0.003921509), r * 5.983839e-08);
-  return q;
-}
-// Store(x): every register write, clamped to [-1.0, 1.0], then quantized
-vec4 ps1x_store(vec4 x) {
+// RangeClamp(x): a register write whose value is on the grid
+vec4 ps1x_range(vec4 x) {
   precise vec4 c = min(max(x, vec4(-1.0)), vec4(1.0));
-  precise vec4 q = ps1x_quantize_r(c);
-  return q;
+  return c;
 }
 
 void main() {
@@ -50,7 +41,8 @@ void main() {
   {
     precise vec4 r = vec4(ps1x_saturate(ps1x_tc1).xyz, 1.0);
     r = ps1x_quantize(r);
-    r = ps1x_store(r);
+    // no quantization: on the grid
+    r = ps1x_range(r);
     T1 = r;
     QT1 = roundEven(r * 255.0);
   }

@@ -27,6 +27,11 @@ vec4 ps1x_quantize(vec4 x) {
   precise vec4 q = r * 0.00024414062;
   return q;
 }
+// RangeClamp(x): a register write whose value is on the grid
+vec4 ps1x_range(vec4 x) {
+  precise vec4 c = min(max(x, vec4(-8.0)), vec4(7.999756));
+  return c;
+}
 // Store(x): every register write, clamped to [-8.0, 7.999756], then quantized
 vec4 ps1x_store(vec4 x) {
   precise vec4 c = min(max(x, vec4(-8.0)), vec4(7.999756));
@@ -49,7 +54,8 @@ void main() {
   {
     precise vec4 c = ps1x_tc0;
     precise vec4 r = ps1x_quantize(textureLod(ps1x_s0, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).xy, 0.0));
-    r = ps1x_store(r);
+    // no quantization: on the grid
+    r = ps1x_range(r);
     T0 = r;
   }
   // texm3x3pad t1, t0_bx2
@@ -75,7 +81,8 @@ void main() {
     precise float k = (nn >= 1.1754944e-38) ? ((2.0 * ne) / nn) : 0.0;
     precise vec4 c = vec4((k * n) - e, 1.0);
     precise vec4 r = ps1x_quantize(textureLod(ps1x_s3, mix(c, vec4(0.0), lessThan(abs(c), vec4(1.1754944e-38))).xyz, 0.0));
-    r = ps1x_store(r);
+    // no quantization: on the grid
+    r = ps1x_range(r);
     T3 = r;
   }
   // mul r0, t3, c0

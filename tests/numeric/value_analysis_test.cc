@@ -423,6 +423,8 @@ class Evaluator {
         x = inst.op == Opcode::kDp3 ? Dp3(a, b) : Dp4(a, b);
         break;
       }
+      case Opcode::kTexcrd:  // a texture coordinate as the model loads it, then Store
+        return TexcoordValue(Draw(rng) * 9.0f, m_);
       default:  // a texture instruction: any value, then Store
         return Draw(rng) * 9.0f;
     }

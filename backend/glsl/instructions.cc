@@ -85,6 +85,21 @@ struct Printer {
     if (stored != r) Line(r + " = " + stored + ";");
   }
 
+  // mov, add and sub: the same expression of values or of codes (`src` gives either).
+  template <typename Src>
+  static std::string Copy(Opcode op, Src& src) {
+    if (op == Opcode::kMov) return src(0);
+    return "(" + src(0) + (op == Opcode::kAdd ? " + " : " - ") + src(1) + ")";
+  }
+
+  // ps.1.0-1.3 quirk: a co-issued cnd writing colour only selects src1.
+  bool CndSelectsSrc1(const ir::Instruction& inst) {
+    const bool quirk = num.model().quirk_coissued_cnd_selects_src1 && version < 14 &&
+                       inst.coissue && !(inst.dst.mask & ir::kMaskA);
+    if (quirk) Line("// co-issued cnd without alpha: selects src1 (quirk)");
+    return quirk;
+  }
+
   const sem::StorePlan* PlanOf(const ir::Instruction& inst) const {
     const size_t i = size_t(&inst - program.instructions.data());
     return i < lowered.stores.size() ? &lowered.stores[i] : nullptr;
@@ -131,13 +146,9 @@ struct Printer {
     std::string e;
     switch (inst.op) {
       case Opcode::kMov:
-        e = src(0);
-        break;
       case Opcode::kAdd:
-        e = "(" + src(0) + " + " + src(1) + ")";
-        break;
       case Opcode::kSub:
-        e = "(" + src(0) + " - " + src(1) + ")";
+        e = Copy(inst.op, src);
         break;
       case Opcode::kMul:
         e = "((" + src(0) + " * " + src(1) + ") * " + inv + ")";
@@ -157,19 +168,15 @@ struct Printer {
         e = "vec4((" + (inst.op == Opcode::kDp3 ? Dp3(a, b) : Dp4(a, b)) + ") * " + inv + ")";
         break;
       }
-      case Opcode::kCnd: {
-        const bool quirk = num.model().quirk_coissued_cnd_selects_src1 && version < 14 &&
-                           inst.coissue && !(inst.dst.mask & ir::kMaskA);
-        if (quirk) {
+      case Opcode::kCnd:
+        if (CndSelectsSrc1(inst)) {
           e = src(1);
-          Line("// co-issued cnd without alpha: selects src1 (quirk)");
         } else {
           std::string a = src(0);
           e = "mix(" + src(2) + ", " + src(1) + ", greaterThan(" + a + ", vec4(" +
               FloatLiteral(scale / 2) + ")))";
         }
         break;
-      }
       case Opcode::kCmp: {
         std::string a = src(0);
         e = "mix(" + src(2) + ", " + src(1) + ", greaterThan(" + a + ", vec4(-0.5)))";
@@ -205,13 +212,9 @@ struct Printer {
     std::string e;
     switch (inst.op) {
       case Opcode::kMov:
-        e = src(0);
-        break;
       case Opcode::kAdd:
-        e = "(" + src(0) + " + " + src(1) + ")";
-        break;
       case Opcode::kSub:
-        e = "(" + src(0) + " - " + src(1) + ")";
+        e = Copy(inst.op, src);
         break;
       case Opcode::kMul:
         e = "(" + src(0) + " * " + src(1) + ")";
@@ -235,12 +238,8 @@ struct Printer {
         break;
       }
       case Opcode::kCnd: {
-        // ps.1.0-1.3 quirk: a co-issued cnd writing colour only selects src1.
-        const bool quirk = num.model().quirk_coissued_cnd_selects_src1 && version < 14 &&
-                           inst.coissue && !(inst.dst.mask & ir::kMaskA);
-        if (quirk) {
+        if (CndSelectsSrc1(inst)) {
           e = src(1);
-          Line("// co-issued cnd without alpha: selects src1 (quirk)");
         } else {
           std::string a = src(0);
           e = "mix(" + src(2) + ", " + src(1) + ", greaterThan(" + a + ", vec4(0.5)))";

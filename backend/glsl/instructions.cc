@@ -52,8 +52,10 @@ struct Printer {
 
   // A source operand as an expression; held in `name` first when the instruction reads its
   // components more than once.
-  std::string Source(const ir::SrcOperand& src, const std::string& name, bool reused) {
-    std::string e = SourceExpr(src, version);
+  // `codes`: the operand's codes (SourceCodeExpr for scale `codes`) instead of its value.
+  std::string Source(const ir::SrcOperand& src, const std::string& name, bool reused,
+                     const std::string* codes = nullptr) {
+    std::string e = codes ? SourceCodeExpr(src, version, *codes) : SourceExpr(src, version);
     if (!reused || !SourceNeedsTemporary(src)) return e;
     Line("precise vec4 " + name + " = " + e + ";");
     return name;
@@ -136,11 +138,7 @@ struct Printer {
     const std::string S = FloatLiteral(scale);
     const std::string inv = FloatLiteral(float(1.0 / double(scale)));
     auto src = [&](int i, bool reused = false) {
-      std::string e = SourceCodeExpr(inst.src[size_t(i)], version, S);
-      if (!reused || !SourceNeedsTemporary(inst.src[size_t(i)])) return e;
-      const std::string name = p + std::to_string(i);
-      Line("precise vec4 " + name + " = " + e + ";");
-      return name;
+      return Source(inst.src[size_t(i)], p + std::to_string(i), reused, &S);
     };
     const bool whole = sem::CodeResultIsWhole(inst.op);
     std::string e;

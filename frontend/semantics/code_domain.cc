@@ -2,9 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
-#include <mutex>
-#include <tuple>
 
 #include "frontend/semantics/semantics.h"
 
@@ -68,10 +65,10 @@ bool Modified(const ValueFacts& x, ir::SrcMod mod, Term* out) {
   return false;
 }
 
-bool ComputeHasCodeDomain(const NumericModel& m) {
-  if (!m.quantizes() || !m.quantize_register_writes || !m.clamp_range ||
-      m.rounding != Rounding::kNearestEven)
-    return false;
+}  // namespace
+
+bool GridAdmitsCodes(const NumericModel& m) {
+  if (!m.quantizes() || !m.clamp_range || m.rounding != Rounding::kNearestEven) return false;
   const double s = m.scale;
   if (!std::isfinite(s) || s < 3 || s > 4095 || s != std::floor(s) || std::fmod(s, 2.0) != 1.0)
     return false;
@@ -82,7 +79,6 @@ bool ComputeHasCodeDomain(const NumericModel& m) {
   if (kmin != std::floor(kmin) || kmax != std::floor(kmax)) return false;
   const double r = std::max({-double(m.range_min), double(m.range_max), 1.0});
   if (!((r * s + 1) * 4 * kU < 1 / (2 * s))) return false;
-  if (!CheckGrid(m).fixed_point) return false;
   // Every grid value is the float nearest to k / S (the error bound starts from that).
   const QuantizeStep step = QuantizeStepOf(m.scale);
   for (double k = std::min(kmin, -s); k <= std::max(kmax, s); ++k)
@@ -90,23 +86,8 @@ bool ComputeHasCodeDomain(const NumericModel& m) {
   return true;
 }
 
-}  // namespace
-
 bool HasCodeDomain(const NumericModel& m) {
-  if (std::isnan(m.scale) || std::isnan(m.range_min) || std::isnan(m.range_max)) return false;
-  using Key = std::tuple<float, float, float, Rounding, bool, bool>;
-  static std::mutex mutex;
-  static std::map<Key, bool> known;
-  const Key key{m.scale,    m.range_min,   m.range_max,
-                m.rounding, m.clamp_range, m.quantize_register_writes};
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    if (auto it = known.find(key); it != known.end()) return it->second;
-  }
-  const bool has = ComputeHasCodeDomain(m);
-  std::lock_guard<std::mutex> lock(mutex);
-  if (known.size() < 64) known.emplace(key, has);
-  return has;
+  return m.quantize_register_writes && CheckGrid(m).codes;
 }
 
 bool CodeResultIsWhole(ir::Opcode op) {

@@ -47,6 +47,10 @@ namespace ps1x::sem {
 /// (fixed8: S = 255, R = 1 or 8).
 bool HasCodeDomain(const NumericModel& model);
 
+/// The part of HasCodeDomain that is a property of the grid alone (every condition but the
+/// quantization of register writes), which CheckGrid computes once per grid (GridFacts::codes).
+bool GridAdmitsCodes(const NumericModel& model);
+
 /// Whether arithmetic instruction `inst` runs on codes under `model`, given the facts of the
 /// register components its sources read (before the modifier): raw[s][c] for source s and
 /// result channel c (dp3/dp4 read channels 0-2 / 0-3 of every result channel). Every source

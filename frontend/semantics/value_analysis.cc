@@ -109,7 +109,11 @@ ValueFacts Stored(const ValueFacts& x, const NumericModel& m, const GridFacts& g
 class Analysis {
  public:
   Analysis(const ir::Program& p, const NumericModel& m)
-      : p_(p), m_(m), grid_(CheckGrid(m)), v14_(p.version.code() >= 14) {
+      : p_(p),
+        m_(m),
+        grid_(CheckGrid(m)),
+        codes_(m.quantize_register_writes && grid_.codes),
+        v14_(p.version.code() >= 14) {
     const ValueFacts zero = ExactlyOn(0.0f, m_, grid_);
     for (auto& reg : temps_) reg.fill(zero);
     for (auto& reg : textures_) reg.fill(zero);
@@ -150,6 +154,7 @@ class Analysis {
   const ir::Program& p_;
   const NumericModel& m_;
   const GridFacts grid_;
+  const bool codes_;  // HasCodeDomain(m_), once per program
   const bool v14_;
   std::array<Reg, 6> temps_{};
   std::array<Reg, 6> textures_{};
@@ -225,7 +230,7 @@ class Analysis {
         raw[s][c] = Raw(inst.src[size_t(s)], c);
         src[s][c] = Source(inst.src[size_t(s)], c);
       }
-    StorePlan plan{false, false, RunsOnCodes(inst, raw, m_), false, false};
+    StorePlan plan{false, false, codes_ && RunsOnCodes(inst, raw, m_), false, false};
     for (int c = 0; c < 4; ++c) {
       const ValueFacts x = ResultFacts(inst, src, c, grid_);
       (*result)[size_t(c)] = x;
@@ -365,6 +370,7 @@ GridFacts ComputeGrid(const NumericModel& m) {
     g.addition = add;
     if (add) g.band = d.back();
   }
+  g.codes = GridAdmitsCodes(m);
   return g;
 }
 

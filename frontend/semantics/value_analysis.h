@@ -65,6 +65,7 @@ struct GridFacts {
   bool addition = false;
   float band = 0;                   ///< `addition` holds for grid values in [-band, band]
   std::array<bool, 11> modifier{};  ///< by ir::SrcMod
+  bool codes = false;  ///< the grid admits arithmetic on codes (code_domain.h GridAdmitsCodes)
 };
 GridFacts CheckGrid(const NumericModel& model);
 

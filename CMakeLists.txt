@@ -16,6 +16,9 @@ option(PS1X_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 option(PS1X_BUILD_TESTS "Build the tests" ON)
 option(PS1X_BUILD_BENCH "Build the benchmarks" ON)
 option(PS1X_BUILD_EXAMPLES "Build the examples (and run them as tests)" ON)
+option(PS1X_DEBUG_LINES_ONLY
+       "Keep only line tables in the debug information: a fifth of the disk, backtraces still name lines"
+       OFF)
 option(PS1X_TEST_SHARED_BUILD
        "Add a test that builds and installs a shared (BUILD_SHARED_LIBS) copy of the libraries" OFF)
 # BUILD_SHARED_LIBS makes the embedding libraries (ps1x::compile, ps1x::ps1x) shared; the
@@ -25,6 +28,16 @@ if(BUILD_SHARED_LIBS)
   set(CMAKE_C_VISIBILITY_PRESET hidden)
   set(CMAKE_CXX_VISIBILITY_PRESET hidden)
   set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
+endif()
+
+# Full DWARF is nine tenths of every test executable (each links the libraries statically), so
+# a whole build with it takes about 4 GiB.
+if(PS1X_DEBUG_LINES_ONLY)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    add_compile_options(-gline-tables-only)
+  else()
+    add_compile_options(-g1)
+  endif()
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)

@@ -17,7 +17,7 @@ option(PS1X_BUILD_TESTS "Build the tests" ON)
 option(PS1X_BUILD_BENCH "Build the benchmarks" ON)
 option(PS1X_BUILD_EXAMPLES "Build the examples (and run them as tests)" ON)
 option(PS1X_DEBUG_LINES_ONLY
-       "Keep only line tables in the debug information: a fifth of the disk, backtraces still name lines"
+       "Keep only line tables in the debug information: a third of the disk, backtraces still name lines"
        OFF)
 option(PS1X_TEST_SHARED_BUILD
        "Add a test that builds and installs a shared (BUILD_SHARED_LIBS) copy of the libraries" OFF)
@@ -30,8 +30,8 @@ if(BUILD_SHARED_LIBS)
   set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
 endif()
 
-# Full DWARF is nine tenths of every test executable (each links the libraries statically), so
-# a whole build with it takes about 4 GiB.
+# Full DWARF is nine tenths of every test executable (each links the libraries statically): a
+# RelWithDebInfo build takes 4.1 GiB with it and 1.3 GiB with line tables only.
 if(PS1X_DEBUG_LINES_ONLY)
   if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     add_compile_options(-gline-tables-only)

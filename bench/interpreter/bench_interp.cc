@@ -112,9 +112,10 @@ struct LoadedBenchScene {
 };
 
 // `write_color` off (BM_SceneCodes): only the RGBA8 codes and the discard flags are written,
-// which is what lavapipe's draw produces (an RGBA8 image).
+// which is what lavapipe's draw produces (an RGBA8 image). `optimize` off (BM_SceneEveryStep):
+// the tiled plan runs every clamp and quantization, without the value analysis.
 void BM_Scene(benchmark::State& state, const LoadedBenchScene* s, const std::string& profile,
-              interp::Engine engine, int threads, bool write_color) {
+              interp::Engine engine, int threads, bool write_color, bool optimize) {
   auto model = ResolveNumericModel(profile, s->scene->program.version.code());
   if (!model) {
     state.SkipWithError(model.error().message.c_str());
@@ -124,6 +125,7 @@ void BM_Scene(benchmark::State& state, const LoadedBenchScene* s, const std::str
   options.threads = threads;
   options.engine = engine;
   options.write_color = write_color;
+  options.optimize = optimize;
   interp::Output out;
   for (auto _ : state) {
     std::string err = interp::Run(s->scene->program, *model, s->inputs, &out, options);
@@ -160,11 +162,16 @@ void RegisterScenes() {
         for (auto [engine, engine_name] : {std::pair{interp::Engine::kSimple, "simple"},
                                            std::pair{interp::Engine::kTiled, "tiled"}})
           benchmark::RegisterBenchmark(("BM_Scene/" + tail + engine_name).c_str(), BM_Scene,
-                                       s.get(), std::string(profile), engine, threads, true)
+                                       s.get(), std::string(profile), engine, threads, true, true)
               ->Unit(benchmark::kMillisecond)
               ->UseRealTime();
         benchmark::RegisterBenchmark(("BM_SceneCodes/" + tail + "tiled").c_str(), BM_Scene, s.get(),
-                                     std::string(profile), interp::Engine::kTiled, threads, false)
+                                     std::string(profile), interp::Engine::kTiled, threads, false, true)
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime();
+        benchmark::RegisterBenchmark(("BM_SceneEveryStep/" + tail + "tiled").c_str(), BM_Scene,
+                                     s.get(), std::string(profile), interp::Engine::kTiled,
+                                     threads, true, false)
             ->Unit(benchmark::kMillisecond)
             ->UseRealTime();
       }

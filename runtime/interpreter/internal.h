@@ -45,8 +45,9 @@ inline Float4 InputAt(const Inputs& all, const PixelInput& in, size_t pixel) {
 void RunSimple(const Prepared& prep, Output* out, int threads);
 /// The simple executor for one pixel, recording the trace.
 void TraceSimple(const Prepared& prep, size_t pixel, Trace* trace);
-/// The tiled executor over the whole image on `threads` threads; `baseline_simd` forces the
+/// The tiled executor over the whole image on `threads` threads (`optimize` as
+/// Options::optimize); `baseline_simd` forces the
 /// kernels of the baseline instruction set. `out->color` is written unless it is empty.
-void RunTiled(const Prepared& prep, Output* out, int threads, bool baseline_simd);
+void RunTiled(const Prepared& prep, Output* out, int threads, bool baseline_simd, bool optimize);
 
 }  // namespace ps1x::interp::detail

@@ -88,7 +88,7 @@ std::string Run(const ir::Program& program, const NumericModel& model, const Inp
   if (options.engine == Engine::kSimple)
     detail::RunSimple(prep, out, options.threads);
   else
-    detail::RunTiled(prep, out, options.threads, options.baseline_simd);
+    detail::RunTiled(prep, out, options.threads, options.baseline_simd, options.optimize);
   detail::ApplyPostShader(inputs, out);
   return {};
 }

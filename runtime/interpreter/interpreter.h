@@ -99,6 +99,11 @@ struct Options {
   /// `discarded` and `depth` may turn it off: `color` is then left empty, and every other
   /// member is as it would be.
   bool write_color = true;
+  /// kTiled: leave out each range clamp (or side of one) and quantization that the value
+  /// analysis (frontend/semantics/value_analysis.h) proves cannot change the value, with the
+  /// draw's constants known, as the scene runner's GLSL does. The pixels are the same either
+  /// way; false runs every step the model enables, as kSimple always does.
+  bool optimize = true;
 };
 
 struct Output {

@@ -507,7 +507,7 @@ void TileExecutor::Texture(const Step& step, int n) {
   Vec& dst = Reg(inst.dst.reg);
   for (int ch = 0; ch < 4; ++ch) {
     if (!(inst.dst.mask & (1 << ch))) continue;
-    if (quantize_fetch) plan_.fetch_quantize(res.c[ch], plan_.quantize);
+    if (quantize_fetch) plan_.stage_fetch_quantize[size_t(stage)](res.c[ch], plan_.quantize);
     step.finish(res.c[ch], step.params);
   }
   for (int ch = 0; ch < 4; ++ch)
@@ -557,9 +557,9 @@ void TileExecutor::Run(size_t first, int n, Output* out) {
 
 }  // namespace
 
-void RunTiled(const Prepared& prep, Output* out, int threads, bool baseline_simd) {
+void RunTiled(const Prepared& prep, Output* out, int threads, bool baseline_simd, bool optimize) {
   const KernelTable* avx2 = baseline_simd ? nullptr : tiled::Avx2Kernels();
-  const Plan plan = MakePlan(prep, avx2 ? *avx2 : tiled::BaselineKernels());
+  const Plan plan = MakePlan(prep, avx2 ? *avx2 : tiled::BaselineKernels(), optimize);
   const size_t count = size_t(out->width) * size_t(out->height);
   const size_t tiles = (count + kTile - 1) / kTile;
   TileQueue queue(tiles, 4);

@@ -27,9 +27,17 @@ inline constexpr int kNumSrcMods = 11;  // ir::SrcMod kNone .. kDw
 
 /// The quantization a Finish kernel applies: none, Round by one of the rules (1 + int(Rounding)),
 /// or kEvenBounded: round half to even by RoundEvenBounded, for a pipeline whose _sat or range
-/// clamp bounds every product v * scale to |v * scale| <= kBoundedRoundLimit.
+/// clamp bounds every product v * scale to |v * scale| <= kBoundedRoundLimit and to codes whose
+/// product with the step's high part is exact (sem::ExactHiProductLimit; the AVX2 kernels then
+/// dequantize with one fused multiply-add).
 inline constexpr int kEvenBounded = 5;
 inline constexpr int kNumQuantizers = 6;
+/// The sides of the range clamp a result pipeline runs (a bit each).
+inline constexpr int kClampNone = 0;
+inline constexpr int kClampBelow = 1;  ///< Max(x, range_min)
+inline constexpr int kClampAbove = 2;  ///< Min(x, range_max)
+inline constexpr int kClampBoth = 3;   ///< Clamp(x, range_min, range_max)
+inline constexpr int kNumClampSides = 4;
 
 /// 2^22: the largest |v| for which RoundEvenBounded(v) is sem::RoundEven(v).
 inline constexpr float kBoundedRoundLimit = 4194304.0f;
@@ -94,11 +102,12 @@ struct KernelTable {
   OpKernel ops[kNumOps];
   DotKernel dp3, dp4;
   BemKernel bem;
-  // [shift][saturate][range clamp][quantizer]
-  FinishKernel finish[2][2][2][kNumQuantizers];
-  // [op][shift][saturate][range clamp][0: no quantization, 1: kEvenBounded]; null where no
-  // _sat or range clamp bounds the value.
-  FusedKernel fused[kNumOps][2][2][2][2];
+  // [shift][saturate][range clamp sides][quantizer]; kEvenBounded only where a _sat or the
+  // range clamp (run, or proved idle) bounds the value.
+  FinishKernel finish[2][2][kNumClampSides][kNumQuantizers];
+  // [op][shift][saturate][range clamp sides][0: no quantization, 1: kEvenBounded], under the
+  // same condition.
+  FusedKernel fused[kNumOps][2][2][kNumClampSides][2];
   OutputKernel output;
   GatherKernel gather;
   GradientKernel gradient_tile;

@@ -79,34 +79,49 @@ PS1X_KERNEL_ATTR void Bem(const float* const* a, const float* const* b, const fl
 }
 
 // semantics.h RESULT PIPELINE after the operation: shift, _sat, then Store (range clamp,
-// quantization), in that order; Q = 0 for none, kEvenBounded for RoundEvenBounded (where the
-// plan has proved the bound), else 1 + the Rounding.
-template <bool Shift, bool Sat, bool RangeClamp, int Q>
+// quantization), in that order. C: the sides of the range clamp that run (kClampBelow,
+// kClampAbove; both are sem::Clamp, one is the half of it that the value analysis could not
+// prove idle). Q = 0 for none, kEvenBounded for RoundEvenBounded (where the plan has proved
+// the bound), else 1 + the Rounding.
+template <bool Shift, bool Sat, int C, int Q>
 PS1X_KERNEL_ATTR inline float FinishValue(float v, const FinishParams& p) {
   if constexpr (Shift) v = v * p.shift;
   if constexpr (Sat) v = sem::Saturate(v);
-  if constexpr (RangeClamp) v = sem::Clamp(v, p.lo, p.hi);
-  if constexpr (Q == kEvenBounded)
-    v = sem::Dequantize(RoundEvenBounded(v * p.scale), {p.step_hi, p.step_lo});
+  if constexpr (C == kClampBoth)
+    v = sem::Clamp(v, p.lo, p.hi);
+  else if constexpr (C == kClampBelow)
+    v = sem::Max(v, p.lo);
+  else if constexpr (C == kClampAbove)
+    v = sem::Min(v, p.hi);
+  if constexpr (Q == kEvenBounded) {
+    const float k = RoundEvenBounded(v * p.scale);
+#if PS1X_KERNEL_FMA
+    // sem::Dequantize's first product is exact for every code the plan lets reach here
+    // (BoundedQuantizerOf), so one fused multiply-add rounds once, as the sum does.
+    v = std::fma(k, p.step_hi, k * p.step_lo);
+#else
+    v = sem::Dequantize(k, {p.step_hi, p.step_lo});
+#endif
+  }
   else if constexpr (Q > 0)
     v = sem::Dequantize(sem::Round(v * p.scale, Rounding(Q - 1)), {p.step_hi, p.step_lo});
   return v;
 }
 
-template <bool Shift, bool Sat, bool RangeClamp, int Q>
+template <bool Shift, bool Sat, int C, int Q>
 PS1X_KERNEL_ATTR void Finish(float* __restrict x, const FinishParams& params) {
   const FinishParams p = params;  // a local copy the compiler knows no store can change
-  for (int i = 0; i < kTile; ++i) x[i] = FinishValue<Shift, Sat, RangeClamp, Q>(x[i], p);
+  for (int i = 0; i < kTile; ++i) x[i] = FinishValue<Shift, Sat, C, Q>(x[i], p);
 }
 
 // Arith and Finish in one pass: each lane's operation, then its result pipeline.
-template <Op O, bool Shift, bool Sat, bool RangeClamp, int Q>
+template <Op O, bool Shift, bool Sat, int C, int Q>
 PS1X_KERNEL_ATTR void ArithFinish(const float* __restrict a, const float* __restrict b,
                                   const float* __restrict c, float* __restrict out,
                                   const FinishParams& params) {
   const FinishParams p = params;
   for (int i = 0; i < kTile; ++i)
-    out[i] = FinishValue<Shift, Sat, RangeClamp, Q>(Apply<O>(a[i], b[i], c[i]), p);
+    out[i] = FinishValue<Shift, Sat, C, Q>(Apply<O>(a[i], b[i], c[i]), p);
 }
 
 // sem::OutputUnorm8 for the output kernels: Saturate gives a value in [+0, 1] (never NaN or
@@ -148,12 +163,12 @@ PS1X_KERNEL_ATTR void SampleCoordinateTile(const float* __restrict in, float* __
   for (int i = 0; i < kTile; ++i) out[i] = SampleCoordinateBits(in[i]);
 }
 
-// GradientTile, then Finish<false, true, false, Q> (a colour input's load), in one pass.
+// GradientTile, then Finish<false, true, kClampNone, Q> (a colour input's load), in one pass.
 template <int Q>
 PS1X_KERNEL_ATTR void GradientColorTile(const float* __restrict col, float row,
                                         float* __restrict out, const FinishParams& params) {
   const FinishParams p = params;
-  for (int i = 0; i < kTile; ++i) out[i] = FinishValue<false, true, false, Q>(col[i] + row, p);
+  for (int i = 0; i < kTile; ++i) out[i] = FinishValue<false, true, kClampNone, Q>(col[i] + row, p);
 }
 
 // GradientColorTile along a column: one col term, a tile of row terms (the same sum col + row).
@@ -161,44 +176,68 @@ template <int Q>
 PS1X_KERNEL_ATTR void GradientColorRows(float col, const float* __restrict row,
                                         float* __restrict out, const FinishParams& params) {
   const FinishParams p = params;
-  for (int i = 0; i < kTile; ++i) out[i] = FinishValue<false, true, false, Q>(col + row[i], p);
+  for (int i = 0; i < kTile; ++i) out[i] = FinishValue<false, true, kClampNone, Q>(col + row[i], p);
+}
+
+// Unorm8 for one channel, shifted to its byte of the pixel's 32-bit word: for v in [0, 255],
+// v + 2^23 rounds to 2^23 + roundEven(v) (the add of Unorm8), whose low mantissa bits are
+// that integer, so the code is read from the bits instead of subtracting 2^23 and converting.
+PS1X_KERNEL_ATTR inline uint32_t Unorm8Byte(float x, int shift) {
+  constexpr float kTwo23 = 8388608.0f;
+  const float v = sem::Saturate(x) * 255.0f;
+  return (std::bit_cast<uint32_t>(v + kTwo23) & 0xFFu) << shift;
+}
+
+// One channel of the output tile: its codes OR-ed into the pixels' words (`First`: stored
+// instead), r0's value or, where discarded (`Discards`), the clear colour's.
+template <bool First, bool Discards>
+PS1X_KERNEL_ATTR void OutputChannel(const float* __restrict x, const uint8_t* __restrict discarded,
+                                    float clear, int shift, uint32_t* __restrict word) {
+  for (int i = 0; i < kTile; ++i) {
+    float f = x[i];
+    if constexpr (Discards) f = discarded[i] ? clear : f;
+    const uint32_t b = Unorm8Byte(f, shift);
+    word[i] = First ? b : word[i] | b;
+  }
 }
 
 // The output of a full tile straight into the image's arrays: r0 (or the clear colour where
-// discarded) as Float4 values and as UNORM8 codes, in one pass over the pixels that reads the
-// four channel arrays and stores each pixel's values and codes contiguously. Color: write the Float4 values; Discards: some lane of the tile is discarded (without one,
-// the values are r0's own arrays and no clear-colour select runs). The codes of a pixel are
-// computed as 32-bit lanes and stored as one word (the byte of channel ch at offset ch).
+// discarded) as Float4 values and as UNORM8 codes, stored contiguously per pixel. The codes
+// of a pixel are built as one 32-bit word (the byte of channel ch at offset ch), a channel at
+// a time, each pass one vector loop. Color: also write the Float4 values; Discards: some lane
+// of the tile is discarded (without one, the values are r0's own and no select runs).
 template <bool Color, bool Discards>
 PS1X_KERNEL_ATTR void OutputTileOf(const float* const* r0, const uint8_t* __restrict discarded,
                                    const float* clear, float* __restrict color,
                                    uint8_t* __restrict code) {
-  const float* __restrict x0 = r0[0];
-  const float* __restrict x1 = r0[1];
-  const float* __restrict x2 = r0[2];
-  const float* __restrict x3 = r0[3];
-  const float c0 = clear[0], c1 = clear[1], c2 = clear[2], c3 = clear[3];
   constexpr bool kLittle = std::endian::native == std::endian::little;
-  constexpr int kS0 = kLittle ? 0 : 24, kS1 = kLittle ? 8 : 16, kS2 = kLittle ? 16 : 8,
-                kS3 = kLittle ? 24 : 0;
-  for (int i = 0; i < kTile; ++i) {
-    float f0 = x0[i], f1 = x1[i], f2 = x2[i], f3 = x3[i];
-    if constexpr (Discards) {
-      const bool d = discarded[i] != 0;
-      f0 = d ? c0 : f0;
-      f1 = d ? c1 : f1;
-      f2 = d ? c2 : f2;
-      f3 = d ? c3 : f3;
-    }
-    if constexpr (Color) {
+  constexpr int kShift[4] = {kLittle ? 0 : 24, kLittle ? 8 : 16, kLittle ? 16 : 8,
+                             kLittle ? 24 : 0};
+  alignas(64) uint32_t word[kTile];
+  OutputChannel<true, Discards>(r0[0], discarded, clear[0], kShift[0], word);
+  for (int ch = 1; ch < 4; ++ch)
+    OutputChannel<false, Discards>(r0[ch], discarded, clear[ch], kShift[ch], word);
+  std::memcpy(code, word, sizeof word);
+  if constexpr (Color) {
+    const float* __restrict x0 = r0[0];
+    const float* __restrict x1 = r0[1];
+    const float* __restrict x2 = r0[2];
+    const float* __restrict x3 = r0[3];
+    const float c0 = clear[0], c1 = clear[1], c2 = clear[2], c3 = clear[3];
+    for (int i = 0; i < kTile; ++i) {
+      float f0 = x0[i], f1 = x1[i], f2 = x2[i], f3 = x3[i];
+      if constexpr (Discards) {
+        const bool d = discarded[i] != 0;
+        f0 = d ? c0 : f0;
+        f1 = d ? c1 : f1;
+        f2 = d ? c2 : f2;
+        f3 = d ? c3 : f3;
+      }
       color[4 * i] = f0;
       color[4 * i + 1] = f1;
       color[4 * i + 2] = f2;
       color[4 * i + 3] = f3;
     }
-    const uint32_t word = uint32_t(Unorm8(f0)) << kS0 | uint32_t(Unorm8(f1)) << kS1 |
-                          uint32_t(Unorm8(f2)) << kS2 | uint32_t(Unorm8(f3)) << kS3;
-    std::memcpy(code + 4 * i, &word, sizeof(word));
   }
 }
 
@@ -215,40 +254,48 @@ PS1X_KERNEL_ATTR void OutputTile(const float* const* r0, const uint8_t* __restri
                                                                              color, code);
 }
 
-template <bool Shift, bool Sat, bool RangeClamp>
+template <bool Shift, bool Sat, int C>
 void FillFinish(FinishKernel (&f)[kNumQuantizers]) {
-  f[0] = &Finish<Shift, Sat, RangeClamp, 0>;
-  f[1] = &Finish<Shift, Sat, RangeClamp, 1>;
-  f[2] = &Finish<Shift, Sat, RangeClamp, 2>;
-  f[3] = &Finish<Shift, Sat, RangeClamp, 3>;
-  f[4] = &Finish<Shift, Sat, RangeClamp, 4>;
-  // Only a _sat or a range clamp bounds the value; without either the general rounding runs.
-  if constexpr (Sat || RangeClamp)
-    f[kEvenBounded] = &Finish<Shift, Sat, RangeClamp, kEvenBounded>;
-  else
-    f[kEvenBounded] = f[1 + int(Rounding::kNearestEven)];
+  f[0] = &Finish<Shift, Sat, C, 0>;
+  f[1] = &Finish<Shift, Sat, C, 1>;
+  f[2] = &Finish<Shift, Sat, C, 2>;
+  f[3] = &Finish<Shift, Sat, C, 3>;
+  f[4] = &Finish<Shift, Sat, C, 4>;
+  // Only a _sat or a range clamp bounds the value (the plan also counts a clamp the value
+  // analysis left out: it proved the value within the range); without either the general
+  // rounding runs.
+  f[kEvenBounded] = &Finish<Shift, Sat, C, kEvenBounded>;
 }
 
-// fused[shift][sat][clamp][q] for one operation: q = 0 no quantization, 1 kEvenBounded
-// (null without _sat and range clamp, where nothing bounds the value).
+template <int Index>
+void SetFinish(FinishKernel (&f)[2][2][kNumClampSides][kNumQuantizers]) {
+  constexpr bool kShift = Index & 8, kSat = Index & 4;
+  constexpr int kC = Index & 3;
+  FillFinish<kShift, kSat, kC>(f[kShift][kSat][kC]);
+}
+
+template <int... Index>
+void FillFinishes(FinishKernel (&f)[2][2][kNumClampSides][kNumQuantizers],
+                  std::integer_sequence<int, Index...>) {
+  (SetFinish<Index>(f), ...);
+}
+
+// fused[shift][sat][clamp sides][q] for one operation: q = 0 no quantization, 1 kEvenBounded.
 template <Op O, int Index>
-void SetFused(FusedKernel (&f)[2][2][2][2]) {
-  constexpr bool kShift = Index & 8, kSat = Index & 4, kClamp = Index & 2, kQuantize = Index & 1;
-  if constexpr (kQuantize && !kSat && !kClamp)
-    f[kShift][kSat][kClamp][kQuantize] = nullptr;
-  else
-    f[kShift][kSat][kClamp][kQuantize] =
-        &ArithFinish<O, kShift, kSat, kClamp, kQuantize ? kEvenBounded : 0>;
+void SetFused(FusedKernel (&f)[2][2][kNumClampSides][2]) {
+  constexpr bool kShift = Index & 16, kSat = Index & 8, kQuantize = Index & 1;
+  constexpr int kC = (Index >> 1) & 3;
+  f[kShift][kSat][kC][kQuantize] = &ArithFinish<O, kShift, kSat, kC, kQuantize ? kEvenBounded : 0>;
 }
 
 template <Op O, int... Index>
-void FillFused(FusedKernel (&f)[2][2][2][2], std::integer_sequence<int, Index...>) {
+void FillFused(FusedKernel (&f)[2][2][kNumClampSides][2], std::integer_sequence<int, Index...>) {
   (SetFused<O, Index>(f), ...);
 }
 
 template <Op O>
 void FillFused(KernelTable& t) {
-  FillFused<O>(t.fused[int(O)], std::make_integer_sequence<int, 16>{});
+  FillFused<O>(t.fused[int(O)], std::make_integer_sequence<int, 32>{});
 }
 
 KernelTable MakeTable() {
@@ -283,14 +330,7 @@ KernelTable MakeTable() {
   t.dp3 = &Dp3;
   t.dp4 = &Dp4;
   t.bem = &Bem;
-  FillFinish<false, false, false>(t.finish[0][0][0]);
-  FillFinish<false, false, true>(t.finish[0][0][1]);
-  FillFinish<false, true, false>(t.finish[0][1][0]);
-  FillFinish<false, true, true>(t.finish[0][1][1]);
-  FillFinish<true, false, false>(t.finish[1][0][0]);
-  FillFinish<true, false, true>(t.finish[1][0][1]);
-  FillFinish<true, true, false>(t.finish[1][1][0]);
-  FillFinish<true, true, true>(t.finish[1][1][1]);
+  FillFinishes(t.finish, std::make_integer_sequence<int, 16>{});
   t.output = &Output;
   t.gather = &Gather;
   t.gradient_tile = &GradientTile;

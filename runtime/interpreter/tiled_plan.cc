@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "frontend/semantics/semantics.h"
+#include "frontend/semantics/value_analysis.h"
 #include "frontend/support/check.h"
 
 namespace ps1x::interp::tiled {
@@ -20,13 +21,45 @@ constexpr int QuantizerOf(const NumericModel& m, bool enabled) {
 }
 
 // QuantizerOf for a pipeline that ends in _sat (`sat`) and/or the range clamp (`clamp`):
-// kEvenBounded where they bound |v * scale| to kBoundedRoundLimit (tiled_kernels.h).
-int BoundedQuantizerOf(const NumericModel& m, bool enabled, bool sat, bool clamp) {
+// kEvenBounded where they bound |v * scale| to kBoundedRoundLimit and the codes to those whose
+// product with the step's high part is exact (tiled_kernels.h).
+// `bound`: the largest |v| the quantizer can see (0: none known).
+int BoundedQuantizerOf(const NumericModel& m, bool enabled, double bound) {
   const int q = QuantizerOf(m, enabled);
-  if (q != 1 + int(Rounding::kNearestEven) || !(sat || clamp)) return q;
-  const double bound =
-      clamp ? std::max(std::fabs(double(m.range_min)), std::fabs(double(m.range_max))) : 1.0;
-  return bound * double(m.scale) <= double(tiled::kBoundedRoundLimit) ? tiled::kEvenBounded : q;
+  if (q != 1 + int(Rounding::kNearestEven) || !(bound > 0)) return q;
+  const sem::QuantizeStep step = sem::QuantizeStepOf(m.scale);
+  const double exact = step.lo == 0.0f ? double(tiled::kBoundedRoundLimit)
+                                       : sem::ExactHiProductLimit(step);
+  const double codes = bound * double(m.scale);
+  return codes <= double(tiled::kBoundedRoundLimit) && codes <= exact ? tiled::kEvenBounded : q;
+}
+
+int BoundedQuantizerOf(const NumericModel& m, bool enabled, bool sat, bool clamp) {
+  const double bound = clamp   ? std::max(std::fabs(double(m.range_min)),
+                                          std::fabs(double(m.range_max)))
+                       : sat ? 1.0
+                             : 0.0;
+  return BoundedQuantizerOf(m, enabled, bound);
+}
+
+// The largest |v| a fetch from `stage` can return, or 0 where its format (float texels) or
+// its border colour bounds nothing: a fixed-point format decodes to [-1, 1], an unbound stage
+// reads (0, 0, 0, 1), and a linear filter's weighted sums of such texels stay within 2 (a
+// generous bound on their rounding).
+double FetchBound(const tex::StageState& stage) {
+  const tex::Texture* t = stage.texture.get();
+  if (!t) return 1.0;
+  if (t->format == tex::TexelFormat::kRgba32f) return 0.0;
+  for (tex::AddressMode mode : stage.sampler.address)
+    if (mode == tex::AddressMode::kBorder)
+      for (float c : stage.sampler.border)
+        if (!(std::fabs(c) <= 1.0f)) return 0.0;
+  return 2.0;
+}
+
+// Whether Quantize returns +0 and -0 as they are (the sign of a zero it would not change).
+bool QuantizeKeepsZeros(const NumericModel& m) {
+  return std::signbit(sem::Quantize(-0.0f, m)) && !std::signbit(sem::Quantize(0.0f, m));
 }
 
 FinishParams QuantizeParams(const NumericModel& m) {
@@ -55,9 +88,9 @@ tiled::Op PerChannelOp(Opcode op) {
   PS1X_UNREACHABLE("not a per-channel arithmetic opcode");
 }
 
-// `clamp`, `store_q`: the range clamp and the quantizer of the step's Finish (for its fused
-// kernel where there is one).
-void PlanArith(const Prepared& prep, const KernelTable& k, bool clamp, int store_q, Step* st) {
+// `clamp`, `store_q`: the range clamp sides and the quantizer of the step's Finish (for its
+// fused kernel where there is one).
+void PlanArith(const Prepared& prep, const KernelTable& k, int clamp, int store_q, Step* st) {
   const ir::Instruction& inst = *st->inst;
   const NumericModel& m = *prep.model;
   const uint8_t mask = inst.dst.mask;
@@ -98,8 +131,10 @@ void PlanArith(const Prepared& prep, const KernelTable& k, bool clamp, int store
 }
 
 // The step of one instruction: its sources, its result pipeline and, for arithmetic, its
-// operation (PlanArith).
-Step PlanStep(const Prepared& prep, const KernelTable& k, Plan* plan, const ir::Instruction& inst) {
+// operation (PlanArith). `store`: the value analysis's plan of its Store, or null to run every
+// step the model enables.
+Step PlanStep(const Prepared& prep, const KernelTable& k, Plan* plan, const ir::Instruction& inst,
+              const sem::StorePlan* store) {
   const NumericModel& m = *prep.model;
   Step st;
   st.inst = &inst;
@@ -120,8 +155,26 @@ Step PlanStep(const Prepared& prep, const KernelTable& k, Plan* plan, const ir::
   // _sat leaves a value in [+0, 1] (never -0 or NaN: Saturate(-0) = +0), which a range clamp
   // whose min is below 0 and whose max is at least 1 returns unchanged, bit for bit; such a
   // clamp is left out.
-  const bool clamp = m.clamp_range && !(inst.saturate && m.range_min < 0.0f && m.range_max >= 1.0f);
-  const int store_q = BoundedQuantizerOf(m, m.quantize_register_writes, inst.saturate, clamp);
+  int clamp = m.clamp_range && !(inst.saturate && m.range_min < 0.0f && m.range_max >= 1.0f)
+                  ? tiled::kClampBoth
+                  : tiled::kClampNone;
+  bool quantize = m.quantize_register_writes;
+  if (store) {
+    // The analysis proves values equal, and a zero's sign is not a value: a step it leaves out
+    // stays where it could turn -0 into +0 (or back), so that r0's floats keep every bit. A
+    // clamp side does that only at a bound of zero (Max(-0, +0) = +0), the quantization only
+    // where its rounding does (round=up: floor(-0 + 0.5) = +0).
+    int sides = 0;
+    if (store->clamp && store->clamp_below) sides |= tiled::kClampBelow;
+    if (store->clamp && store->clamp_above) sides |= tiled::kClampAbove;
+    if (m.range_min == 0.0f) sides |= tiled::kClampBelow;
+    if (m.range_max == 0.0f) sides |= tiled::kClampAbove;
+    clamp &= sides;
+    quantize = quantize && (store->quantize || !QuantizeKeepsZeros(m));
+  }
+  // A range clamp that the analysis left out still bounds the value: it proved the value
+  // within the range.
+  const int store_q = BoundedQuantizerOf(m, quantize, inst.saturate, m.clamp_range);
   st.finish = k.finish[inst.shift != 0][inst.saturate][clamp][store_q];
   if (ir::IsTexture(inst.op)) {
     st.kind = Kind::kTexture;
@@ -131,6 +184,22 @@ Step PlanStep(const Prepared& prep, const KernelTable& k, Plan* plan, const ir::
     PlanArith(prep, k, clamp, store_q, &st);
   }
   return st;
+}
+
+// The value analysis's StorePlans for the program with the draw's constants known, as the
+// scene runner compiles the GLSL (docs/value-analysis.md "Constants known when compiled"):
+// every c# the program does not def becomes a def of its API value, which LoadConstant loads
+// as the interpreter loads the API value.
+std::vector<sem::StorePlan> PlanStoresForInputs(const Prepared& prep) {
+  const ir::Program& program = *prep.program;
+  ir::Program specialized = program;
+  std::vector<ir::Constant> defs;
+  for (uint8_t i = 0; i < kNumConstants; ++i)
+    if (std::none_of(program.defs.begin(), program.defs.end(),
+                     [&](const ir::Constant& c) { return c.index == i; }))
+      defs.push_back({i, prep.inputs->constants[i], program.version_span});
+  specialized.defs.insert(specialized.defs.begin(), defs.begin(), defs.end());
+  return sem::PlanStores(specialized, *prep.model);
 }
 
 // Whether a texture step writes its destination (TileExecutor::Texture).
@@ -181,7 +250,7 @@ void PlanStarts(Plan* plan) {
 
 }  // namespace
 
-Plan MakePlan(const Prepared& prep, const KernelTable& k) {
+Plan MakePlan(const Prepared& prep, const KernelTable& k, bool optimize) {
   Plan plan;
   plan.k = &k;
   const NumericModel& m = *prep.model;
@@ -190,8 +259,14 @@ Plan MakePlan(const Prepared& prep, const KernelTable& k) {
   plan.load_color = k.finish[0][1][0][color_q];
   if (color_q == 0 || color_q == tiled::kEvenBounded)
     plan.color_gradient = k.gradient_color[color_q != 0];
-  if (int q = QuantizerOf(m, m.quantize_texture_fetches); q != 0)
+  if (int q = QuantizerOf(m, m.quantize_texture_fetches); q != 0) {
     plan.fetch_quantize = k.finish[0][0][0][q];
+    for (int i = 0; i < kMaxStages; ++i) {
+      const int stage_q =
+          BoundedQuantizerOf(m, m.quantize_texture_fetches, FetchBound(prep.inputs->stages[i]));
+      plan.stage_fetch_quantize[size_t(i)] = k.finish[0][0][0][stage_q];
+    }
+  }
   plan.texcoord_quantize = m.quantize_texcoords && m.quantizes();
   if (plan.texcoord_quantize)
     plan.texcoord_kernel = k.finish[0][0][0][QuantizerOf(m, m.quantize_texcoords)];
@@ -200,11 +275,14 @@ Plan MakePlan(const Prepared& prep, const KernelTable& k) {
     if (plan.color_gradient && plan.inputs.colors[i])
       plan.finished_colors[i] =
           FinishGradient(k, color_q != 0, plan.quantize, *plan.inputs.colors[i]);
+  const std::vector<sem::StorePlan> stores =
+      optimize ? PlanStoresForInputs(prep) : std::vector<sem::StorePlan>{};
+  auto store_of = [&](size_t i) { return i < stores.size() ? &stores[i] : nullptr; };
   const auto& insts = prep.program->instructions;
   for (size_t i = 0; i < insts.size(); ++i) {
     const ir::Instruction& inst = insts[i];
     if (inst.op == Opcode::kNop) continue;
-    Step st = PlanStep(prep, k, &plan, inst);
+    Step st = PlanStep(prep, k, &plan, inst, store_of(i));
     if (st.kind != Kind::kTexture) {
       // The pairing rule of the simple executor: an arithmetic instruction followed by a
       // co-issued arithmetic one.
@@ -219,7 +297,10 @@ Plan MakePlan(const Prepared& prep, const KernelTable& k) {
           st.direct = false;
     }
     plan.steps.push_back(st);
-    if (st.pair_first) plan.steps.push_back(PlanStep(prep, k, &plan, insts[++i]));
+    if (st.pair_first) {
+      ++i;
+      plan.steps.push_back(PlanStep(prep, k, &plan, insts[i], store_of(i)));
+    }
   }
   // Every TC(i) behind a t# the program names is loaded, and t# starts as TC(i).
   plan.tc_used |= plan.used[size_t(RegFile::kTexture)];

@@ -53,6 +53,9 @@ struct Plan {
   FinishKernel load_color = nullptr;
   GradientFinishKernel color_gradient = nullptr;  // load_color fused, where there is one
   FinishKernel fetch_quantize = nullptr;          // null: fetches are not quantized
+  // The fetch quantization of each stage's tile: fetch_quantize, or its bounded form where the
+  // stage's texture format bounds the values (null where fetch_quantize is).
+  std::array<FinishKernel, kMaxStages> stage_fetch_quantize{};
   FinishParams quantize;                          // the model's Quantize (and range)
   bool texcoord_quantize = false;
   FinishKernel texcoord_kernel = nullptr;  // the texcoord quantization, where there is one
@@ -62,7 +65,9 @@ struct Plan {
   std::array<std::optional<FinishedGradient>, kNumColors> finished_colors;
 };
 
-/// Plans `prep`'s program for the kernels of `k`.
-Plan MakePlan(const detail::Prepared& prep, const KernelTable& k);
+/// Plans `prep`'s program for the kernels of `k`. `optimize`: leave out each range clamp side
+/// and quantization that the value analysis (frontend/semantics/value_analysis.h) proves
+/// cannot change the value.
+Plan MakePlan(const detail::Prepared& prep, const KernelTable& k, bool optimize);
 
 }  // namespace ps1x::interp::tiled

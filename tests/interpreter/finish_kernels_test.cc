@@ -1,7 +1,8 @@
 // The tiled executor's result-pipeline kernels (tiled_kernels.h Finish) against semantics.h,
 // bit for bit: RoundEvenBounded against sem::RoundEven over the floats it is meant for, and
 // every Finish kernel with the bounded quantizer against the scalar pipeline (shift, _sat,
-// Store) on values where float32 breaks, and every fused operation-and-finish kernel against
+// Store) on values where float32 breaks (each side of the range clamp left out only where it
+// is idle, as the plan leaves it out), and every fused operation-and-finish kernel against
 // the operation's kernel followed by the Finish kernel, for the baseline and the AVX2 kernels.
 #include <gtest/gtest.h>
 
@@ -81,6 +82,16 @@ float Pipeline(float v, bool shift, bool sat, bool clamp, const NumericModel& m,
   return sem::Quantize(v, m);
 }
 
+// Whether the range clamp's sides missing from `sides` cannot change v after its shift and
+// _sat (what the value analysis proves before the plan leaves a side out). NaN needs both.
+bool ClampSidesIdle(float v, bool shift, bool sat, int sides, const NumericModel& m,
+                    float factor) {
+  if (shift) v = v * factor;
+  if (sat) v = sem::Saturate(v);
+  if (std::isnan(v)) return sides == kClampBoth;
+  return ((sides & kClampBelow) || v >= m.range_min) && ((sides & kClampAbove) || v <= m.range_max);
+}
+
 TEST(TiledFinishTest, BoundedFinishKernelsMatchThePipelineBitForBit) {
   std::vector<const KernelTable*> tables = {&BaselineKernels()};
   if (Avx2Kernels()) tables.push_back(Avx2Kernels());
@@ -119,24 +130,27 @@ TEST(TiledFinishTest, BoundedFinishKernelsMatchThePipelineBitForBit) {
     for (const KernelTable* k : tables) {
       for (int shift = 0; shift < 2; ++shift)
         for (int sat = 0; sat < 2; ++sat)
-          for (int clamp = 0; clamp < 2; ++clamp) {
-            if (!sat && !clamp) continue;  // unbounded: the general rounding
+          for (int sides = 0; sides < kNumClampSides; ++sides) {
             for (size_t t = 0; t < input.size(); t += kTile) {
               alignas(64) float x[kTile];
               std::copy_n(&input[t], kTile, x);
-              k->finish[shift][sat][clamp][kEvenBounded](x, p);
+              k->finish[shift][sat][sides][kEvenBounded](x, p);
               for (int i = 0; i < kTile; ++i) {
-                const float want = Pipeline(input[t + i], shift, sat, clamp, m, p.shift);
+                // A side the kernel leaves out is one the plan proved idle: the lanes where
+                // it would change the value are not the kernel's to take.
+                const float v = input[t + i];
+                if (!ClampSidesIdle(v, shift, sat, sides, m, p.shift)) continue;
+                const float want = Pipeline(v, shift, sat, true, m, p.shift);
                 ASSERT_EQ(Bits(x[i]), Bits(want))
-                    << profile << " shift " << shift << " sat " << sat << " clamp " << clamp
-                    << " input " << std::hexfloat << input[t + i];
+                    << profile << " shift " << shift << " sat " << sat << " sides " << sides
+                    << " input " << std::hexfloat << v;
               }
             }
             ++compared;
           }
     }
   }
-  EXPECT_EQ(compared, 3 * 6 * int(tables.size()));
+  EXPECT_EQ(compared, 3 * 16 * int(tables.size()));
 }
 
 TEST(TiledFinishTest, FusedKernelsMatchTheOperationThenTheFinishKernel) {
@@ -160,32 +174,60 @@ TEST(TiledFinishTest, FusedKernelsMatchTheOperationThenTheFinishKernel) {
   p.scale = model->scale;
   p.step_hi = step.hi;
   p.step_lo = step.lo;
-  int compared = 0, absent = 0;
+  int compared = 0;
   for (const KernelTable* k : tables)
     for (int op = 0; op < kNumOps; ++op)
       for (int shift = 0; shift < 2; ++shift)
         for (int sat = 0; sat < 2; ++sat)
-          for (int clamp = 0; clamp < 2; ++clamp)
+          for (int sides = 0; sides < kNumClampSides; ++sides)
             for (int q = 0; q < 2; ++q) {
-              const FusedKernel fused = k->fused[op][shift][sat][clamp][q];
-              if (q && !sat && !clamp) {
-                EXPECT_EQ(fused, nullptr);
-                ++absent;
-                continue;
-              }
+              const FusedKernel fused = k->fused[op][shift][sat][sides][q];
               ASSERT_NE(fused, nullptr);
               alignas(64) float want[kTile], got[kTile];
               k->ops[op](src[0], src[1], src[2], want);
-              k->finish[shift][sat][clamp][q ? kEvenBounded : 0](want, p);
+              k->finish[shift][sat][sides][q ? kEvenBounded : 0](want, p);
               fused(src[0], src[1], src[2], got, p);
               for (int i = 0; i < kTile; ++i)
                 ASSERT_EQ(Bits(got[i]), Bits(want[i]))
-                    << "op " << op << " shift " << shift << " sat " << sat << " clamp " << clamp
+                    << "op " << op << " shift " << shift << " sat " << sat << " sides " << sides
                     << " q " << q << " lane " << i;
               ++compared;
             }
-  EXPECT_EQ(compared, int(tables.size()) * kNumOps * 14);
-  EXPECT_EQ(absent, int(tables.size()) * kNumOps * 2);
+  EXPECT_EQ(compared, int(tables.size()) * kNumOps * 32);
+}
+
+TEST(TiledFinishTest, OutputTileCodesAreOutputUnorm8OfEveryStridedFloat) {
+  // Every 61st bit pattern of both signs (NaN, infinities, denormals and both zeros among
+  // them) in each of the four channels, with and without discarded lanes and float colour.
+  std::vector<const KernelTable*> tables = {&BaselineKernels()};
+  if (Avx2Kernels()) tables.push_back(Avx2Kernels());
+  const float clear[4] = {0.25f, -1.0f, NAN, 0.5f / 255};
+  alignas(64) float x[4][kTile];
+  alignas(64) uint8_t discarded[kTile];
+  std::vector<float> color(4 * kTile);
+  std::vector<uint8_t> code(4 * kTile);
+  size_t checked = 0;
+  uint64_t b = 0;
+  for (int round = 0; b <= 0xFFFFFFFFull; ++round) {
+    for (int ch = 0; ch < 4; ++ch)
+      for (int i = 0; i < kTile; ++i, b += 61) x[ch][i] = std::bit_cast<float>(uint32_t(b));
+    for (int i = 0; i < kTile; ++i) discarded[i] = (round % 3 == 0) && (i % 7 == 3);
+    const float* r0[4] = {x[0], x[1], x[2], x[3]};
+    const KernelTable& k = *tables[size_t(round) % tables.size()];
+    const bool with_color = round % 2 == 0;
+    k.output_tile(r0, discarded, clear, with_color ? color.data() : nullptr, code.data());
+    for (int i = 0; i < kTile; ++i)
+      for (int ch = 0; ch < 4; ++ch) {
+        const float v = discarded[i] ? clear[ch] : x[ch][i];
+        ASSERT_EQ(code[size_t(4 * i + ch)], sem::OutputUnorm8(v))
+            << std::hexfloat << v << " channel " << ch;
+        if (with_color) {
+          ASSERT_EQ(Bits(color[size_t(4 * i + ch)]), Bits(v));
+        }
+        ++checked;
+      }
+  }
+  EXPECT_GT(checked, 70000000u);
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 // The tiled executor against the simple one (interpreter.h Engine), bit for bit: random valid
 // programs of every version from the fuzz generator, on images that end in a partial tile,
 // in the built-in profiles and in custom ones with every rounding rule, with the AVX2 and the
-// baseline kernels, and on one to several threads.
+// baseline kernels, with the value analysis's plan (Options::optimize) and without it, and on
+// one to several threads.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -70,14 +71,18 @@ TEST(TiledTest, RandomProgramsMatchTheSimpleExecutorInEveryProfile) {
     for (const char* profile : kProfiles) {
       auto model = ResolveNumericModel(profile, l.c.version);
       ASSERT_TRUE(model) << profile << ": " << model.error().message;
-      Output simple, tiled, baseline;
+      Output simple, tiled, baseline, literal;
       ASSERT_EQ(interp::Run(*l.c.program, *model, inputs, &simple, With(Engine::kSimple, 1)), "");
       ASSERT_EQ(interp::Run(*l.c.program, *model, inputs, &tiled, With(Engine::kTiled, 1)), "");
+      Options every_step = With(Engine::kTiled, 1);
+      every_step.optimize = false;
+      ASSERT_EQ(interp::Run(*l.c.program, *model, inputs, &literal, every_step), "");
       ASSERT_EQ(interp::Run(*l.c.program, *model, inputs, &baseline, With(Engine::kTiled, 1, true)),
                 "");
       EXPECT_EQ(Difference(simple, tiled), "") << profile << "\n" << l.c.shader;
       EXPECT_EQ(Difference(simple, baseline), "") << profile << " (baseline kernels)\n"
                                                   << l.c.shader;
+      EXPECT_EQ(Difference(simple, literal), "") << profile << " (every step)\n" << l.c.shader;
       ++compared;
     }
   }

@@ -178,7 +178,8 @@ PS1X_LANES_ATTR void Point2d(const Image& im, const float* const coord[4], int n
 #else
 // AVX2 and FMA: the indices and weights of 8 lanes at a time (each vector operation is the
 // scalar one of sampler.cc on every lane), then the taps of each lane, whose 4-component lerp
-// is one FMA, and the results transposed back to structure of arrays.
+// is one FMA (two lanes to an 8-wide one in the linear lookups), and the results transposed
+// back to structure of arrays.
 using V = __m256;
 using VI = __m256i;
 
@@ -341,10 +342,37 @@ PS1X_LANES_ATTR inline Size SizeOf(int n) {
   return {_mm256_set1_epi32(n), _mm256_set1_epi32(n - 1), _mm256_set1_ps(static_cast<float>(n))};
 }
 
-PS1X_LANES_ATTR inline __m128 Lerp(__m128 w, __m128 a, __m128 b) {
-  return _mm_fmadd_ps(w, _mm_sub_ps(b, a), a);
+PS1X_LANES_ATTR inline V Lerp8(V w, V a, V b) {
+  return _mm256_fmadd_ps(w, _mm256_sub_ps(b, a), a);
 }
 
+// The 4-component results of lanes 2p and 2p + 1 in the halves of pair[p], p = 0..3, as four
+// 8-lane channel vectors: the halves regrouped as (0, 4), (1, 5), (2, 6), (3, 7), then each
+// 128-bit half transposed as _MM_TRANSPOSE4_PS does.
+PS1X_LANES_ATTR inline void TransposePairs(const V pair[4], V channel[4]) {
+  const V q0 = _mm256_permute2f128_ps(pair[0], pair[2], 0x20);  // lanes 0 | 4
+  const V q1 = _mm256_permute2f128_ps(pair[0], pair[2], 0x31);  // lanes 1 | 5
+  const V q2 = _mm256_permute2f128_ps(pair[1], pair[3], 0x20);  // lanes 2 | 6
+  const V q3 = _mm256_permute2f128_ps(pair[1], pair[3], 0x31);  // lanes 3 | 7
+  const V t0 = _mm256_unpacklo_ps(q0, q1);
+  const V t1 = _mm256_unpackhi_ps(q0, q1);
+  const V t2 = _mm256_unpacklo_ps(q2, q3);
+  const V t3 = _mm256_unpackhi_ps(q2, q3);
+  channel[0] = _mm256_shuffle_ps(t0, t2, 0x44);
+  channel[1] = _mm256_shuffle_ps(t0, t2, 0xEE);
+  channel[2] = _mm256_shuffle_ps(t1, t3, 0x44);
+  channel[3] = _mm256_shuffle_ps(t1, t3, 0xEE);
+}
+
+// Two lanes' texels (lane a in the low half, lane b in the high half).
+template <bool kAnyBorder>
+PS1X_LANES_ATTR inline V LoadPair(const Image& im, int32_t a, int32_t b) {
+  return _mm256_set_m128(Load<kAnyBorder>(im, b), Load<kAnyBorder>(im, a));
+}
+
+// Every lane of a block of 8 is computed (a lane past n has coordinate 0, whose texel indices
+// are valid like any other's) and only the lanes below n are stored. Two lanes share each
+// 8-wide lerp, one in each 128-bit half: the same fma(w, b - a, a) per component.
 template <int MX, int MY>
 PS1X_LANES_ATTR void Linear2d(const Image& im, const float* const coord[4], int n,
                               float* const out[4]) {
@@ -352,7 +380,6 @@ PS1X_LANES_ATTR void Linear2d(const Image& im, const float* const coord[4], int 
   const Size sx = SizeOf(im.width), sy = SizeOf(im.height);
   const VI width = _mm256_set1_epi32(im.width);
   alignas(32) int32_t e[4][8];
-  alignas(32) float wx[8], wy[8];
   for (int b = 0; b < n; b += 8) {
     const AxisLanes ax = LinearAxis<MX>(LoadCoord(coord[0], b, n), sx);
     const AxisLanes ay = LinearAxis<MY>(LoadCoord(coord[1], b, n), sy);
@@ -360,19 +387,28 @@ PS1X_LANES_ATTR void Linear2d(const Image& im, const float* const coord[4], int 
     _mm256_store_si256(reinterpret_cast<VI*>(e[1]), Element<kAnyBorder>(ax.i1, ay.i0, width));
     _mm256_store_si256(reinterpret_cast<VI*>(e[2]), Element<kAnyBorder>(ax.i0, ay.i1, width));
     _mm256_store_si256(reinterpret_cast<VI*>(e[3]), Element<kAnyBorder>(ax.i1, ay.i1, width));
-    _mm256_store_ps(wx, ax.w);
-    _mm256_store_ps(wy, ay.w);
-    const int m = std::min(8, n - b);
-    for (int q = 0; q < m; q += 4) {
-      __m128 r[4];
-      for (int k = 0; k < 4; ++k) {
-        const int i = q + k;
-        const __m128 vx = _mm_broadcast_ss(&wx[i]);
-        const __m128 r0 = Lerp(vx, Load<kAnyBorder>(im, e[0][i]), Load<kAnyBorder>(im, e[1][i]));
-        const __m128 r1 = Lerp(vx, Load<kAnyBorder>(im, e[2][i]), Load<kAnyBorder>(im, e[3][i]));
-        r[k] = Lerp(_mm_broadcast_ss(&wy[i]), r0, r1);
+    V pair[4];
+    for (int p = 0; p < 4; ++p) {
+      const int i = 2 * p;
+      const VI spread = _mm256_setr_epi32(i, i, i, i, i + 1, i + 1, i + 1, i + 1);
+      const V vx = _mm256_permutevar8x32_ps(ax.w, spread);
+      const V vy = _mm256_permutevar8x32_ps(ay.w, spread);
+      const V r0 = Lerp8(vx, LoadPair<kAnyBorder>(im, e[0][i], e[0][i + 1]),
+                         LoadPair<kAnyBorder>(im, e[1][i], e[1][i + 1]));
+      const V r1 = Lerp8(vx, LoadPair<kAnyBorder>(im, e[2][i], e[2][i + 1]),
+                         LoadPair<kAnyBorder>(im, e[3][i], e[3][i + 1]));
+      pair[p] = Lerp8(vy, r0, r1);
+    }
+    V channel[4];
+    TransposePairs(pair, channel);
+    if (b + 8 <= n) {
+      for (int c = 0; c < 4; ++c) _mm256_storeu_ps(out[c] + b, channel[c]);
+    } else {
+      alignas(32) float t[8];
+      for (int c = 0; c < 4; ++c) {
+        _mm256_store_ps(t, channel[c]);
+        for (int i = b; i < n; ++i) out[c][i] = t[i - b];
       }
-      Store(r[0], r[1], r[2], r[3], out, b + q, std::min(4, m - q));
     }
   }
 }

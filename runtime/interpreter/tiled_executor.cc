@@ -537,7 +537,8 @@ void TileExecutor::Run(size_t first, int n, Output* out) {
   if (n == kTile) {
     const float* r0[4] = {r_[0].c[0], r_[0].c[1], r_[0].c[2], r_[0].c[3]};
     float* color = out->color.empty() ? nullptr : out->color[first].data();
-    plan_.k->output_tile(r0, discarded_, clear.data(), color, out->rgba8[first].data());
+    plan_.k->output_tile(r0, discarded_, clear.data(), color, out->rgba8[first].data(),
+                         plan_.quantize);
     std::copy_n(discarded_, n, out->discarded.begin() + std::ptrdiff_t(first));
     if (prep_.writes_depth) std::copy_n(depth_, n, out->depth.begin() + std::ptrdiff_t(first));
     return;

@@ -60,6 +60,9 @@ inline float RoundEvenBounded(float v) {
 struct FinishParams {
   float shift = 1;  ///< 2^shift
   float lo = 0, hi = 0;
+  /// _sat's bounds, as data rather than constants: with the constants 0 and 1 the compiler
+  /// turns Clamp's max and min into compares and selects, with these one vmaxps and vminps.
+  float sat_lo = 0, sat_hi = 1;
   float scale = 0;
   float step_hi = 0, step_lo = 0;
 };
@@ -95,7 +98,8 @@ using CoordinateKernel = void (*)(const float* in, float* out);
 /// OutputKernel for a full tile and all four channels, written as Float4 values (unless
 /// `color` is null) and as codes, both interleaved by pixel.
 using OutputTileKernel = void (*)(const float* const* r0, const uint8_t* discarded,
-                                  const float* clear, float* color, uint8_t* code);
+                                  const float* clear, float* color, uint8_t* code,
+                                  const FinishParams& p);
 
 struct KernelTable {
   ModKernel mods[kNumSrcMods];

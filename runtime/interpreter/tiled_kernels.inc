@@ -86,7 +86,7 @@ PS1X_KERNEL_ATTR void Bem(const float* const* a, const float* const* b, const fl
 template <bool Shift, bool Sat, int C, int Q>
 PS1X_KERNEL_ATTR inline float FinishValue(float v, const FinishParams& p) {
   if constexpr (Shift) v = v * p.shift;
-  if constexpr (Sat) v = sem::Saturate(v);
+  if constexpr (Sat) v = sem::Clamp(v, p.sat_lo, p.sat_hi);  // sem::Saturate
   if constexpr (C == kClampBoth)
     v = sem::Clamp(v, p.lo, p.hi);
   else if constexpr (C == kClampBelow)
@@ -182,9 +182,9 @@ PS1X_KERNEL_ATTR void GradientColorRows(float col, const float* __restrict row,
 // Unorm8 for one channel, shifted to its byte of the pixel's 32-bit word: for v in [0, 255],
 // v + 2^23 rounds to 2^23 + roundEven(v) (the add of Unorm8), whose low mantissa bits are
 // that integer, so the code is read from the bits instead of subtracting 2^23 and converting.
-PS1X_KERNEL_ATTR inline uint32_t Unorm8Byte(float x, int shift) {
+PS1X_KERNEL_ATTR inline uint32_t Unorm8Byte(float x, int shift, const FinishParams& p) {
   constexpr float kTwo23 = 8388608.0f;
-  const float v = sem::Saturate(x) * 255.0f;
+  const float v = sem::Clamp(x, p.sat_lo, p.sat_hi) * 255.0f;  // sem::Saturate
   return (std::bit_cast<uint32_t>(v + kTwo23) & 0xFFu) << shift;
 }
 
@@ -192,11 +192,13 @@ PS1X_KERNEL_ATTR inline uint32_t Unorm8Byte(float x, int shift) {
 // instead), r0's value or, where discarded (`Discards`), the clear colour's.
 template <bool First, bool Discards>
 PS1X_KERNEL_ATTR void OutputChannel(const float* __restrict x, const uint8_t* __restrict discarded,
-                                    float clear, int shift, uint32_t* __restrict word) {
+                                    float clear, int shift, uint32_t* __restrict word,
+                                    const FinishParams& params) {
+  const FinishParams p = params;
   for (int i = 0; i < kTile; ++i) {
     float f = x[i];
     if constexpr (Discards) f = discarded[i] ? clear : f;
-    const uint32_t b = Unorm8Byte(f, shift);
+    const uint32_t b = Unorm8Byte(f, shift, p);
     word[i] = First ? b : word[i] | b;
   }
 }
@@ -209,14 +211,14 @@ PS1X_KERNEL_ATTR void OutputChannel(const float* __restrict x, const uint8_t* __
 template <bool Color, bool Discards>
 PS1X_KERNEL_ATTR void OutputTileOf(const float* const* r0, const uint8_t* __restrict discarded,
                                    const float* clear, float* __restrict color,
-                                   uint8_t* __restrict code) {
+                                   uint8_t* __restrict code, const FinishParams& p) {
   constexpr bool kLittle = std::endian::native == std::endian::little;
   constexpr int kShift[4] = {kLittle ? 0 : 24, kLittle ? 8 : 16, kLittle ? 16 : 8,
                              kLittle ? 24 : 0};
   alignas(64) uint32_t word[kTile];
-  OutputChannel<true, Discards>(r0[0], discarded, clear[0], kShift[0], word);
+  OutputChannel<true, Discards>(r0[0], discarded, clear[0], kShift[0], word, p);
   for (int ch = 1; ch < 4; ++ch)
-    OutputChannel<false, Discards>(r0[ch], discarded, clear[ch], kShift[ch], word);
+    OutputChannel<false, Discards>(r0[ch], discarded, clear[ch], kShift[ch], word, p);
   std::memcpy(code, word, sizeof word);
   if constexpr (Color) {
     const float* __restrict x0 = r0[0];
@@ -243,15 +245,15 @@ PS1X_KERNEL_ATTR void OutputTileOf(const float* const* r0, const uint8_t* __rest
 
 PS1X_KERNEL_ATTR void OutputTile(const float* const* r0, const uint8_t* __restrict discarded,
                                  const float* clear, float* __restrict color,
-                                 uint8_t* __restrict code) {
+                                 uint8_t* __restrict code, const FinishParams& p) {
   uint8_t any_discarded = 0;
   for (int i = 0; i < kTile; ++i) any_discarded |= discarded[i];
   if (color)
     (any_discarded ? OutputTileOf<true, true> : OutputTileOf<true, false>)(r0, discarded, clear,
-                                                                           color, code);
+                                                                           color, code, p);
   else
     (any_discarded ? OutputTileOf<false, true> : OutputTileOf<false, false>)(r0, discarded, clear,
-                                                                             color, code);
+                                                                             color, code, p);
 }
 
 template <bool Shift, bool Sat, int C>

@@ -215,7 +215,8 @@ TEST(TiledFinishTest, OutputTileCodesAreOutputUnorm8OfEveryStridedFloat) {
     const float* r0[4] = {x[0], x[1], x[2], x[3]};
     const KernelTable& k = *tables[size_t(round) % tables.size()];
     const bool with_color = round % 2 == 0;
-    k.output_tile(r0, discarded, clear, with_color ? color.data() : nullptr, code.data());
+    k.output_tile(r0, discarded, clear, with_color ? color.data() : nullptr, code.data(),
+                  FinishParams{});
     for (int i = 0; i < kTile; ++i)
       for (int ch = 0; ch < 4; ++ch) {
         const float v = discarded[i] ? clear[ch] : x[ch][i];

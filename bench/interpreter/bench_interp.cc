@@ -166,12 +166,13 @@ void RegisterScenes() {
               ->Unit(benchmark::kMillisecond)
               ->UseRealTime();
         benchmark::RegisterBenchmark(("BM_SceneCodes/" + tail + "tiled").c_str(), BM_Scene, s.get(),
-                                     std::string(profile), interp::Engine::kTiled, threads, false, true)
+                                     std::string(profile), interp::Engine::kTiled, threads, false,
+                                     true)
             ->Unit(benchmark::kMillisecond)
             ->UseRealTime();
         benchmark::RegisterBenchmark(("BM_SceneEveryStep/" + tail + "tiled").c_str(), BM_Scene,
-                                     s.get(), std::string(profile), interp::Engine::kTiled,
-                                     threads, true, false)
+                                     s.get(), std::string(profile), interp::Engine::kTiled, threads,
+                                     true, false)
             ->Unit(benchmark::kMillisecond)
             ->UseRealTime();
       }

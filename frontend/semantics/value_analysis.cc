@@ -108,9 +108,10 @@ ValueFacts Stored(const ValueFacts& x, const NumericModel& m, const GridFacts& g
 
 class Analysis {
  public:
-  Analysis(const ir::Program& p, const NumericModel& m)
+  Analysis(const ir::Program& p, const NumericModel& m, const DrawFacts& facts)
       : p_(p),
         m_(m),
+        facts_(facts),
         grid_(CheckGrid(m)),
         codes_(m.quantize_register_writes && grid_.codes),
         v14_(p.version.code() >= 14) {
@@ -153,6 +154,7 @@ class Analysis {
  private:
   const ir::Program& p_;
   const NumericModel& m_;
+  const DrawFacts facts_;
   const GridFacts grid_;
   const bool codes_;  // HasCodeDomain(m_), once per program
   const bool v14_;
@@ -217,13 +219,50 @@ class Analysis {
     return full;
   }
 
+  // Whether `op`'s result is a fetch from the stage of its destination and nothing more (not
+  // texbeml, whose luminance scales it).
+  static bool IsPlainFetch(Opcode op) {
+    switch (op) {
+      case Opcode::kTex:
+      case Opcode::kTexbem:
+      case Opcode::kTexreg2ar:
+      case Opcode::kTexreg2gb:
+      case Opcode::kTexreg2rgb:
+      case Opcode::kTexm3x2tex:
+      case Opcode::kTexm3x3tex:
+      case Opcode::kTexm3x3spec:
+      case Opcode::kTexm3x3vspec:
+      case Opcode::kTexdp3tex:
+      case Opcode::kTexld:
+        return true;
+      default:
+        return false;
+    }
+  }
+
+  // TexturePlan, and for a plain fetch from a stage the draw's facts bound, the facts of the
+  // fetched value (in `result`) and the clamp sides they leave.
+  StorePlan FetchPlan(const ir::Instruction& inst, StorePlan full, Reg* result) const {
+    StorePlan plan = TexturePlan(inst.op, full);
+    if (!IsPlainFetch(inst.op)) return plan;
+    const DrawFacts::Range r = facts_.fetch[inst.dst.reg.index % facts_.fetch.size()];
+    if (!(std::isfinite(r.lo) && std::isfinite(r.hi) && r.lo <= r.hi)) return plan;
+    const bool on_grid = m_.quantize_texture_fetches && m_.quantizes() && grid_.fixed_point;
+    const ValueFacts x = ValueFacts::Within(r.lo, r.hi, on_grid);
+    result->fill(x);
+    plan.clamp_below = m_.clamp_range && x.lo < m_.range_min;
+    plan.clamp_above = m_.clamp_range && x.hi > m_.range_max;
+    plan.clamp = plan.clamp_below || plan.clamp_above;
+    return plan;
+  }
+
   StorePlan Plan(const ir::Instruction& inst, Reg* result) {
     const bool quantize = m_.quantize_register_writes && m_.quantizes();
     const StorePlan full{m_.clamp_range, quantize};
     result->fill(ValueFacts::Unknown());
     if (!inst.has_dst || inst.op == Opcode::kNop)
       return StorePlan{false, false, false, false, false};
-    if (ir::IsTexture(inst.op)) return TexturePlan(inst.op, full);
+    if (ir::IsTexture(inst.op)) return FetchPlan(inst, full, result);
     ValueFacts src[3][4], raw[3][4];
     for (int s = 0; s < inst.num_src && s < 3; ++s)
       for (int c = 0; c < 4; ++c) {
@@ -250,13 +289,13 @@ class Analysis {
         inst.dst.reg.file == ir::RegFile::kInput)
       return;
     // Only the instructions that write their destination change it (texkill, texdepth and
-    // the texm pads read or reserve it). A texture instruction's value is a Store result.
+    // the texm pads read or reserve it). A texture instruction's value is a Store result
+    // (unknown but for a fetch the draw's facts bound).
     const ir::DstUse use = ir::Info(inst.op).dst;
     if (use != ir::DstUse::kMasked && use != ir::DstUse::kWhole) return;
-    const bool texture = ir::IsTexture(inst.op);
     for (int c = 0; c < 4; ++c) {
       if (!(inst.dst.mask & (1u << c))) continue;
-      (*reg)[size_t(c)] = Stored(texture ? ValueFacts::Unknown() : result[size_t(c)], m_, grid_);
+      (*reg)[size_t(c)] = Stored(result[size_t(c)], m_, grid_);
     }
   }
 };
@@ -461,8 +500,9 @@ ValueFacts ResultFacts(const ir::Instruction& inst, const ValueFacts (&src)[3][4
   return x;
 }
 
-ProgramPlan PlanProgram(const ir::Program& program, const NumericModel& model) {
-  Analysis analysis(program, model);
+ProgramPlan PlanProgram(const ir::Program& program, const NumericModel& model,
+                        const DrawFacts& facts) {
+  Analysis analysis(program, model, facts);
   ProgramPlan plan;
   plan.stores = analysis.Run();
   const auto& r0 = analysis.Temp(0);
@@ -472,8 +512,9 @@ ProgramPlan PlanProgram(const ir::Program& program, const NumericModel& model) {
   return plan;
 }
 
-std::vector<StorePlan> PlanStores(const ir::Program& program, const NumericModel& model) {
-  return PlanProgram(program, model).stores;
+std::vector<StorePlan> PlanStores(const ir::Program& program, const NumericModel& model,
+                                  const DrawFacts& facts) {
+  return PlanProgram(program, model, facts).stores;
 }
 
 bool EndsOnOutputGrid(const ir::Program& program, const NumericModel& model) {

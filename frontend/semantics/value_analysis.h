@@ -15,10 +15,12 @@
 // clamped value is on the grid (Quantize returns a grid value unchanged, GridFacts). Only -0 and +0
 // may then differ, which no output shows (semantics.h: -0 is never visible). What the analysis
 // cannot bound stays unknown and keeps the whole Store; texture instructions keep it, except the
-// quantization of a fetch or texture coordinate the model already quantized.
+// quantization of a fetch or texture coordinate the model already quantized, and the clamp of a
+// fetch whose stage the draw's facts bound (DrawFacts: its texture's format, filter, border).
 #pragma once
 
 #include <array>
+#include <limits>
 #include <vector>
 
 #include "frontend/ir/program.h"
@@ -80,19 +82,33 @@ struct StorePlan {
   bool clamp_above = true;
 };
 
+/// What a draw states about its textures: per stage, an interval holding every value a fetch
+/// from it returns, after the fetch's own quantization where the model quantizes fetches
+/// (semantics.h Fetched). A stage left at [-inf, inf] is unknown.
+struct DrawFacts {
+  struct Range {
+    float lo = -std::numeric_limits<float>::infinity();
+    float hi = std::numeric_limits<float>::infinity();
+  };
+  std::array<Range, 6> fetch{};
+};
+
 /// One StorePlan per instruction of `program` (index = instruction index), for a program that
 /// ir::Verify accepts at kExecutable. Instructions that write nothing, and every step the
 /// model does not enable, get false. Texture instructions keep every enabled step, except
 /// the quantization of a result the model quantized as it was fetched (or as a texcoord/texcrd
-/// value) when the range clamp makes it a grid value.
-std::vector<StorePlan> PlanStores(const ir::Program& program, const NumericModel& model);
+/// value) when the range clamp makes it a grid value, and the clamp sides of a fetch from a
+/// stage that `facts` bound (the fetch then has the stage's interval).
+std::vector<StorePlan> PlanStores(const ir::Program& program, const NumericModel& model,
+                                  const DrawFacts& facts = {});
 
 /// PlanStores and EndsOnOutputGrid from one walk over the program (what the GLSL writer needs).
 struct ProgramPlan {
   std::vector<StorePlan> stores;
   bool output_on_grid = false;
 };
-ProgramPlan PlanProgram(const ir::Program& program, const NumericModel& model);
+ProgramPlan PlanProgram(const ir::Program& program, const NumericModel& model,
+                        const DrawFacts& facts = {});
 
 /// Whether r0 after the last instruction is, in every channel, a grid value of a model whose
 /// scale is 255, so that Saturate(r0) is already Dequantize(code) of its UNORM8 code and the

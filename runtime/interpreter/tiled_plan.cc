@@ -28,17 +28,17 @@ int BoundedQuantizerOf(const NumericModel& m, bool enabled, double bound) {
   const int q = QuantizerOf(m, enabled);
   if (q != 1 + int(Rounding::kNearestEven) || !(bound > 0)) return q;
   const sem::QuantizeStep step = sem::QuantizeStepOf(m.scale);
-  const double exact = step.lo == 0.0f ? double(tiled::kBoundedRoundLimit)
-                                       : sem::ExactHiProductLimit(step);
+  const double exact =
+      step.lo == 0.0f ? double(tiled::kBoundedRoundLimit) : sem::ExactHiProductLimit(step);
   const double codes = bound * double(m.scale);
   return codes <= double(tiled::kBoundedRoundLimit) && codes <= exact ? tiled::kEvenBounded : q;
 }
 
 int BoundedQuantizerOf(const NumericModel& m, bool enabled, bool sat, bool clamp) {
-  const double bound = clamp   ? std::max(std::fabs(double(m.range_min)),
-                                          std::fabs(double(m.range_max)))
-                       : sat ? 1.0
-                             : 0.0;
+  const double bound =
+      clamp ? std::max(std::fabs(double(m.range_min)), std::fabs(double(m.range_max)))
+      : sat ? 1.0
+            : 0.0;
   return BoundedQuantizerOf(m, enabled, bound);
 }
 
@@ -186,10 +186,44 @@ Step PlanStep(const Prepared& prep, const KernelTable& k, Plan* plan, const ir::
   return st;
 }
 
+// What a fetch from `stage` can return (sem::DrawFacts): a fixed-point format decodes to [0, 1]
+// (unsigned channels) or [-1, 1] (a signed one), an unbound stage reads (0, 0, 0, 1), a border
+// axis adds its colour. A linear filter's weighted sums may round beyond the texels' range by
+// an ULP or two, so its range widens by 2^-20 (far more). A quantized fetch is the Quantize of
+// such a value, and Quantize is monotone, so its range is the Quantize of the ends. rgba32f
+// and a border colour that is not finite bound nothing.
+sem::DrawFacts::Range StageFetchRange(const tex::StageState& stage, const NumericModel& m) {
+  sem::DrawFacts::Range unknown;
+  float lo = 0.0f, hi = 1.0f;
+  if (const tex::Texture* t = stage.texture.get()) {
+    if (t->format == tex::TexelFormat::kRgba32f) return unknown;
+    for (int i = 0; i < tex::ComponentCount(t->format); ++i)
+      if (tex::ComponentRange(t->format, i).min < 0) lo = -1.0f;
+    for (tex::AddressMode mode : stage.sampler.address) {
+      if (mode != tex::AddressMode::kBorder) continue;
+      for (float c : stage.sampler.border) {
+        if (!std::isfinite(c)) return unknown;
+        lo = std::min(lo, c);
+        hi = std::max(hi, c);
+      }
+    }
+    if (stage.sampler.filter != tex::Filter::kPoint) {
+      constexpr float kMargin = 0x1p-20f;
+      lo -= kMargin;
+      hi += kMargin;
+    }
+  }
+  if (m.quantize_texture_fetches && m.quantizes()) {
+    lo = sem::Quantize(lo, m);
+    hi = sem::Quantize(hi, m);
+  }
+  return {lo, hi};
+}
+
 // The value analysis's StorePlans for the program with the draw's constants known, as the
 // scene runner compiles the GLSL (docs/value-analysis.md "Constants known when compiled"):
 // every c# the program does not def becomes a def of its API value, which LoadConstant loads
-// as the interpreter loads the API value.
+// as the interpreter loads the API value. The stages' textures are facts too (StageFetchRange).
 std::vector<sem::StorePlan> PlanStoresForInputs(const Prepared& prep) {
   const ir::Program& program = *prep.program;
   ir::Program specialized = program;
@@ -199,7 +233,10 @@ std::vector<sem::StorePlan> PlanStoresForInputs(const Prepared& prep) {
                      [&](const ir::Constant& c) { return c.index == i; }))
       defs.push_back({i, prep.inputs->constants[i], program.version_span});
   specialized.defs.insert(specialized.defs.begin(), defs.begin(), defs.end());
-  return sem::PlanStores(specialized, *prep.model);
+  sem::DrawFacts facts;
+  for (size_t i = 0; i < facts.fetch.size() && i < size_t(kMaxStages); ++i)
+    facts.fetch[i] = StageFetchRange(prep.inputs->stages[i], *prep.model);
+  return sem::PlanStores(specialized, *prep.model, facts);
 }
 
 // Whether a texture step writes its destination (TileExecutor::Texture).

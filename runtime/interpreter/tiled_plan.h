@@ -56,7 +56,7 @@ struct Plan {
   // The fetch quantization of each stage's tile: fetch_quantize, or its bounded form where the
   // stage's texture format bounds the values (null where fetch_quantize is).
   std::array<FinishKernel, kMaxStages> stage_fetch_quantize{};
-  FinishParams quantize;                          // the model's Quantize (and range)
+  FinishParams quantize;  // the model's Quantize (and range)
   bool texcoord_quantize = false;
   FinishKernel texcoord_kernel = nullptr;  // the texcoord quantization, where there is one
   bool any_texture = false;

@@ -84,8 +84,7 @@ float Pipeline(float v, bool shift, bool sat, bool clamp, const NumericModel& m,
 
 // Whether the range clamp's sides missing from `sides` cannot change v after its shift and
 // _sat (what the value analysis proves before the plan leaves a side out). NaN needs both.
-bool ClampSidesIdle(float v, bool shift, bool sat, int sides, const NumericModel& m,
-                    float factor) {
+bool ClampSidesIdle(float v, bool shift, bool sat, int sides, const NumericModel& m, float factor) {
   if (shift) v = v * factor;
   if (sat) v = sem::Saturate(v);
   if (std::isnan(v)) return sides == kClampBoth;

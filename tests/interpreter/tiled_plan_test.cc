@@ -5,6 +5,11 @@
 // [-1, 1], a step of 1/255, colour inputs saturated).
 #include <gtest/gtest.h>
 
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
 #include "frontend/semantics/numeric_model.h"
 #include "runtime/interpreter/internal.h"
 #include "runtime/interpreter/tiled_plan.h"
@@ -16,11 +21,28 @@ namespace {
 constexpr const char* kProgram =
     "ps.1.1\n"
     "def c0, 0.5, 0.25, 1, 0\n"
-    "mul r0, v0, c0\n"      // [0, 1] * [0, 1]: inside the range, off the grid
-    "mov r1, r0\n"          // a stored register: inside the range, on the grid
-    "add r0, r0, c1\n"      // c1 = 1 (an API constant): [1, 2], only the upper side can act
-    "add r1, -r1, -c2\n"    // c2 = 1: [-2, -1], only the lower side can act
-    "sub r0, r0, c1\n";     // [1, 1] - 1 = 0: inside the range
+    "mul r0, v0, c0\n"    // [0, 1] * [0, 1]: inside the range, off the grid
+    "mov r1, r0\n"        // a stored register: inside the range, on the grid
+    "add r0, r0, c1\n"    // c1 = 1 (an API constant): [1, 2], only the upper side can act
+    "add r1, -r1, -c2\n"  // c2 = 1: [-2, -1], only the lower side can act
+    "sub r0, r0, c1\n";   // [1, 1] - 1 = 0: inside the range
+
+std::shared_ptr<const Texture> Shared(std::optional<Texture> t) {
+  EXPECT_TRUE(t.has_value());
+  return t ? std::make_shared<const Texture>(std::move(*t)) : nullptr;
+}
+
+// The finish kernel's [shift][sat][sides][quantizer] indices, for failure messages.
+std::string Which(const KernelTable& k, FinishKernel f) {
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b)
+      for (int c = 0; c < kNumClampSides; ++c)
+        for (int q = 0; q < kNumQuantizers; ++q)
+          if (k.finish[a][b][c][q] == f)
+            return "finish[" + std::to_string(a) + "][" + std::to_string(b) + "][" +
+                   std::to_string(c) + "][" + std::to_string(q) + "]";
+  return "another kernel";
+}
 
 struct Planned {
   ir::Program program;
@@ -83,6 +105,77 @@ TEST(TiledPlanTest, UnknownConstantsAreNotAssumed) {
   EXPECT_EQ(plan.steps[2].finish == k.finish[0][0][kClampNone][0] ||
                 plan.steps[2].finish == k.finish[0][0][kClampNone][kEvenBounded],
             true);
+}
+
+TEST(TiledPlanTest, AStagesTextureFormatBoundsItsFetches) {
+  // tex t0 from an rgba8 texture reads [0, 1] (point: its codes / 255, quantized unchanged;
+  // linear: sums within an ULP of [0, 1], which the fixed8 quantization rounds back into it),
+  // inside fixed8's [-1, 1]: no clamp side and, the fetch being quantized, no quantization;
+  // t0 - c1 with c1 = 1 is in [-1, 0]. From an rgba32f texture nothing is known: its fetch
+  // keeps both sides, and the stored t0 in [-1, 1] gives t0 - 1 in [-2, 0], the lower side.
+  const char* program_text =
+      "ps.1.1\n"
+      "tex t0\n"
+      "sub r0, t0, c1\n";
+  for (Filter filter : {Filter::kPoint, Filter::kLinear}) {
+    for (TexelFormat format : {TexelFormat::kRgba8, TexelFormat::kRgba32f}) {
+      Planned p;
+      p.program = testing::Compile(program_text);
+      p.model = testing::Model("fixed8", p.program);
+      p.inputs.constants[1] = {1, 1, 1, 1};
+      p.inputs.stages[0].texture =
+          format == TexelFormat::kRgba8
+              ? Shared(
+                    MakeTexture(TextureType::k2d, 2, 2, 1, format, std::vector<double>(16, 255.0)))
+              : Shared(MakeFloatTexture(TextureType::k2d, 2, 2, 1,
+                                        std::vector<Float4>(4, Float4{0.5f, 0, 0, 1})));
+      p.inputs.stages[0].sampler.filter = filter;
+      ASSERT_EQ(detail::Prepare(p.program, p.model, p.inputs, &p.prep), "");
+      const KernelTable& k = BaselineKernels();
+      const Plan plan = MakePlan(p.prep, k, true);
+      ASSERT_EQ(plan.steps.size(), 2u);
+      const bool known = format == TexelFormat::kRgba8;
+      EXPECT_EQ(plan.steps[0].finish,
+                known ? k.finish[0][0][kClampNone][0] : k.finish[0][0][kClampBoth][0])
+          << "tex, format " << int(format) << ", filter " << int(filter) << ": "
+          << Which(k, plan.steps[0].finish);
+      const int sides = known ? kClampNone : kClampBelow;
+      EXPECT_TRUE(plan.steps[1].finish == k.finish[0][0][sides][0] ||
+                  plan.steps[1].finish == k.finish[0][0][sides][kEvenBounded])
+          << "sub, format " << int(format) << ", filter " << int(filter) << ": "
+          << Which(k, plan.steps[1].finish);
+    }
+  }
+}
+
+TEST(TiledPlanTest, ABorderColourOutsideTheFormatWidensTheRange) {
+  // A signed format reads [-1, 1]; a border colour widens that. fixed8's range is [-1, 1]:
+  // a border of 1 leaves no side, one of 4 brings back the upper side; fixed12's is
+  // [-8, 8 - 1/4096]: 4 leaves no side, 9 the upper one. The fetches are quantized and so on
+  // the grid (no quantization at the Store).
+  const struct {
+    const char* profile;
+    float border;
+    int sides;
+  } cases[] = {{"fixed8", 1.0f, kClampNone},
+               {"fixed8", 4.0f, kClampAbove},
+               {"fixed12", 4.0f, kClampNone},
+               {"fixed12", 9.0f, kClampAbove}};
+  for (const auto& c : cases) {
+    Planned p;
+    p.program = testing::Compile("ps.1.4\ntexld r0, t0\n");
+    p.model = testing::Model(c.profile, p.program);
+    p.inputs.stages[0].texture =
+        Shared(MakeTexture(TextureType::k2d, 1, 1, 1, TexelFormat::kV8u8, {-128.0, 127.0}));
+    p.inputs.stages[0].sampler.SetAddress(AddressMode::kBorder);
+    p.inputs.stages[0].sampler.border = {c.border, 0, 0, 1};
+    ASSERT_EQ(detail::Prepare(p.program, p.model, p.inputs, &p.prep), "");
+    const KernelTable& k = BaselineKernels();
+    const Plan plan = MakePlan(p.prep, k, true);
+    ASSERT_EQ(plan.steps.size(), 1u);
+    EXPECT_EQ(plan.steps[0].finish, k.finish[0][0][c.sides][0])
+        << c.profile << ", border " << c.border << ": " << Which(k, plan.steps[0].finish);
+  }
 }
 
 }  // namespace

@@ -194,33 +194,16 @@ class Analysis {
   // quantization returns it unchanged. The others keep the whole Store.
   StorePlan TexturePlan(Opcode op, StorePlan full) const {
     bool quantized = false;
-    switch (op) {
-      case Opcode::kTex:
-      case Opcode::kTexbem:
-      case Opcode::kTexreg2ar:
-      case Opcode::kTexreg2gb:
-      case Opcode::kTexreg2rgb:
-      case Opcode::kTexm3x2tex:
-      case Opcode::kTexm3x3tex:
-      case Opcode::kTexm3x3spec:
-      case Opcode::kTexm3x3vspec:
-      case Opcode::kTexdp3tex:
-      case Opcode::kTexld:
-        quantized = m_.quantize_texture_fetches;
-        break;
-      case Opcode::kTexcoord:
-      case Opcode::kTexcrd:
-        quantized = m_.quantize_texcoords;
-        break;
-      default:
-        break;
-    }
+    if (IsPlainFetch(op))
+      quantized = m_.quantize_texture_fetches;
+    else if (op == Opcode::kTexcoord || op == Opcode::kTexcrd)
+      quantized = m_.quantize_texcoords;
     if (quantized && m_.quantizes() && m_.clamp_range && grid_.fixed_point) full.quantize = false;
     return full;
   }
 
   // Whether `op`'s result is a fetch from the stage of its destination and nothing more (not
-  // texbeml, whose luminance scales it).
+  // texbeml, whose luminance scales it): what quantize_texture_fetches quantizes.
   static bool IsPlainFetch(Opcode op) {
     switch (op) {
       case Opcode::kTex:

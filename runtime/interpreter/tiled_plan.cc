@@ -42,19 +42,40 @@ int BoundedQuantizerOf(const NumericModel& m, bool enabled, bool sat, bool clamp
   return BoundedQuantizerOf(m, enabled, bound);
 }
 
-// The largest |v| a fetch from `stage` can return, or 0 where its format (float texels) or
-// its border colour bounds nothing: a fixed-point format decodes to [-1, 1], an unbound stage
-// reads (0, 0, 0, 1), and a linear filter's weighted sums of such texels stay within 2 (a
-// generous bound on their rounding).
+// What a lookup in `stage` can return before the fetch's quantization: a fixed-point format
+// decodes to [0, 1] (unsigned channels) or [-1, 1] (a signed one), an unbound stage reads
+// (0, 0, 0, 1), a border axis adds its colour. A linear filter's weighted sums may round
+// beyond the texels' range by an ULP or two, so its range widens by 2^-20 (far more). rgba32f
+// and a border colour that is not finite bound nothing (the range is unknown).
+sem::DrawFacts::Range SampledRange(const tex::StageState& stage) {
+  sem::DrawFacts::Range unknown;
+  float lo = 0.0f, hi = 1.0f;
+  if (const tex::Texture* t = stage.texture.get()) {
+    if (t->format == tex::TexelFormat::kRgba32f) return unknown;
+    for (int i = 0; i < tex::ComponentCount(t->format); ++i)
+      if (tex::ComponentRange(t->format, i).min < 0) lo = -1.0f;
+    for (tex::AddressMode mode : stage.sampler.address) {
+      if (mode != tex::AddressMode::kBorder) continue;
+      for (float c : stage.sampler.border) {
+        if (!std::isfinite(c)) return unknown;
+        lo = std::min(lo, c);
+        hi = std::max(hi, c);
+      }
+    }
+    if (stage.sampler.filter != tex::Filter::kPoint) {
+      constexpr float kMargin = 0x1p-20f;
+      lo -= kMargin;
+      hi += kMargin;
+    }
+  }
+  return {lo, hi};
+}
+
+// The largest |v| the fetch quantization of `stage` can see (0: none known).
 double FetchBound(const tex::StageState& stage) {
-  const tex::Texture* t = stage.texture.get();
-  if (!t) return 1.0;
-  if (t->format == tex::TexelFormat::kRgba32f) return 0.0;
-  for (tex::AddressMode mode : stage.sampler.address)
-    if (mode == tex::AddressMode::kBorder)
-      for (float c : stage.sampler.border)
-        if (!(std::fabs(c) <= 1.0f)) return 0.0;
-  return 2.0;
+  const sem::DrawFacts::Range r = SampledRange(stage);
+  if (!std::isfinite(r.lo) || !std::isfinite(r.hi)) return 0.0;
+  return std::max(std::fabs(double(r.lo)), std::fabs(double(r.hi)));
 }
 
 // Whether Quantize returns +0 and -0 as they are (the sign of a zero it would not change).
@@ -186,38 +207,16 @@ Step PlanStep(const Prepared& prep, const KernelTable& k, Plan* plan, const ir::
   return st;
 }
 
-// What a fetch from `stage` can return (sem::DrawFacts): a fixed-point format decodes to [0, 1]
-// (unsigned channels) or [-1, 1] (a signed one), an unbound stage reads (0, 0, 0, 1), a border
-// axis adds its colour. A linear filter's weighted sums may round beyond the texels' range by
-// an ULP or two, so its range widens by 2^-20 (far more). A quantized fetch is the Quantize of
-// such a value, and Quantize is monotone, so its range is the Quantize of the ends. rgba32f
-// and a border colour that is not finite bound nothing.
+// What a fetch from `stage` can return (sem::DrawFacts): SampledRange, and for a quantized
+// fetch the Quantize of its ends (Quantize is monotone).
 sem::DrawFacts::Range StageFetchRange(const tex::StageState& stage, const NumericModel& m) {
-  sem::DrawFacts::Range unknown;
-  float lo = 0.0f, hi = 1.0f;
-  if (const tex::Texture* t = stage.texture.get()) {
-    if (t->format == tex::TexelFormat::kRgba32f) return unknown;
-    for (int i = 0; i < tex::ComponentCount(t->format); ++i)
-      if (tex::ComponentRange(t->format, i).min < 0) lo = -1.0f;
-    for (tex::AddressMode mode : stage.sampler.address) {
-      if (mode != tex::AddressMode::kBorder) continue;
-      for (float c : stage.sampler.border) {
-        if (!std::isfinite(c)) return unknown;
-        lo = std::min(lo, c);
-        hi = std::max(hi, c);
-      }
-    }
-    if (stage.sampler.filter != tex::Filter::kPoint) {
-      constexpr float kMargin = 0x1p-20f;
-      lo -= kMargin;
-      hi += kMargin;
-    }
-  }
+  sem::DrawFacts::Range r = SampledRange(stage);
+  if (!std::isfinite(r.lo) || !std::isfinite(r.hi)) return r;
   if (m.quantize_texture_fetches && m.quantizes()) {
-    lo = sem::Quantize(lo, m);
-    hi = sem::Quantize(hi, m);
+    r.lo = sem::Quantize(r.lo, m);
+    r.hi = sem::Quantize(r.hi, m);
   }
-  return {lo, hi};
+  return r;
 }
 
 // The value analysis's StorePlans for the program with the draw's constants known, as the

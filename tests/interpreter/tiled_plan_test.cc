@@ -44,26 +44,34 @@ std::string Which(const KernelTable& k, FinishKernel f) {
   return "another kernel";
 }
 
+// A program planned for the inputs set on `inputs` before Make (the prepared program points
+// into this struct, which outlives the plan).
 struct Planned {
   ir::Program program;
   NumericModel model;
   Inputs inputs;
   detail::Prepared prep;
+
+  Plan Make(const char* text, const char* profile, bool optimize = true) {
+    program = testing::Compile(text);
+    model = testing::Model(profile, program);
+    const std::string err = detail::Prepare(program, model, inputs, &prep);
+    EXPECT_EQ(err, "");
+    return err.empty() ? MakePlan(prep, BaselineKernels(), optimize) : Plan{};
+  }
 };
 
-void Prepare(Planned* p) {
-  p->program = testing::Compile(kProgram);
-  p->model = testing::Model("fixed8", p->program);
+// kProgram with c1 = c2 = 1.
+Plan PlanWithKnownOnes(Planned* p, bool optimize) {
   p->inputs.constants[1] = {1, 1, 1, 1};
   p->inputs.constants[2] = {1, 1, 1, 1};
-  ASSERT_EQ(detail::Prepare(p->program, p->model, p->inputs, &p->prep), "");
+  return p->Make(kProgram, "fixed8", optimize);
 }
 
 TEST(TiledPlanTest, LeavesOutTheClampSidesAndQuantizationsTheAnalysisProvesIdle) {
   Planned p;
-  ASSERT_NO_FATAL_FAILURE(Prepare(&p));
+  const Plan plan = PlanWithKnownOnes(&p, true);
   const KernelTable& k = BaselineKernels();
-  const Plan plan = MakePlan(p.prep, k, true);
   ASSERT_EQ(plan.steps.size(), 5u);
   EXPECT_EQ(plan.steps[0].finish, k.finish[0][0][kClampNone][kEvenBounded]) << "mul";
   EXPECT_EQ(plan.steps[1].finish, k.finish[0][0][kClampNone][0]) << "mov";
@@ -86,9 +94,8 @@ TEST(TiledPlanTest, LeavesOutTheClampSidesAndQuantizationsTheAnalysisProvesIdle)
 
 TEST(TiledPlanTest, WithoutOptimizeEveryStepRuns) {
   Planned p;
-  ASSERT_NO_FATAL_FAILURE(Prepare(&p));
+  const Plan plan = PlanWithKnownOnes(&p, false);
   const KernelTable& k = BaselineKernels();
-  const Plan plan = MakePlan(p.prep, k, false);
   ASSERT_EQ(plan.steps.size(), 5u);
   for (const Step& st : plan.steps) EXPECT_EQ(st.finish, k.finish[0][0][kClampBoth][kEvenBounded]);
 }
@@ -96,11 +103,8 @@ TEST(TiledPlanTest, WithoutOptimizeEveryStepRuns) {
 TEST(TiledPlanTest, UnknownConstantsAreNotAssumed) {
   // The same program with c1 = c2 = 0 (the default): `add r0, r0, c1` is [0, 1], no side.
   Planned p;
-  p.program = testing::Compile(kProgram);
-  p.model = testing::Model("fixed8", p.program);
-  ASSERT_EQ(detail::Prepare(p.program, p.model, p.inputs, &p.prep), "");
+  const Plan plan = p.Make(kProgram, "fixed8");
   const KernelTable& k = BaselineKernels();
-  const Plan plan = MakePlan(p.prep, k, true);
   ASSERT_EQ(plan.steps.size(), 5u);
   EXPECT_EQ(plan.steps[2].finish == k.finish[0][0][kClampNone][0] ||
                 plan.steps[2].finish == k.finish[0][0][kClampNone][kEvenBounded],
@@ -120,8 +124,6 @@ TEST(TiledPlanTest, AStagesTextureFormatBoundsItsFetches) {
   for (Filter filter : {Filter::kPoint, Filter::kLinear}) {
     for (TexelFormat format : {TexelFormat::kRgba8, TexelFormat::kRgba32f}) {
       Planned p;
-      p.program = testing::Compile(program_text);
-      p.model = testing::Model("fixed8", p.program);
       p.inputs.constants[1] = {1, 1, 1, 1};
       p.inputs.stages[0].texture =
           format == TexelFormat::kRgba8
@@ -130,9 +132,8 @@ TEST(TiledPlanTest, AStagesTextureFormatBoundsItsFetches) {
               : Shared(MakeFloatTexture(TextureType::k2d, 2, 2, 1,
                                         std::vector<Float4>(4, Float4{0.5f, 0, 0, 1})));
       p.inputs.stages[0].sampler.filter = filter;
-      ASSERT_EQ(detail::Prepare(p.program, p.model, p.inputs, &p.prep), "");
+      const Plan plan = p.Make(program_text, "fixed8");
       const KernelTable& k = BaselineKernels();
-      const Plan plan = MakePlan(p.prep, k, true);
       ASSERT_EQ(plan.steps.size(), 2u);
       const bool known = format == TexelFormat::kRgba8;
       EXPECT_EQ(plan.steps[0].finish,
@@ -163,15 +164,12 @@ TEST(TiledPlanTest, ABorderColourOutsideTheFormatWidensTheRange) {
                {"fixed12", 9.0f, kClampAbove}};
   for (const auto& c : cases) {
     Planned p;
-    p.program = testing::Compile("ps.1.4\ntexld r0, t0\n");
-    p.model = testing::Model(c.profile, p.program);
     p.inputs.stages[0].texture =
         Shared(MakeTexture(TextureType::k2d, 1, 1, 1, TexelFormat::kV8u8, {-128.0, 127.0}));
     p.inputs.stages[0].sampler.SetAddress(AddressMode::kBorder);
     p.inputs.stages[0].sampler.border = {c.border, 0, 0, 1};
-    ASSERT_EQ(detail::Prepare(p.program, p.model, p.inputs, &p.prep), "");
+    const Plan plan = p.Make("ps.1.4\ntexld r0, t0\n", c.profile);
     const KernelTable& k = BaselineKernels();
-    const Plan plan = MakePlan(p.prep, k, true);
     ASSERT_EQ(plan.steps.size(), 1u);
     EXPECT_EQ(plan.steps[0].finish, k.finish[0][0][c.sides][0])
         << c.profile << ", border " << c.border << ": " << Which(k, plan.steps[0].finish);

@@ -115,9 +115,27 @@ std::string PrintPrologue(const LoweredProgram& l, const backend::Reflection& r,
   if (l.codes)
     out += "  // QX: the codes of X (grid value X = code / " + FloatLiteral(num.model().scale) +
            "), for the instructions that run on codes\n";
+  for (int i = 0; i < 6; ++i)
+    if (const auto& t = l.known_texcoords[size_t(i)])
+      out += "  precise vec4 " + TexcoordInputName(i) + " = " + Vec4Literal(*t) +
+             ";  // known when compiled\n";
   for (int i = 0; i < 2; ++i) {
     if (!(l.colors & (1u << i))) continue;
     const std::string n = std::to_string(i);
+    if (const auto& v = l.known_colors[size_t(i)]) {
+      // Like a def: a variable holding the loaded value, its codes exact.
+      out +=
+          "  precise vec4 V" + n + " = " + Vec4Literal(*v) + ";  // known when compiled, loaded\n";
+      // The codes of a value the analysis finds on the grid (whether or not the model
+      // quantizes colours, it may then run on codes).
+      if (l.codes) {
+        std::array<float, 4> k;
+        for (int c = 0; c < 4; ++c)
+          k[size_t(c)] = float(std::nearbyint(double((*v)[size_t(c)]) * num.model().scale));
+        out += "  precise vec4 QV" + n + " = " + Vec4Literal(k) + ";\n";
+      }
+      continue;
+    }
     if (l.codes && num.model().quantize_color_inputs) {
       // The same operations as the loaded colour, its code kept.
       out += "  precise vec4 QV" + n + " = " + num.CodeOf(num.Saturate(ColorInputName(i))) +
@@ -139,7 +157,9 @@ std::string PrintPrologue(const LoweredProgram& l, const backend::Reflection& r,
     else
       out += "  precise vec4 C" + n + " = " +
              num.LoadConstant(std::string(ConstantInstance(r)) + ".c[" + n + "]") + ";\n";
-    if (!l.codes || !num.model().quantize_constants) continue;
+    // A def's value is known, so are its codes (used when the analysis finds it on the grid,
+    // whether or not the model quantizes constants).
+    if (!l.codes || (!l.defs[i] && !num.model().quantize_constants)) continue;
     if (l.defs[i]) {
       std::array<float, 4> k;
       for (int c = 0; c < 4; ++c)

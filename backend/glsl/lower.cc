@@ -7,7 +7,8 @@
 
 namespace ps1x::glsl {
 
-LoweredProgram Lower(const ir::Program& program, const NumericModel& model, bool optimize) {
+LoweredProgram Lower(const ir::Program& program, const NumericModel& model, bool optimize,
+                     const sem::DrawFacts& facts) {
   LoweredProgram l;
   const int v = program.version.code();
   for (const ir::Constant& c : program.defs) {
@@ -30,8 +31,14 @@ LoweredProgram Lower(const ir::Program& program, const NumericModel& model, bool
   l.colors = access.registers[size_t(ir::RegFile::kInput)];
   l.constants = access.registers[size_t(ir::RegFile::kConst)];
   if (v < 14) l.textures = access.registers[size_t(ir::RegFile::kTexture)];
+  for (size_t i = 0; i < l.known_colors.size(); ++i) {
+    if (!(l.colors & (1u << i)) || !facts.colors[i]) continue;
+    std::array<float, 4> loaded;
+    for (size_t c = 0; c < 4; ++c) loaded[c] = sem::LoadColor((*facts.colors[i])[c], model);
+    l.known_colors[i] = loaded;
+  }
   if (optimize) {
-    sem::ProgramPlan plan = sem::PlanProgram(program, model);
+    sem::ProgramPlan plan = sem::PlanProgram(program, model, facts);
     l.stores = std::move(plan.stores);
     l.output_on_grid = plan.output_on_grid;
     for (const sem::StorePlan& store : l.stores) l.codes = l.codes || store.codes;

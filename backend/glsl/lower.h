@@ -30,6 +30,10 @@ struct LoweredProgram {
   std::array<std::optional<std::array<float, 4>>, 8> defs;
   /// Bit n: c#n is a value known when compiled (glsl::Options::constants), not a `def`.
   uint8_t specialized = 0;
+  /// Inputs known when compiled (glsl::Options::facts) that the shader reads: v# as loaded
+  /// (semantics.h LoadColor), t# as interpolated. Each is a variable of main, not an input.
+  std::array<std::optional<std::array<float, 4>>, 2> known_colors;
+  std::array<std::optional<std::array<float, 4>>, 6> known_texcoords;
   /// Register variables read or written, bit n = register n.
   uint8_t temps = 0;      ///< R#
   uint8_t textures = 0;   ///< T# (ps.1.0-1.3 texture registers)
@@ -45,6 +49,9 @@ struct LoweredProgram {
   bool codes = false;
 };
 
-LoweredProgram Lower(const ir::Program& program, const NumericModel& model, bool optimize);
+/// `facts`: what the draw states (the analysis assumes them, and the known inputs are
+/// recorded; the caller decides which texture coordinates the shader reads).
+LoweredProgram Lower(const ir::Program& program, const NumericModel& model, bool optimize,
+                     const sem::DrawFacts& facts = {});
 
 }  // namespace ps1x::glsl

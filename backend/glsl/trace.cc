@@ -59,7 +59,8 @@ std::string TraceWriter::Record(uint32_t k, bool depth_written) const {
     const uint32_t slot = base + backend::kTraceSlotT + uint32_t(i);
     if (version < 14) {
       if (lowered_.textures & (1u << i)) out += Store(slot, "T" + std::to_string(i));
-    } else if (reflection_.FindInput(backend::InputUse::Kind::kTexcoord, i)) {
+    } else if (reflection_.FindInput(backend::InputUse::Kind::kTexcoord, i) ||
+               lowered_.known_texcoords[size_t(i)]) {
       out += Store(slot, TexcoordInputName(i));
     }
   }

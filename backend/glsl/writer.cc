@@ -67,12 +67,21 @@ std::optional<Output> Generate(const ir::Program& program, const Options& option
     specialized.defs.insert(specialized.defs.begin(), defs.begin(), defs.end());
   }
   const ir::Program& source = known ? specialized : program;
-  LoweredProgram lowered = Lower(source, options.model, options.optimize);
+  LoweredProgram lowered = Lower(source, options.model, options.optimize, options.facts);
   lowered.specialized = known;
 
   Output result;
   result.reflection =
       backend::Reflect(source, options.model, options.variant, options.layout, options.post);
+  // Known inputs are variables of main, not interpolated inputs.
+  std::vector<backend::InputUse>& inputs = result.reflection.inputs;
+  std::erase_if(inputs, [&](const backend::InputUse& in) {
+    if (in.kind == backend::InputUse::Kind::kColor)
+      return in.index >= 0 && in.index < 2 && lowered.known_colors[size_t(in.index)];
+    if (in.index < 0 || in.index >= 6 || !options.facts.texcoords[size_t(in.index)]) return false;
+    lowered.known_texcoords[size_t(in.index)] = options.facts.texcoords[size_t(in.index)];
+    return true;
+  });
   if (options.trace) result.reflection.trace = TraceUseFor(source, *options.trace);
   std::optional<TraceWriter> trace;
   if (options.trace) trace.emplace(source, lowered, result.reflection, *options.trace);

@@ -19,6 +19,7 @@
 #include "frontend/diagnostics.h"
 #include "frontend/ir/program.h"
 #include "frontend/semantics/numeric_model.h"
+#include "frontend/semantics/value_analysis.h"
 
 namespace ps1x::glsl {
 
@@ -48,6 +49,12 @@ struct Options {
   /// (loaded: clamped and quantized), so the shader does not read it from the uniform block
   /// and the value analysis knows it exactly. The draw must set the same values.
   std::array<std::optional<std::array<float, 4>>, 8> constants{};
+  /// What the draw states of its textures and inputs (sem::DrawFacts). The value analysis
+  /// assumes them: a fetch from a stage with a known range keeps only the clamp sides that
+  /// range needs. Each known input the shader reads is compiled in (v# loaded, t# as given)
+  /// and is no shader input: the reflection leaves it out and the draw binds no varying for
+  /// it. The draw must have the same textures and input values.
+  sem::DrawFacts facts{};
 };
 
 struct Output {

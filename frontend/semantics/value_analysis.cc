@@ -129,6 +129,9 @@ class Analysis {
     const bool qv = m_.quantize_color_inputs && m_.quantizes() && grid_.fixed_point;
     for (auto& reg : colors_)
       reg.fill(ValueFacts::Within(LoadColor(0.0f, m_), LoadColor(1.0f, m_), qv));
+    for (size_t i = 0; i < colors_.size(); ++i)
+      if (const auto& v = facts_.colors[i])
+        for (size_t c = 0; c < 4; ++c) colors_[i][c] = ExactlyOn(LoadColor((*v)[c], m_), m_, grid_);
   }
 
   using Reg = std::array<ValueFacts, 4>;
@@ -223,10 +226,48 @@ class Analysis {
     }
   }
 
-  // TexturePlan, and for a plain fetch from a stage the draw's facts bound, the facts of the
-  // fetched value (in `result`) and the clamp sides they leave.
+  // The result of a `texcoord` or `texcrd` (without _dz/_dw) whose coordinate the draw states
+  // (DrawFacts::texcoords), as the executors compute it: texcoord saturates x, y, z and gives
+  // w = 1, texcrd swizzles; both then take TexcoordValue. False when it is not known.
+  bool KnownCoordinate(const ir::Instruction& inst, Reg* result) const {
+    float v[4];
+    if (inst.op == Opcode::kTexcoord) {
+      const auto& t = facts_.texcoords[inst.dst.reg.index % facts_.texcoords.size()];
+      if (!t) return false;
+      for (int c = 0; c < 4; ++c) v[c] = c < 3 ? Saturate((*t)[size_t(c)]) : 1.0f;
+    } else if (inst.op == Opcode::kTexcrd && inst.num_src > 0 &&
+               inst.src[0].mod == ir::SrcMod::kNone &&
+               inst.src[0].reg.file == ir::RegFile::kTexture) {
+      const auto& t = facts_.texcoords[inst.src[0].reg.index % facts_.texcoords.size()];
+      if (!t) return false;
+      for (int c = 0; c < 4; ++c) v[c] = (*t)[size_t(ir::SwizzleComponent(inst.src[0].swizzle, c))];
+    } else {
+      return false;
+    }
+    for (int c = 0; c < 4; ++c)
+      (*result)[size_t(c)] = ExactlyOn(TexcoordValue(v[c], m_), m_, grid_);
+    return true;
+  }
+
+  // TexturePlan, and for a plain fetch from a stage the draw's facts bound, or a texture
+  // coordinate they state, the facts of the result (in `result`) and the steps they leave.
   StorePlan FetchPlan(const ir::Instruction& inst, StorePlan full, Reg* result) const {
     StorePlan plan = TexturePlan(inst.op, full);
+    if (KnownCoordinate(inst, result)) {
+      bool below = false, above = false, off_grid = false;
+      for (int c = 0; c < 4; ++c) {
+        if (!(inst.dst.mask & (1u << c))) continue;
+        const ValueFacts& x = (*result)[size_t(c)];
+        below |= m_.clamp_range && (x.maybe_nan || x.lo < m_.range_min);
+        above |= m_.clamp_range && (x.maybe_nan || x.hi > m_.range_max);
+        off_grid |= !x.on_grid;
+      }
+      plan.clamp_below = below;
+      plan.clamp_above = above;
+      plan.clamp = below || above;
+      plan.quantize = plan.quantize && off_grid;
+      return plan;
+    }
     if (!IsPlainFetch(inst.op)) return plan;
     const DrawFacts::Range r = facts_.fetch[inst.dst.reg.index % facts_.fetch.size()];
     if (!(std::isfinite(r.lo) && std::isfinite(r.hi) && r.lo <= r.hi)) return plan;

@@ -21,6 +21,7 @@
 
 #include <array>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "frontend/ir/program.h"
@@ -82,15 +83,25 @@ struct StorePlan {
   bool clamp_above = true;
 };
 
-/// What a draw states about its textures: per stage, an interval holding every value a fetch
-/// from it returns, after the fetch's own quantization where the model quantizes fetches
-/// (semantics.h Fetched). A stage left at [-inf, inf] is unknown.
+/// What a draw states about its textures and inputs.
+///
+/// `fetch`: per stage, an interval holding every value a fetch from it returns, after the
+/// fetch's own quantization where the model quantizes fetches (semantics.h Fetched). A stage
+/// left at [-inf, inf] is unknown.
+///
+/// `colors`, `texcoords`: inputs whose value is the same at every pixel of the draw, as the
+/// shader reads them (before the colour load's saturation and quantization): v0 and v1, and
+/// the texture coordinates TC(0)..TC(5). The analysis then knows v# exactly, and the result of
+/// a `texcoord` or `texcrd` (without _dz/_dw) that reads a known coordinate.
 struct DrawFacts {
   struct Range {
     float lo = -std::numeric_limits<float>::infinity();
     float hi = std::numeric_limits<float>::infinity();
   };
+  using Value = std::array<float, 4>;
   std::array<Range, 6> fetch{};
+  std::array<std::optional<Value>, 2> colors{};
+  std::array<std::optional<Value>, 6> texcoords{};
 };
 
 /// One StorePlan per instruction of `program` (index = instruction index), for a program that

@@ -1,5 +1,7 @@
 #include "runtime/interpreter/interpreter.h"
 
+#include <cmath>
+
 #include "frontend/ir/analysis.h"
 #include "frontend/ir/verify.h"
 #include "frontend/semantics/semantics.h"
@@ -47,6 +49,20 @@ std::string Prepare(const ir::Program& program, const NumericModel& model, const
 }
 
 }  // namespace detail
+
+sem::DrawFacts KnownInputs(const Inputs& inputs) {
+  auto known = [](const PixelInput& p) -> std::optional<sem::DrawFacts::Value> {
+    if (!p.pixels.empty() || p.gradient) return std::nullopt;
+    for (float x : p.value)
+      if (!std::isfinite(x)) return std::nullopt;
+    return p.value;
+  };
+  sem::DrawFacts facts;
+  for (size_t i = 0; i < facts.colors.size(); ++i) facts.colors[i] = known(inputs.colors[i]);
+  for (size_t i = 0; i < facts.texcoords.size(); ++i)
+    facts.texcoords[i] = known(inputs.texcoords[i]);
+  return facts;
+}
 
 Float4 Gradient::At(int x, int y, int width, int height) const {
   // float32 throughout, in the documented order (this library is built without contraction).

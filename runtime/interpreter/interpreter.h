@@ -19,6 +19,7 @@
 #include "backend/post_shader.h"
 #include "frontend/ir/program.h"
 #include "frontend/semantics/numeric_model.h"
+#include "frontend/semantics/value_analysis.h"
 #include "runtime/texture/texture.h"
 
 namespace ps1x::interp {
@@ -121,6 +122,11 @@ struct Output {
   bool depth_written = false;
   std::vector<float> depth;
 };
+
+/// The inputs that hold one value at every pixel (sem::DrawFacts::colors, texcoords): those
+/// with neither a pixel array nor a gradient, all four components finite. The scene runner
+/// compiles them into the GLSL; the tiled executor's plan assumes them.
+sem::DrawFacts KnownInputs(const Inputs& inputs);
 
 /// Runs `program` over the image. Returns an empty string on success, else a one-sentence
 /// message (an input array of the wrong size, a program the interpreter cannot run such as an

@@ -7,6 +7,7 @@
 #include "frontend/semantics/semantics.h"
 #include "frontend/semantics/value_analysis.h"
 #include "frontend/support/check.h"
+#include "runtime/texture/fetch_range.h"
 
 namespace ps1x::interp::tiled {
 namespace {
@@ -42,38 +43,9 @@ int BoundedQuantizerOf(const NumericModel& m, bool enabled, bool sat, bool clamp
   return BoundedQuantizerOf(m, enabled, bound);
 }
 
-// What a lookup in `stage` can return before the fetch's quantization: a fixed-point format
-// decodes to [0, 1] (unsigned channels) or [-1, 1] (a signed one), an unbound stage reads
-// (0, 0, 0, 1), a border axis adds its colour. A linear filter's weighted sums may round
-// beyond the texels' range by an ULP or two, so its range widens by 2^-20 (far more). rgba32f
-// and a border colour that is not finite bound nothing (the range is unknown).
-sem::DrawFacts::Range SampledRange(const tex::StageState& stage) {
-  sem::DrawFacts::Range unknown;
-  float lo = 0.0f, hi = 1.0f;
-  if (const tex::Texture* t = stage.texture.get()) {
-    if (t->format == tex::TexelFormat::kRgba32f) return unknown;
-    for (int i = 0; i < tex::ComponentCount(t->format); ++i)
-      if (tex::ComponentRange(t->format, i).min < 0) lo = -1.0f;
-    for (tex::AddressMode mode : stage.sampler.address) {
-      if (mode != tex::AddressMode::kBorder) continue;
-      for (float c : stage.sampler.border) {
-        if (!std::isfinite(c)) return unknown;
-        lo = std::min(lo, c);
-        hi = std::max(hi, c);
-      }
-    }
-    if (stage.sampler.filter != tex::Filter::kPoint) {
-      constexpr float kMargin = 0x1p-20f;
-      lo -= kMargin;
-      hi += kMargin;
-    }
-  }
-  return {lo, hi};
-}
-
 // The largest |v| the fetch quantization of `stage` can see (0: none known).
 double FetchBound(const tex::StageState& stage) {
-  const sem::DrawFacts::Range r = SampledRange(stage);
+  const sem::DrawFacts::Range r = tex::SampledRange(stage);
   if (!std::isfinite(r.lo) || !std::isfinite(r.hi)) return 0.0;
   return std::max(std::fabs(double(r.lo)), std::fabs(double(r.hi)));
 }
@@ -207,22 +179,11 @@ Step PlanStep(const Prepared& prep, const KernelTable& k, Plan* plan, const ir::
   return st;
 }
 
-// What a fetch from `stage` can return (sem::DrawFacts): SampledRange, and for a quantized
-// fetch the Quantize of its ends (Quantize is monotone).
-sem::DrawFacts::Range StageFetchRange(const tex::StageState& stage, const NumericModel& m) {
-  sem::DrawFacts::Range r = SampledRange(stage);
-  if (!std::isfinite(r.lo) || !std::isfinite(r.hi)) return r;
-  if (m.quantize_texture_fetches && m.quantizes()) {
-    r.lo = sem::Quantize(r.lo, m);
-    r.hi = sem::Quantize(r.hi, m);
-  }
-  return r;
-}
-
 // The value analysis's StorePlans for the program with the draw's constants known, as the
 // scene runner compiles the GLSL (docs/value-analysis.md "Constants known when compiled"):
 // every c# the program does not def becomes a def of its API value, which LoadConstant loads
-// as the interpreter loads the API value. The stages' textures are facts too (StageFetchRange).
+// as the interpreter loads the API value. The stages' textures (tex::FetchRange) and the inputs
+// that are one value over the image (KnownInputs) are facts too.
 std::vector<sem::StorePlan> PlanStoresForInputs(const Prepared& prep) {
   const ir::Program& program = *prep.program;
   ir::Program specialized = program;
@@ -232,9 +193,8 @@ std::vector<sem::StorePlan> PlanStoresForInputs(const Prepared& prep) {
                      [&](const ir::Constant& c) { return c.index == i; }))
       defs.push_back({i, prep.inputs->constants[i], program.version_span});
   specialized.defs.insert(specialized.defs.begin(), defs.begin(), defs.end());
-  sem::DrawFacts facts;
-  for (size_t i = 0; i < facts.fetch.size() && i < size_t(kMaxStages); ++i)
-    facts.fetch[i] = StageFetchRange(prep.inputs->stages[i], *prep.model);
+  sem::DrawFacts facts = KnownInputs(*prep.inputs);
+  tex::SetFetchFacts(prep.inputs->stages, *prep.model, &facts);
   return sem::PlanStores(specialized, *prep.model, facts);
 }
 

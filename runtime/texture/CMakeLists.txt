@@ -1,7 +1,7 @@
 # ps1x_texture: the texture data model (shapes, texel formats and their decoding, sampler and
 # stage state) and the CPU sampler, shared by the scene loader, the reference interpreter and
 # the Vulkan runtime.
-add_library(ps1x_texture STATIC texture.cc sampler.cc sampler_lanes.cc sampler_lanes_baseline.cc
+add_library(ps1x_texture STATIC texture.cc sampler.cc fetch_range.cc sampler_lanes.cc sampler_lanes_baseline.cc
                                  sampler_lanes_avx2.cc)
 target_include_directories(ps1x_texture PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(ps1x_texture PUBLIC ps1x_semantics)

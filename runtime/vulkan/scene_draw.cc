@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "backend/spirv/compiler.h"
+#include "runtime/interpreter/interpreter.h"
+#include "runtime/texture/fetch_range.h"
 #include "runtime/vulkan/reflection_request.h"
 
 namespace ps1x::vulkan {
@@ -79,6 +81,10 @@ Result<SceneDrawRequest> MakeSceneDrawRequest(const scene::LoadedScene& ls,
   for (size_t i = 0; i < 8; ++i) options.constants[i] = std::array<float, 4>{};
   for (const auto& [index, value] : sc.constants)
     if (index >= 0 && index < 8) options.constants[size_t(index)] = value;
+  // So are the inputs that hold one value over the draw (compiled in, bound as no varying)
+  // and what the stages' textures can return (docs/value-analysis.md "Facts of a draw").
+  options.facts = interp::KnownInputs(ls.MakeInputs());
+  tex::SetFetchFacts(stages, model, &options.facts);
   Diagnostics diags;
   std::optional<glsl::Output> generated = glsl::Generate(ls.program, options, diags);
   std::optional<std::vector<uint32_t>> words;

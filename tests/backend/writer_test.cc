@@ -257,6 +257,51 @@ TEST(Writer, KnownConstantsAreCompiledInAsDefs) {
   EXPECT_TRUE(Has(g, "// no range clamp")) << g;
 }
 
+// The draw's facts (Options::facts): v0 and t0 known are compiled in (v0 loaded: saturated, and
+// 0.25 is on fixed12's grid of 1/4096) and are no inputs; t3 stays one. Known, texcrd gives the
+// grid values (0.5, 3, -2), and their sums with v0 are grid values within [-8, 8 - 1/4096]
+// (fixed12 adds grid values exactly); a fetch from an rgba8 stage is one in [0, 1].
+TEST(Writer, KnownInputsAndTexturesSpecializeTheShader) {
+  ir::Program p =
+      ParseOk("ps.1.4\ntexcrd r1.rgb, t0\ntexld r2, t3\nadd r0.rgb, r1, v0\nmov r0.a, r2\n");
+  Options options;
+  options.model = *ResolveNumericModel("fixed12", 14);
+  options.facts.colors[0] = std::array<float, 4>{0.25f, 2.0f, -1.0f, 1.0f};
+  options.facts.texcoords[0] = std::array<float, 4>{0.5f, 3.0f, -2.0f, 1.0f};
+  options.facts.fetch[2] = {0.0f, 1.0f};
+  Diagnostics diags;
+  auto out = Generate(p, options, diags);
+  ASSERT_TRUE(out);
+  const std::string& g = out->glsl;
+  EXPECT_TRUE(
+      Has(g, "precise vec4 ps1x_tc0 = vec4(0.5, 3.0, -2.0, 1.0);  // known when compiled\n"))
+      << g;
+  EXPECT_TRUE(
+      Has(g, "precise vec4 V0 = vec4(0.25, 1.0, 0.0, 1.0);  // known when compiled, loaded\n"))
+      << g;
+  EXPECT_FALSE(Has(g, "in vec4 ps1x_tc0")) << g;
+  EXPECT_FALSE(Has(g, "in vec4 ps1x_v0")) << g;
+  EXPECT_TRUE(Has(g, "in vec4 ps1x_tc3")) << g;
+  ASSERT_EQ(out->reflection.inputs.size(), 1u);
+  EXPECT_EQ(out->reflection.inputs[0].Name(), "t3");
+  // Every write is stored as it is.
+  EXPECT_FALSE(Has(g, "ps1x_store")) << g;
+  const std::string after_texld = g.substr(g.find("// texld r2, t3"));
+  EXPECT_TRUE(Has(after_texld.substr(0, after_texld.find("// add")), "stored as it is")) << g;
+  EXPECT_TRUE(Has(g.substr(g.find("// add r0.rgb, r1, v0")), "stored as it is")) << g;
+
+  // Without the facts: the inputs are read and the sum is clamped.
+  options.facts = {};
+  auto plain = Generate(p, options, diags);
+  ASSERT_TRUE(plain);
+  EXPECT_TRUE(Has(plain->glsl, "in vec4 ps1x_tc0"));
+  EXPECT_TRUE(Has(plain->glsl, "in vec4 ps1x_v0"));
+  EXPECT_EQ(plain->reflection.inputs.size(), 3u);
+  const std::string& pg = plain->glsl;
+  const size_t add = pg.find("// add r0.rgb, r1, v0");
+  EXPECT_TRUE(Has(pg.substr(add, pg.find("// mov r0.a") - add), "ra = ps1x_store(ra);")) << pg;
+}
+
 TEST(Writer, TexkillDiscardsAfterTheLastInstruction) {
   const std::string g = Glsl("ps.1.1\ntexkill t0\nmov r0, v0\n", "float");
   const size_t flag =

@@ -8,7 +8,9 @@ ps1x_add_test(compare_divergence_test SOURCES divergence_test.cc LIBS ps1x_compa
 ps1x_no_fp_contract(compare_divergence_test)
 
 # The cross-check of every corpus scene on the Vulkan device (skipped without one).
-ps1x_add_test(check_corpus_test SOURCES check_corpus_test.cc LIBS ps1x_compare_vulkan ps1x_image)
+# With it, the scene runner's specialization on what a scene states.
+ps1x_add_test(check_corpus_test SOURCES check_corpus_test.cc scene_facts_test.cc
+              LIBS ps1x_compare_vulkan ps1x_image)
 
 # `ps1x check` itself over every corpus scene.
 ps1x_add_test(check_command_test SOURCES check_command_test.cc

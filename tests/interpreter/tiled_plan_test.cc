@@ -176,5 +176,27 @@ TEST(TiledPlanTest, ABorderColourOutsideTheFormatWidensTheRange) {
   }
 }
 
+// An input with one value at every pixel (no pixel array, no gradient: KnownInputs) is known
+// exactly: v0 = (0.25, 0, 0, 0) loads as 64/255, so v0 + v0 = 128/255 needs no clamp side,
+// where a v0 anywhere in [0, 1] gives [0, 2] and the upper side. A gradient is not assumed.
+TEST(TiledPlanTest, AnInputOfOneValueIsKnown) {
+  const KernelTable& k = BaselineKernels();
+  auto sides_of_add = [&](bool gradient) {
+    Planned p;
+    p.inputs.colors[0].value = {0.25f, 0, 0, 0};
+    if (gradient)
+      p.inputs.colors[0].gradient =
+          Gradient{p.inputs.colors[0].value, p.inputs.colors[0].value, p.inputs.colors[0].value};
+    const Plan plan = p.Make("ps.1.1\nadd r0, v0, v0\n", "fixed8");
+    EXPECT_EQ(plan.steps.size(), 1u);
+    for (int sides = 0; sides < kNumClampSides; ++sides)
+      for (int q = 0; q < kNumQuantizers; ++q)
+        if (!plan.steps.empty() && plan.steps[0].finish == k.finish[0][0][sides][q]) return sides;
+    return -1;
+  };
+  EXPECT_EQ(sides_of_add(false), kClampNone);
+  EXPECT_EQ(sides_of_add(true), kClampAbove);
+}
+
 }  // namespace
 }  // namespace ps1x::interp::tiled

@@ -276,6 +276,67 @@ TEST(ValueAnalysisTest, DefinedConstantsAreKnownExactly) {
   EXPECT_FALSE(plans[1].clamp);
 }
 
+// Inputs the draw states (DrawFacts::colors): v0 = (0.25, 2, -1, 1) loads in fixed8 as
+// (64/255, 1, 0, 1). Unknown, v0 lies in [0, 1] and v0 + v0 in [0, 2].
+TEST(ValueAnalysisTest, KnownColoursAreLoadedExactly) {
+  const NumericModel m = Model("fixed8", 11);
+  DrawFacts facts;
+  facts.colors[0] = DrawFacts::Value{0.25f, 2.0f, -1.0f, 1.0f};
+  auto add = [&](ir::WriteMask mask, const DrawFacts& f) {
+    return PlanStores(
+               Ps(1, {Inst(Opcode::kAdd, 0, {Src(RegFile::kInput, 0), Src(RegFile::kInput, 0)}, 0,
+                           false, mask)}),
+               m, f)
+        .back();
+  };
+  // x: 128/255 < 1, no clamp; still off the grid (fixed8 sums are not exact).
+  EXPECT_FALSE(add(0x1, facts).clamp);
+  EXPECT_TRUE(add(0x1, facts).quantize);
+  EXPECT_TRUE(add(0x1, {}).clamp_above);
+  // y: 1 + 1 = 2, the upper side only; z: 0 + 0, nothing to clamp.
+  EXPECT_TRUE(add(0x2, facts).clamp_above);
+  EXPECT_FALSE(add(0x2, facts).clamp_below);
+  EXPECT_FALSE(add(0x4, facts).clamp);
+  // v1 is not stated: as before.
+  EXPECT_TRUE(
+      PlanStores(Ps(1, {Inst(Opcode::kAdd, 0, {Src(RegFile::kInput, 1), Src(RegFile::kInput, 1)})}),
+                 m, facts)
+          .back()
+          .clamp_above);
+}
+
+// A texcoord or texcrd of a coordinate the draw states (DrawFacts::texcoords) has that value:
+// texcoord saturates x, y, z and sets w = 1; texcrd keeps the value, so -9 lies below
+// fixed12's range [-8, 8 - 1/4096]. With _dz the value is not derived (a division).
+TEST(ValueAnalysisTest, KnownTextureCoordinatesGiveTheirValues) {
+  const NumericModel m11 = Model("fixed8", 11);
+  const NumericModel m14 = Model("fixed12", 14);
+  ASSERT_EQ(m14.range_min, -8.0f);
+  ASSERT_EQ(m14.range_max, 8.0f - 1.0f / 4096);
+  ir::Instruction texcoord;
+  texcoord.op = Opcode::kTexcoord;
+  texcoord.has_dst = true;
+  texcoord.dst.reg = {RegFile::kTexture, 0};
+  DrawFacts facts;
+  facts.texcoords[0] = DrawFacts::Value{2.0f, 0.5f, -1.0f, 7.0f};
+  EXPECT_FALSE(PlanStores(Ps(1, {texcoord}), m11, facts)[0].clamp);
+  EXPECT_TRUE(PlanStores(Ps(1, {texcoord}), m11)[0].clamp);
+
+  auto texcrd = [&](ir::SrcMod mod, const DrawFacts& f) {
+    ir::Instruction i = Inst(Opcode::kTexcrd, 0, {Src(RegFile::kTexture, 0, mod)}, 0, false, 0x7);
+    return PlanStores(Ps(4, {i}), m14, f)[0];
+  };
+  facts.texcoords[0] = DrawFacts::Value{0.5f, 3.0f, -9.0f, 100.0f};  // w is not written
+  EXPECT_TRUE(texcrd(ir::SrcMod::kNone, facts).clamp_below);
+  EXPECT_FALSE(texcrd(ir::SrcMod::kNone, facts).clamp_above);
+  facts.texcoords[0] = DrawFacts::Value{0.5f, 3.0f, -2.0f, 100.0f};
+  EXPECT_FALSE(texcrd(ir::SrcMod::kNone, facts).clamp);
+  const StorePlan unknown = texcrd(ir::SrcMod::kNone, {});
+  EXPECT_TRUE(unknown.clamp_below && unknown.clamp_above);
+  const StorePlan divided = texcrd(ir::SrcMod::kDz, facts);
+  EXPECT_TRUE(divided.clamp_below && divided.clamp_above);
+}
+
 // In clamp (no quantization) only the clamp can be dropped; in float there is no Store.
 TEST(ValueAnalysisTest, OnlyEnabledStepsArePlanned) {
   const NumericModel clamp = Model("clamp", 11);

@@ -32,7 +32,8 @@ target_include_directories(ps1x_compile
   PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_features(ps1x_compile PUBLIC cxx_std_20)
 target_link_libraries(ps1x_compile
-  PRIVATE ps1x_api_numeric ps1x_frontend ps1x_semantics ps1x_backend ps1x_spirv ps1x_io)
+  PRIVATE ps1x_api_numeric ps1x_frontend ps1x_semantics ps1x_texture ps1x_backend ps1x_spirv
+          ps1x_io)
 ps1x_target_warnings(ps1x_compile)
 ps1x_no_fp_contract(ps1x_compile)
 

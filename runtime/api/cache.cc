@@ -218,6 +218,27 @@ ShaderKey ShaderKey::Of(const CompileOptions& o) noexcept {
       for (float f : *o.constants[i]) bits += std::to_string(std::bit_cast<uint32_t>(f)) + ",";
       Field(t, "constant" + std::to_string(i), bits);
     }
+    // Known inputs and stages, likewise (none adds nothing).
+    auto bits_of = [](const Float4& v) {
+      std::string bits;
+      for (float f : v) bits += std::to_string(std::bit_cast<uint32_t>(f)) + ",";
+      return bits;
+    };
+    for (size_t i = 0; i < o.known_colors.size(); ++i)
+      if (o.known_colors[i])
+        Field(t, "known_color" + std::to_string(i), bits_of(*o.known_colors[i]));
+    for (size_t i = 0; i < o.known_texcoords.size(); ++i)
+      if (o.known_texcoords[i])
+        Field(t, "known_texcoord" + std::to_string(i), bits_of(*o.known_texcoords[i]));
+    for (size_t s = 0; s < o.known_stages.size(); ++s) {
+      if (!o.known_stages[s]) continue;
+      const KnownStage& k = *o.known_stages[s];
+      Field(t, "known_stage" + std::to_string(s),
+            "format=" + std::to_string(int(k.format)) + " filter=" + std::to_string(int(k.filter)) +
+                " address=" + std::to_string(int(k.address[0])) +
+                std::to_string(int(k.address[1])) + std::to_string(int(k.address[2])) +
+                " border=" + bits_of(k.border));
+    }
     key.hash_ = api::Hash64(t);
   } catch (...) {
     // Out of memory: an empty key, which no compile result is ever stored under.

@@ -1,6 +1,7 @@
 // Compile(): front end, numeric model, GLSL writer and glslang behind the public header, and
 // the conversions of the libraries' types to the public structs.
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <utility>
 
@@ -17,6 +18,7 @@
 #include "frontend/parser_codes.h"
 #include "ps1x/ps1x_compile.h"
 #include "runtime/api/internal.h"
+#include "runtime/texture/fetch_range.h"
 
 namespace ps1x {
 namespace {
@@ -28,6 +30,7 @@ constexpr uint16_t kSkippedValidation = 5003;
 constexpr uint16_t kInvalidNumericProfile = 5004;
 constexpr uint16_t kInvalidLayout = 5007;
 constexpr uint16_t kInvalidPostShader = 5009;
+constexpr uint16_t kInvalidKnownInput = 5010;
 // E5005 (out of memory) and E5006 (another exception) are the codes of Stopped() below, which
 // builds its message without the Diagnostics machinery.
 
@@ -185,6 +188,38 @@ FrontendOptions ToFrontend(const CompileOptions& options) {
   return frontend;
 }
 
+// The first known input with a component that is not finite ("known_colors[1].z"), or "".
+std::string NonFiniteKnownInput(const CompileOptions& options) {
+  auto check = [](const char* name, const auto& values) -> std::string {
+    for (size_t i = 0; i < values.size(); ++i)
+      if (values[i])
+        for (size_t c = 0; c < 4; ++c)
+          if (!std::isfinite((*values[i])[c]))
+            return std::string(name) + "[" + std::to_string(i) + "]." + "xyzw"[c];
+    return "";
+  };
+  std::string bad = check("known_colors", options.known_colors);
+  return bad.empty() ? check("known_texcoords", options.known_texcoords) : bad;
+}
+
+// What the options state of every draw, as the value analysis takes it (sem::DrawFacts).
+sem::DrawFacts FactsOf(const CompileOptions& options, const NumericModel& model) {
+  sem::DrawFacts facts;
+  facts.colors = options.known_colors;
+  facts.texcoords = options.known_texcoords;
+  for (size_t s = 0; s < facts.fetch.size(); ++s) {
+    const std::optional<KnownStage>& k = options.known_stages[s];
+    if (!k) continue;
+    tex::SamplerState sampler;
+    sampler.filter = k->filter == Filter::kLinear ? tex::Filter::kLinear : tex::Filter::kPoint;
+    for (size_t a = 0; a < 3; ++a) sampler.address[a] = tex::AddressMode(k->address[a]);
+    sampler.border = k->border;
+    const auto format = tex::TexelFormat(k->format);
+    facts.fetch[s] = tex::FetchRange(&format, sampler, model);
+  }
+  return facts;
+}
+
 // Everything after the front end, for text and token input alike. `file` is the text or the
 // token stream's listing that the diagnostics point into.
 // `version_code` is the version read before an error (0 when none was).
@@ -200,6 +235,9 @@ CompileResult Finish(std::shared_ptr<const SourceFile> file, std::optional<ir::P
   shader->layout = options.layout;
   shader->optimize = options.optimize;
   shader->constants = options.constants;
+  shader->known_colors = options.known_colors;
+  shader->known_texcoords = options.known_texcoords;
+  shader->known_stages = options.known_stages;
   shader->source = file;
   shader->program = std::move(*parsed);
   const ir::Program& program = shader->program;
@@ -263,6 +301,13 @@ CompileResult Finish(std::shared_ptr<const SourceFile> file, std::optional<ir::P
     return result;
   }
   shader->post = post;
+  if (std::string bad = NonFiniteKnownInput(options); !bad.empty()) {
+    diags.AddError(program.version_span, kInvalidKnownInput,
+                   "CompileOptions::" + bad +
+                       " is not finite; an input known when compiling must be a finite value");
+    FillDiagnostics(*file, diags, &result);
+    return result;
+  }
   result.numeric = api::ToPublic(shader->model);
   result.ir = ir::Print(program);
 
@@ -274,6 +319,7 @@ CompileResult Finish(std::shared_ptr<const SourceFile> file, std::optional<ir::P
     glsl_options.optimize = options.optimize;
     glsl_options.post = post;
     glsl_options.constants = options.constants;
+    glsl_options.facts = FactsOf(options, shader->model);
     std::optional<glsl::Output> generated = glsl::Generate(program, glsl_options, diags);
     if (!generated) {
       FillDiagnostics(*file, diags, &result);

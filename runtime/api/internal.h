@@ -36,8 +36,12 @@ class Shader {
   bool optimize = true;      ///< CompileOptions::optimize (SaveCompiled)
   backend::PostShader post;  ///< CompileOptions::alpha_func, fog
   std::array<std::optional<std::array<float, 4>>, 8> constants{};  ///< CompileOptions::constants
-  std::optional<backend::Reflection> reflection;                   ///< when GLSL was generated
-  std::vector<uint32_t> spirv;                                     ///< when SPIR-V was generated
+  /// CompileOptions::known_colors, known_texcoords, known_stages.
+  std::array<std::optional<Float4>, kNumColors> known_colors{};
+  std::array<std::optional<Float4>, kNumTexcoords> known_texcoords{};
+  std::array<std::optional<KnownStage>, kNumStages> known_stages{};
+  std::optional<backend::Reflection> reflection;  ///< when GLSL was generated
+  std::vector<uint32_t> spirv;                    ///< when SPIR-V was generated
 };
 
 class Device {

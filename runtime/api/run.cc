@@ -132,6 +132,53 @@ bool CheckKnownConstants(const Shader& shader, const DrawInputs& in, std::string
   return true;
 }
 
+bool SameBits(const Float4& a, const Float4& b) {
+  for (size_t c = 0; c < 4; ++c)
+    if (std::bit_cast<uint32_t>(a[c]) != std::bit_cast<uint32_t>(b[c])) return false;
+  return true;
+}
+
+// The draw's inputs and stages against those the shader was compiled with
+// (CompileOptions::known_colors, known_texcoords, known_stages): a known input must be that one
+// value at every pixel (a colour: the same loaded value), a known stage the same state.
+bool CheckKnownFacts(const Shader& shader, const DrawInputs& in, std::string* error) {
+  auto fail = [&](const std::string& what, const std::string& option) {
+    *error = what + " differs from what the shader was compiled with (CompileOptions::" + option +
+             "); compile it again or draw with that state";
+    return false;
+  };
+  for (size_t i = 0; i < kNumColors; ++i) {
+    if (!shader.known_colors[i]) continue;
+    const Varying v = in.colors[i].value_or(kDefaultColors[i]);
+    Float4 known = *shader.known_colors[i];
+    for (float& x : known) x = sem::LoadColor(x, shader.model);
+    for (const Float4* corner : {&v.top_left, &v.top_right, &v.bottom_left}) {
+      Float4 given = *corner;
+      for (float& x : given) x = sem::LoadColor(x, shader.model);
+      if (!SameBits(known, given))
+        return fail("DrawInputs::colors[" + std::to_string(i) + "]", "known_colors");
+    }
+  }
+  for (size_t i = 0; i < kNumTexcoords; ++i) {
+    if (!shader.known_texcoords[i]) continue;
+    const Varying v = in.texcoords[i].value_or(kDefaultTexcoord);
+    for (const Float4* corner : {&v.top_left, &v.top_right, &v.bottom_left})
+      if (!SameBits(*shader.known_texcoords[i], *corner))
+        return fail("DrawInputs::texcoords[" + std::to_string(i) + "]", "known_texcoords");
+  }
+  for (size_t s = 0; s < kNumStages; ++s) {
+    const std::optional<KnownStage>& k = shader.known_stages[s];
+    if (!k) continue;
+    const StageBinding& b = in.stages[s];
+    const std::string where = "DrawInputs::stages[" + std::to_string(s) + "]";
+    if (!b.texture) return fail(where + " (no texture)", "known_stages");
+    if (b.texture->format != k->format || b.filter != k->filter || b.address != k->address ||
+        !SameBits(b.border, k->border))
+      return fail(where, "known_stages");
+  }
+  return true;
+}
+
 RunResult Fail(RunStatus status, std::string error) {
   RunResult r;
   r.status = status;
@@ -307,7 +354,8 @@ RunResult RunReferenceUnguarded(const Shader& shader, const DrawInputs& in,
   if (!api::MakeStages(shader, in, &inputs.stages, &error))
     return Fail(RunStatus::kInvalidInput, error);
   if (!CheckPostInputs(shader, in, &error)) return Fail(RunStatus::kInvalidInput, error);
-  if (!CheckKnownConstants(shader, in, &error)) return Fail(RunStatus::kInvalidInput, error);
+  if (!CheckKnownConstants(shader, in, &error) || !CheckKnownFacts(shader, in, &error))
+    return Fail(RunStatus::kInvalidInput, error);
   inputs.post = shader.post;
   inputs.post_values = PostValuesOf(in);
   if (in.fog) Fill(*in.fog, &inputs.fog);
@@ -451,7 +499,8 @@ RunResult RunVulkanUnguarded(Device& device, const Shader& shader, const DrawInp
   if (!api::MakeStages(shader, in, &bindings.stages, &error))
     return Fail(RunStatus::kInvalidInput, error);
   if (!CheckPostInputs(shader, in, &error)) return Fail(RunStatus::kInvalidInput, error);
-  if (!CheckKnownConstants(shader, in, &error)) return Fail(RunStatus::kInvalidInput, error);
+  if (!CheckKnownConstants(shader, in, &error) || !CheckKnownFacts(shader, in, &error))
+    return Fail(RunStatus::kInvalidInput, error);
   bindings.post = PostValuesOf(in);
   if (in.fog) bindings.fog = ToGradient(*in.fog);
   BindUnboundStages(*shader.reflection, &bindings.stages);

@@ -98,6 +98,31 @@ ResourceLayout GetLayout(api::ByteReader& r) {
   return l;
 }
 
+// Known values (constants, inputs): a byte of which are set, then each one's four floats.
+template <size_t N>
+void PutKnown(api::ByteWriter& w, const std::array<std::optional<Float4>, N>& values) {
+  static_assert(N <= 8);
+  uint8_t set = 0;
+  for (size_t i = 0; i < N; ++i)
+    if (values[i]) set |= uint8_t(1u << i);
+  w.U8(set);
+  for (const auto& v : values)
+    if (v)
+      for (float f : *v) w.U32(std::bit_cast<uint32_t>(f));
+}
+
+template <size_t N>
+void GetKnown(api::ByteReader& r, std::array<std::optional<Float4>, N>* values) {
+  const uint8_t set = r.U8();
+  if (set >> N) r.Reject("a bad set of known values");
+  for (size_t i = 0; i < N; ++i) {
+    if (!(set & (1u << i))) continue;
+    Float4 v;
+    for (float& f : v) f = std::bit_cast<float>(r.U32());
+    (*values)[i] = v;
+  }
+}
+
 // What a saved result holds besides what re-reading its program gives back.
 struct Saved {
   std::string build;
@@ -110,6 +135,9 @@ struct Saved {
   AlphaFunc alpha_func = AlphaFunc::kOff;
   FogMode fog = FogMode::kOff;
   std::array<std::optional<Float4>, kNumConstants> constants{};
+  std::array<std::optional<Float4>, kNumColors> known_colors{};
+  std::array<std::optional<Float4>, kNumTexcoords> known_texcoords{};
+  std::array<std::optional<KnownStage>, kNumStages> known_stages{};
   bool has_glsl = false;
   bool has_spirv = false;
   std::string ir, glsl, reflection_json, diagnostics;
@@ -143,12 +171,25 @@ std::optional<Saved> Read(std::span<const std::byte> data, std::string* why) {
     r.Reject("a bad alpha-test function or fog mode");
   s.alpha_func = AlphaFunc(alpha_func);
   s.fog = FogMode(fog);
-  const uint8_t known = r.U8();
-  for (size_t i = 0; i < s.constants.size(); ++i) {
-    if (!(known & (1u << i))) continue;
-    Float4 v;
-    for (float& f : v) f = std::bit_cast<float>(r.U32());
-    s.constants[i] = v;
+  GetKnown(r, &s.constants);
+  GetKnown(r, &s.known_colors);
+  GetKnown(r, &s.known_texcoords);
+  const uint8_t stages = r.U8();
+  for (size_t i = 0; i < s.known_stages.size(); ++i) {
+    if (!(stages & (1u << i))) continue;
+    KnownStage k;
+    const uint8_t format = r.U8(), filter = r.U8();
+    if (format > uint8_t(TexelFormat::kRgba32f) || filter > uint8_t(Filter::kLinear))
+      r.Reject("a bad known stage");
+    k.format = TexelFormat(format);
+    k.filter = Filter(filter);
+    for (AddressMode& a : k.address) {
+      const uint8_t mode = r.U8();
+      if (mode > uint8_t(AddressMode::kBorder)) r.Reject("a bad address mode");
+      a = AddressMode(mode);
+    }
+    for (float& f : k.border) f = std::bit_cast<float>(r.U32());
+    s.known_stages[i] = k;
   }
   s.has_glsl = r.U8() != 0;
   s.has_spirv = r.U8() != 0;
@@ -207,13 +248,20 @@ std::vector<std::byte> SaveResult(const CompileResult& result) {
   w.U8(shader.optimize);
   w.U8(uint8_t(shader.post.alpha));
   w.U8(uint8_t(shader.post.fog));
-  uint8_t known = 0;
-  for (size_t i = 0; i < shader.constants.size(); ++i)
-    if (shader.constants[i]) known |= uint8_t(1u << i);
-  w.U8(known);
-  for (const auto& c : shader.constants)
-    if (c)
-      for (float f : *c) w.U32(std::bit_cast<uint32_t>(f));
+  PutKnown(w, shader.constants);
+  PutKnown(w, shader.known_colors);
+  PutKnown(w, shader.known_texcoords);
+  uint8_t stages = 0;
+  for (size_t i = 0; i < shader.known_stages.size(); ++i)
+    if (shader.known_stages[i]) stages |= uint8_t(1u << i);
+  w.U8(stages);
+  for (const auto& k : shader.known_stages) {
+    if (!k) continue;
+    w.U8(uint8_t(k->format));
+    w.U8(uint8_t(k->filter));
+    for (AddressMode a : k->address) w.U8(uint8_t(a));
+    for (float f : k->border) w.U32(std::bit_cast<uint32_t>(f));
+  }
   w.U8(!result.glsl.empty());
   w.U8(!result.spirv.empty());
   w.Str(result.ir);
@@ -247,6 +295,9 @@ CompileResult LoadResult(std::span<const std::byte> data, std::string_view name,
   options.alpha_func = s->alpha_func;
   options.fog = s->fog;
   options.constants = s->constants;
+  options.known_colors = s->known_colors;
+  options.known_texcoords = s->known_texcoords;
+  options.known_stages = s->known_stages;
   options.emit_glsl = s->has_glsl;
   options.emit_spirv = false;
   CompileResult r = Compile(s->ir, name, options);

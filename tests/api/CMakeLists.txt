@@ -18,7 +18,8 @@ ps1x_add_test(api_layout_vulkan_test SOURCES layout_vulkan_test.cc LIBS ps1x::ps
 # The alpha test and fog: reflection, errors, reference values and RunVulkan against the reference.
 ps1x_add_test(api_post_shader_test SOURCES post_shader_test.cc LIBS ps1x::ps1x)
 # CompileOptions::constants: compiled in, keyed, saved, checked at the draw, against the device.
-ps1x_add_test(api_known_constants_test SOURCES known_constants_test.cc LIBS ps1x::ps1x)
+ps1x_add_test(api_known_constants_test SOURCES known_constants_test.cc known_inputs_test.cc
+              LIBS ps1x::ps1x)
 # MakePassThroughVertexShader; links a pipeline with raw Vulkan calls on a ps1x device.
 ps1x_add_test(api_layout_vertex_test SOURCES layout_vertex_test.cc LIBS ps1x::ps1x Vulkan::Vulkan)
 # Every scene of testdata/scenes through RunScene and CheckScene, against `ps1x check`.

@@ -175,7 +175,7 @@ TEST(ShaderKeyTest, EveryFieldThatChangesTheOutputChangesTheKey) {
 // above); this size is that of the fields keyed today on x86-64 with libstdc++.
 TEST(ShaderKeyTest, KeysEveryCompileOptionsField) {
 #if defined(__x86_64__) && defined(__GLIBCXX__)
-  EXPECT_EQ(sizeof(ps1x::CompileOptions), 432u)
+  EXPECT_EQ(sizeof(ps1x::CompileOptions), 760u)
       << "CompileOptions changed: key the new field in ShaderKey::Of";
 #else
   GTEST_SKIP() << "the size is known for x86-64 libstdc++ only";

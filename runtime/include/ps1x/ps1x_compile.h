@@ -219,6 +219,34 @@ enum class FogMode : uint8_t {
   kFactor = 4,  ///< f = d: the input is the fog factor (vertex fog, oFog)
 };
 
+/// Texel formats; raw codes are listed lowest bits first, as in Vulkan.
+enum class TexelFormat : uint8_t {
+  kRgba8,     ///< [R, G, B, A] 0..255
+  kV8u8,      ///< [U, V] -128..127
+  kQ8w8v8u8,  ///< [U, V, W, Q] -128..127
+  kX8l8v8u8,  ///< [U, V, L, X]: U, V -128..127; L, X 0..255
+  kL6v5u5,    ///< [U, V, L]: U, V -16..15; L 0..63
+  kV16u16,    ///< [U, V] -32768..32767
+  kR16,       ///< [R] 0..65535
+  kL16,       ///< [L] 0..65535, replicated
+  kRgba32f,   ///< [R, G, B, A] float
+};
+
+enum class Filter : uint8_t { kPoint, kLinear };
+enum class AddressMode : uint8_t { kWrap, kClamp, kMirror, kBorder };
+
+/// What every draw of a shader keeps of one texture stage (CompileOptions::known_stages): the
+/// bound texture's format, and the sampler's filter, address modes and border colour.
+struct KnownStage {
+  TexelFormat format = TexelFormat::kRgba8;
+  Filter filter = Filter::kPoint;
+  std::array<AddressMode, 3> address{AddressMode::kWrap, AddressMode::kWrap,
+                                     AddressMode::kWrap};  ///< u, v, w
+  Float4 border{0, 0, 0, 0};
+
+  bool operator==(const KnownStage&) const = default;
+};
+
 struct CompileOptions {
   /// Macros for the C preprocessor, which runs first when the source has a `#` directive
   /// line or when macros are given (docs/assembler-syntax.md).
@@ -273,6 +301,20 @@ struct CompileOptions {
   /// RunReference refuse a DrawInputs::constants entry whose loaded value differs. Part of
   /// the ShaderKey and of a saved shader.
   std::array<std::optional<Float4>, kNumConstants> constants{};
+  /// Inputs that hold one value in every draw (DrawInputs::colors / texcoords given as
+  /// Varying::Constant of it, or left out for Direct3D's default of that value): each set one
+  /// that the shader reads is compiled in (a colour loaded as the reference loads it) and is no
+  /// input of the shader, so Reflection::inputs leaves it out and the draw binds no varying;
+  /// the value analysis knows it exactly. Each component must be finite (else E5010).
+  /// RunVulkan and RunReference refuse a draw whose input is not that value. Part of the
+  /// ShaderKey and of a saved shader.
+  std::array<std::optional<Float4>, kNumColors> known_colors{};
+  std::array<std::optional<Float4>, kNumTexcoords> known_texcoords{};
+  /// Stages whose texture format, filter, address modes and border colour every draw keeps:
+  /// the value analysis bounds what their fetches return (docs/value-analysis.md, "Facts of a
+  /// draw") and leaves out the clamps that cannot act. RunVulkan and RunReference refuse a draw
+  /// whose stage binds no texture or differs. Part of the ShaderKey and of a saved shader.
+  std::array<std::optional<KnownStage>, kNumStages> known_stages{};
 };
 
 /// One texture stage the shader uses: sampled, or only reading bump-environment data.

@@ -33,19 +33,6 @@ struct Varying {
   }
 };
 
-/// Texel formats; raw codes are listed lowest bits first, as in Vulkan.
-enum class TexelFormat : uint8_t {
-  kRgba8,     ///< [R, G, B, A] 0..255
-  kV8u8,      ///< [U, V] -128..127
-  kQ8w8v8u8,  ///< [U, V, W, Q] -128..127
-  kX8l8v8u8,  ///< [U, V, L, X]: U, V -128..127; L, X 0..255
-  kL6v5u5,    ///< [U, V, L]: U, V -16..15; L 0..63
-  kV16u16,    ///< [U, V] -32768..32767
-  kR16,       ///< [R] 0..65535
-  kL16,       ///< [L] 0..65535, replicated
-  kRgba32f,   ///< [R, G, B, A] float
-};
-
 /// A texture's texels as raw codes. Layout: row-major, row 0 first; 3d: x fastest, then y,
 /// then the slice; cube: six square faces in the order +X, -X, +Y, -Y, +Z, -Z.
 struct TextureImage {
@@ -56,9 +43,6 @@ struct TextureImage {
   TexelFormat format = TexelFormat::kRgba8;
   std::vector<double> codes;  ///< components per texel as the format lists them
 };
-
-enum class Filter : uint8_t { kPoint, kLinear };
-enum class AddressMode : uint8_t { kWrap, kClamp, kMirror, kBorder };
 
 /// The state of one texture stage (D3DTSS_*).
 struct StageBinding {

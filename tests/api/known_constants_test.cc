@@ -7,6 +7,7 @@
 
 #include "ps1x/ps1x.h"
 #include "ps1x/ps1x_cache.h"
+#include "tests/api/shader_checks.h"
 
 namespace {
 
@@ -60,10 +61,7 @@ TEST(KnownConstantsApi, AreCompiledInAndLeaveTheUniformBlock) {
 TEST(KnownConstantsApi, SurviveSaveAndLoad) {
   ps1x::CompileResult known = ps1x::Compile(kShader, "k.psh", Known());
   ASSERT_TRUE(known.ok());
-  ps1x::CompileResult back = ps1x::LoadCompiled(ps1x::SaveCompiled(known), "k.bin");
-  ASSERT_TRUE(back.ok()) << back.diagnostics;
-  EXPECT_EQ(back.glsl, known.glsl);
-  EXPECT_EQ(back.spirv, known.spirv);
+  ps1x::test::SavedAndLoaded(known);
 }
 
 TEST(KnownConstantsApi, ADrawMustSetTheSameLoadedValues) {
@@ -85,27 +83,12 @@ TEST(KnownConstantsApi, ADrawMustSetTheSameLoadedValues) {
 }
 
 TEST(KnownConstantsApi, TheDeviceAgreesWithTheReference) {
-  ps1x::DeviceResult created = ps1x::CreateDevice();
-  if (!created.device) GTEST_SKIP() << "no Vulkan device: " << created.error;
-  for (const char* precision : {"fixed8", "fixed12", "float"}) {
-    ps1x::CompileOptions o = Known();
-    o.precision = precision;
-    ps1x::CompileResult known = ps1x::Compile(kShader, "k.psh", o);
-    ASSERT_TRUE(known.ok()) << known.diagnostics;
-    ps1x::DrawInputs in = Inputs();
-    in.colors[0] = ps1x::Varying::Gradient({0, 0, 0, 0}, {1, 0.5f, 1, 1}, {0, 1, 0.25f, 1});
-    in.width = 32;
-    in.height = 16;
-    ps1x::RunResult ref = ps1x::RunReference(*known.shader, in);
-    ps1x::RunResult gpu = ps1x::RunVulkan(*created.device, *known.shader, in);
-    ASSERT_TRUE(ref.ok()) << ref.error;
-    ASSERT_TRUE(gpu.ok()) << gpu.error;
-    int differ = 0;
-    for (int y = 0; y < in.height; ++y)
-      for (int x = 0; x < in.width; ++x)
-        differ += ref.frame.Rgba8At(x, y) != gpu.frame.Rgba8At(x, y);
-    EXPECT_EQ(differ, 0) << precision;
-  }
+  ps1x::DrawInputs in = Inputs();
+  in.colors[0] = ps1x::Varying::Gradient({0, 0, 0, 0}, {1, 0.5f, 1, 1}, {0, 1, 0.25f, 1});
+  in.width = 32;
+  in.height = 16;
+  if (!ps1x::test::ExpectTheDeviceAgrees(kShader, Known(), in, {"fixed8", "fixed12", "float"}))
+    GTEST_SKIP() << "no Vulkan device";
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 
 #include "ps1x/ps1x.h"
 #include "ps1x/ps1x_cache.h"
+#include "tests/api/shader_checks.h"
 
 namespace {
 
@@ -93,10 +94,8 @@ TEST(KnownInputsApi, AreCompiledInAndAreNoShaderInputs) {
 TEST(KnownInputsApi, SurviveSaveAndLoad) {
   ps1x::CompileResult known = ps1x::Compile(kShader, "k.psh", Known());
   ASSERT_TRUE(known.ok());
-  ps1x::CompileResult back = ps1x::LoadCompiled(ps1x::SaveCompiled(known), "k.bin");
-  ASSERT_TRUE(back.ok()) << back.diagnostics;
-  EXPECT_EQ(back.glsl, known.glsl);
-  EXPECT_EQ(back.spirv, known.spirv);
+  const ps1x::CompileResult back = ps1x::test::SavedAndLoaded(known);
+  ASSERT_TRUE(back.ok());
   // The loaded shader still refuses a draw that states another value.
   ps1x::DrawInputs in = Inputs();
   in.texcoords[0] = ps1x::Varying::Constant({9.5f, -9.0f, 0.5f, 1.0f});
@@ -146,24 +145,9 @@ TEST(KnownInputsApi, AnInputThatIsNotFiniteIsAnError) {
 }
 
 TEST(KnownInputsApi, TheDeviceAgreesWithTheReference) {
-  ps1x::DeviceResult created = ps1x::CreateDevice();
-  if (!created.device) GTEST_SKIP() << "no Vulkan device: " << created.error;
-  for (const char* precision : {"fixed12", "clamp", "float"}) {
-    ps1x::CompileOptions o = Known();
-    o.precision = precision;
-    ps1x::CompileResult known = ps1x::Compile(kShader, "k.psh", o);
-    ASSERT_TRUE(known.ok()) << known.diagnostics;
-    const ps1x::DrawInputs in = Inputs(16);
-    ps1x::RunResult ref = ps1x::RunReference(*known.shader, in);
-    ps1x::RunResult gpu = ps1x::RunVulkan(*created.device, *known.shader, in);
-    ASSERT_TRUE(ref.ok()) << ref.error;
-    ASSERT_TRUE(gpu.ok()) << gpu.error;
-    int differ = 0;
-    for (int y = 0; y < in.height; ++y)
-      for (int x = 0; x < in.width; ++x)
-        differ += ref.frame.Rgba8At(x, y) != gpu.frame.Rgba8At(x, y);
-    EXPECT_EQ(differ, 0) << precision;
-  }
+  if (!ps1x::test::ExpectTheDeviceAgrees(kShader, Known(), Inputs(16),
+                                         {"fixed12", "clamp", "float"}))
+    GTEST_SKIP() << "no Vulkan device";
 }
 
 }  // namespace

@@ -96,9 +96,12 @@ ValueFacts ExactlyOn(float x, const NumericModel& m, const GridFacts& g) {
 ValueFacts Stored(const ValueFacts& x, const NumericModel& m, const GridFacts& g) {
   ValueFacts r = x;
   if (m.clamp_range) {
-    const float lo = Bounded(x) ? Clamp(x.lo, m.range_min, m.range_max) : m.range_min;
-    const float hi = Bounded(x) ? Clamp(x.hi, m.range_min, m.range_max) : m.range_max;
-    r = ValueFacts::Within(lo, hi, x.on_grid);
+    const bool finite = std::isfinite(x.lo) && std::isfinite(x.hi);
+    float lo = finite ? Clamp(x.lo, m.range_min, m.range_max) : m.range_min;
+    const float hi = finite ? Clamp(x.hi, m.range_min, m.range_max) : m.range_max;
+    // The clamp turns NaN into range_min (semantics.h Max), a grid value on a fixed-point grid.
+    if (x.maybe_nan) lo = m.range_min;
+    r = ValueFacts::Within(lo, hi, x.on_grid && (!x.maybe_nan || g.fixed_point));
   }
   if (m.quantize_register_writes && m.quantizes()) {
     if (Bounded(r)) r = ValueFacts::Within(Quantize(r.lo, m), Quantize(r.hi, m), g.fixed_point);
@@ -272,9 +275,11 @@ class Analysis {
     const DrawFacts::Range r = facts_.fetch[inst.dst.reg.index % facts_.fetch.size()];
     if (!(std::isfinite(r.lo) && std::isfinite(r.hi) && r.lo <= r.hi)) return plan;
     const bool on_grid = m_.quantize_texture_fetches && m_.quantizes() && grid_.fixed_point;
-    const ValueFacts x = ValueFacts::Within(r.lo, r.hi, on_grid);
+    ValueFacts x = ValueFacts::Within(r.lo, r.hi, on_grid);
+    x.maybe_nan = r.maybe_nan;
     result->fill(x);
-    plan.clamp_below = m_.clamp_range && x.lo < m_.range_min;
+    // The lower side, Max(x, range_min), also turns NaN into range_min (semantics.h Max).
+    plan.clamp_below = m_.clamp_range && (x.maybe_nan || x.lo < m_.range_min);
     plan.clamp_above = m_.clamp_range && x.hi > m_.range_max;
     plan.clamp = plan.clamp_below || plan.clamp_above;
     return plan;

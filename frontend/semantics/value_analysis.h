@@ -86,8 +86,8 @@ struct StorePlan {
 /// What a draw states about its textures and inputs.
 ///
 /// `fetch`: per stage, an interval holding every value a fetch from it returns, after the
-/// fetch's own quantization where the model quantizes fetches (semantics.h Fetched). A stage
-/// left at [-inf, inf] is unknown.
+/// fetch's own quantization where the model quantizes fetches (semantics.h Fetched), and
+/// whether a fetch may also return NaN. A stage left at [-inf, inf] is unknown.
 ///
 /// `colors`, `texcoords`: inputs whose value is the same at every pixel of the draw, as the
 /// shader reads them (before the colour load's saturation and quantization): v0 and v1, and
@@ -97,6 +97,7 @@ struct DrawFacts {
   struct Range {
     float lo = -std::numeric_limits<float>::infinity();
     float hi = std::numeric_limits<float>::infinity();
+    bool maybe_nan = false;  ///< a fetch may return NaN besides the values in [lo, hi]
   };
   using Value = std::array<float, 4>;
   std::array<Range, 6> fetch{};

@@ -10,6 +10,7 @@ namespace ps1x::tex {
 sem::DrawFacts::Range SampledRange(const TexelFormat* format, const SamplerState& sampler) {
   sem::DrawFacts::Range unknown;
   float lo = 0.0f, hi = 1.0f;
+  bool maybe_nan = false;
   if (format) {
     if (*format == TexelFormat::kRgba32f) return unknown;
     for (int i = 0; i < ComponentCount(*format); ++i)
@@ -26,9 +27,10 @@ sem::DrawFacts::Range SampledRange(const TexelFormat* format, const SamplerState
       constexpr float kMargin = 0x1p-20f;
       lo -= kMargin;
       hi += kMargin;
+      maybe_nan = true;
     }
   }
-  return {lo, hi};
+  return {lo, hi, maybe_nan};
 }
 
 sem::DrawFacts::Range SampledRange(const StageState& stage) {

@@ -70,11 +70,12 @@ TEST(KnownInputsApi, AreCompiledInAndAreNoShaderInputs) {
   EXPECT_EQ(known.reflection.FindInput("v0"), nullptr);
   EXPECT_EQ(known.reflection.FindInput("t0"), nullptr);
   EXPECT_NE(known.reflection.FindInput("t1"), nullptr);
-  // The fetch from the known stage is a grid value in [0, 1]: stored as it is.
+  // The fetch from the known stage is a grid value in [0, 1], or NaN (a linear filter at an
+  // infinite coordinate): it needs no quantization, only the clamp that makes NaN -8.
   const size_t texld = known.glsl.find("// texld r2, t1");
   ASSERT_NE(texld, std::string::npos);
-  EXPECT_TRUE(Has(known.glsl.substr(texld, known.glsl.find("// add") - texld), "stored as it is"))
-      << known.glsl;
+  const std::string fetch = known.glsl.substr(texld, known.glsl.find("// add") - texld);
+  EXPECT_TRUE(Has(fetch, "// no quantization: on the grid")) << known.glsl;
   EXPECT_EQ(known.ir, plain.ir);
 
   const ps1x::ShaderKey key = ps1x::ShaderKey::Of(Known());

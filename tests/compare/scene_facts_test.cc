@@ -98,9 +98,11 @@ TEST(SceneFactsTest, InputsOfOneValueAreCompiledIn) {
   EXPECT_FALSE(Has(g, "in vec4 ps1x_v0")) << g;
   EXPECT_TRUE(Has(g, "in vec4 ps1x_tc1")) << g;
   // texcrd's value is known beyond the range on x and y: it keeps its clamp. The fetch from
-  // the rgba8 stage is a grid value in [0, 1] (fixed12 quantizes fetches): stored as it is.
+  // the rgba8 stage is a grid value in [0, 1] (fixed12 quantizes fetches), or NaN, as a linear
+  // filter gives at an infinite coordinate: no quantization, and the clamp that makes NaN -8.
   EXPECT_FALSE(Has(Section(g, "texcrd r1.rgb, t0"), "stored as it is")) << g;
-  EXPECT_TRUE(Has(Section(g, "texld r2, t1"), "stored as it is")) << g;
+  EXPECT_TRUE(Has(Section(g, "texld r2, t1"), "// no quantization: on the grid")) << g;
+  EXPECT_TRUE(Has(Section(g, "texld r2, t1"), "ps1x_range(r)")) << g;
   EXPECT_EQ(Pixel(d->frame, 1, 1), (std::array<uint8_t, 4>{255, 0, 128, 191}));
   EXPECT_EQ(Pixel(d->frame, 0, 0), (std::array<uint8_t, 4>{255, 0, 0, 191}));
 

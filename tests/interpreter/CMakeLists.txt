@@ -1,5 +1,6 @@
 ps1x_add_test(ps1x_interp_test
   SOURCES arith_test.cc texture_ops_test.cc sampler_test.cc sampler_lanes_test.cc texture_test.cc
+          fetch_range_test.cc
           run_test.cc post_shader_test.cc test_util.cc
   LIBS ps1x_interp)
 ps1x_no_fp_contract(ps1x_interp_test)

@@ -5,6 +5,7 @@
 // [-1, 1], a step of 1/255, colour inputs saturated).
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -115,8 +116,10 @@ TEST(TiledPlanTest, AStagesTextureFormatBoundsItsFetches) {
   // tex t0 from an rgba8 texture reads [0, 1] (point: its codes / 255, quantized unchanged;
   // linear: sums within an ULP of [0, 1], which the fixed8 quantization rounds back into it),
   // inside fixed8's [-1, 1]: no clamp side and, the fetch being quantized, no quantization;
-  // t0 - c1 with c1 = 1 is in [-1, 0]. From an rgba32f texture nothing is known: its fetch
-  // keeps both sides, and the stored t0 in [-1, 1] gives t0 - 1 in [-2, 0], the lower side.
+  // t0 - c1 with c1 = 1 is in [-1, 0]. A linear fetch may also be NaN (at an infinite
+  // coordinate), which only the lower side, Max(x, -1), turns into -1: it keeps that side, and
+  // the stored t0 in [-1, 1] gives t0 - 1 in [-2, 0], the lower side again. From an rgba32f
+  // texture nothing is known: its fetch keeps both sides, and the sub the lower one.
   const char* program_text =
       "ps.1.1\n"
       "tex t0\n"
@@ -135,9 +138,11 @@ TEST(TiledPlanTest, AStagesTextureFormatBoundsItsFetches) {
       const Plan plan = p.Make(program_text, "fixed8");
       const KernelTable& k = BaselineKernels();
       ASSERT_EQ(plan.steps.size(), 2u);
-      const bool known = format == TexelFormat::kRgba8;
-      EXPECT_EQ(plan.steps[0].finish,
-                known ? k.finish[0][0][kClampNone][0] : k.finish[0][0][kClampBoth][0])
+      const bool known = format == TexelFormat::kRgba8 && filter == Filter::kPoint;
+      const int fetch_sides = format == TexelFormat::kRgba32f ? kClampBoth
+                              : known                         ? kClampNone
+                                                              : kClampBelow;
+      EXPECT_EQ(plan.steps[0].finish, k.finish[0][0][fetch_sides][0])
           << "tex, format " << int(format) << ", filter " << int(filter) << ": "
           << Which(k, plan.steps[0].finish);
       const int sides = known ? kClampNone : kClampBelow;
@@ -196,6 +201,30 @@ TEST(TiledPlanTest, AnInputOfOneValueIsKnown) {
   };
   EXPECT_EQ(sides_of_add(false), kClampNone);
   EXPECT_EQ(sides_of_add(true), kClampAbove);
+}
+
+// A linear fetch at an infinite coordinate has NaN weights and returns NaN in every channel;
+// the Store's lower side, Max(NaN, -1), makes it -1 (semantics.h Max), so r0 = -1 and the
+// output is (0, 0, 0, 0), with the analysis and without it.
+TEST(TiledPlanTest, ALinearFetchAtAnInfiniteCoordinateKeepsItsClamp) {
+  const ir::Program program = testing::Compile("ps.1.1\ntex t0\nmov r0, t0\n");
+  const NumericModel model = testing::Model("fixed8", program);
+  Inputs inputs;
+  inputs.width = 4;
+  inputs.height = 1;
+  inputs.texcoords[0].value = {std::numeric_limits<float>::infinity(), 0.5f, 0, 1};
+  inputs.stages[0].texture = Shared(
+      MakeTexture(TextureType::k2d, 2, 2, 1, TexelFormat::kRgba8, std::vector<double>(16, 255.0)));
+  inputs.stages[0].sampler.filter = Filter::kLinear;
+  for (bool optimize : {true, false}) {
+    Options options;
+    options.optimize = optimize;
+    Output out;
+    ASSERT_EQ(interp::Run(program, model, inputs, &out, options), "");
+    for (const Float4& c : out.color)
+      for (float x : c) EXPECT_EQ(x, -1.0f) << "optimize " << optimize;
+    for (const auto& px : out.rgba8) EXPECT_EQ(px, (std::array<uint8_t, 4>{0, 0, 0, 0}));
+  }
 }
 
 }  // namespace

@@ -507,6 +507,10 @@ void TileExecutor::Texture(const Step& step, int n) {
   Vec& dst = Reg(inst.dst.reg);
   for (int ch = 0; ch < 4; ++ch) {
     if (!(inst.dst.mask & (1 << ch))) continue;
+    if (quantize_fetch && step.fetch_finish) {
+      step.fetch_finish(res.c[ch], plan_.quantize);
+      continue;
+    }
     if (quantize_fetch) plan_.stage_fetch_quantize[size_t(stage)](res.c[ch], plan_.quantize);
     step.finish(res.c[ch], step.params);
   }

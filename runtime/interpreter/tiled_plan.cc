@@ -50,6 +50,22 @@ double FetchBound(const tex::StageState& stage) {
   return std::max(std::fabs(double(r.lo)), std::fabs(double(r.hi)));
 }
 
+// The quantizer of fetches from `stage` (0: fetches are not quantized).
+int FetchQuantizerOf(const NumericModel& m, const tex::StageState& stage) {
+  return BoundedQuantizerOf(m, m.quantize_texture_fetches, FetchBound(stage));
+}
+
+// Whether the range clamp and Quantize commute: Clamp(Quantize(x)) is Quantize(Clamp(x)), bit
+// for bit, for every float x (NaN included), when the bounds lie below and above zero and
+// Quantize returns them unchanged. Quantize is monotone, so a value beyond a bound quantizes
+// to the bound or beyond it; NaN becomes range_min either way (semantics.h Max), and a zero
+// keeps its sign through both orders (no bound is zero).
+bool ClampCommutesWithQuantize(const NumericModel& m) {
+  if (!m.clamp_range) return true;
+  return m.range_min < 0.0f && m.range_max > 0.0f && sem::Quantize(m.range_min, m) == m.range_min &&
+         sem::Quantize(m.range_max, m) == m.range_max;
+}
+
 // Whether Quantize returns +0 and -0 as they are (the sign of a zero it would not change).
 bool QuantizeKeepsZeros(const NumericModel& m) {
   return std::signbit(sem::Quantize(-0.0f, m)) && !std::signbit(sem::Quantize(0.0f, m));
@@ -172,6 +188,12 @@ Step PlanStep(const Prepared& prep, const KernelTable& k, Plan* plan, const ir::
   if (ir::IsTexture(inst.op)) {
     st.kind = Kind::kTexture;
     plan->any_texture = true;
+    // A fetch quantized, then clamped by a Store that does nothing else: one pass, clamp
+    // first (Finish's order), where the two commute.
+    const int fetch_q = FetchQuantizerOf(m, prep.inputs->stages[inst.dst.reg.index % kMaxStages]);
+    if (fetch_q != 0 && inst.shift == 0 && !inst.saturate && store_q == 0 &&
+        ClampCommutesWithQuantize(m))
+      st.fetch_finish = k.finish[0][0][clamp][fetch_q];
     if (inst.dst.reg.index < 8) plan->tc_used |= uint8_t(1u << inst.dst.reg.index);
   } else {
     PlanArith(prep, k, clamp, store_q, &st);
@@ -258,9 +280,8 @@ Plan MakePlan(const Prepared& prep, const KernelTable& k, bool optimize) {
   if (int q = QuantizerOf(m, m.quantize_texture_fetches); q != 0) {
     plan.fetch_quantize = k.finish[0][0][0][q];
     for (int i = 0; i < kMaxStages; ++i) {
-      const int stage_q =
-          BoundedQuantizerOf(m, m.quantize_texture_fetches, FetchBound(prep.inputs->stages[i]));
-      plan.stage_fetch_quantize[size_t(i)] = k.finish[0][0][0][stage_q];
+      plan.stage_fetch_quantize[size_t(i)] =
+          k.finish[0][0][0][FetchQuantizerOf(m, prep.inputs->stages[i])];
     }
   }
   plan.texcoord_quantize = m.quantize_texcoords && m.quantizes();

@@ -37,6 +37,9 @@ struct Step {
   int op_src[3] = {0, 1, 2};  // which source feeds each operand of `op`
   FinishKernel finish = nullptr;
   FusedKernel fused = nullptr;  // a per-channel step's op and finish in one, where there is one
+  // A texture step's fetch quantization and finish in one (with Plan::quantize's parameters),
+  // where they commute; null: the stage's fetch quantization, then `finish`.
+  FinishKernel fetch_finish = nullptr;
   FinishParams params;
 };
 

@@ -227,5 +227,27 @@ TEST(TiledPlanTest, ALinearFetchAtAnInfiniteCoordinateKeepsItsClamp) {
   }
 }
 
+// A fetch's quantization and the Store's clamp run as one kernel, clamp first, where the two
+// commute: fixed8's bounds -1 and 1 are grid values, so a linear rgba8 fetch (kEvenBounded,
+// |v| <= 1 + 2^-20) with its lower side runs finish[0][0][kClampBelow][kEvenBounded]. With
+// the step 1/4543, Quantize(1) = 1.00000012 is not 1, and with a range from 0 a bound is zero:
+// no fused kernel.
+TEST(TiledPlanTest, AFetchAndItsClampRunAsOneKernelWhereTheyCommute) {
+  const KernelTable& k = BaselineKernels();
+  auto fused = [&](const char* profile) {
+    Planned p;
+    p.inputs.stages[0].texture = Shared(MakeTexture(TextureType::k2d, 2, 2, 1, TexelFormat::kRgba8,
+                                                    std::vector<double>(16, 255.0)));
+    p.inputs.stages[0].sampler.filter = Filter::kLinear;
+    const Plan plan = p.Make("ps.1.1\ntex t0\nmov r0, t0\n", profile);
+    EXPECT_EQ(plan.steps.size(), 2u);
+    return plan.steps.empty() ? nullptr : plan.steps[0].fetch_finish;
+  };
+  EXPECT_EQ(fused("fixed8"), k.finish[0][0][kClampBelow][kEvenBounded]);
+  EXPECT_EQ(fused("range=1,step=1/4543,round=floor"), nullptr);
+  EXPECT_EQ(fused("min=0,max=1,step=1/255"), nullptr);
+  EXPECT_EQ(fused("float"), nullptr);  // no fetch quantization
+}
+
 }  // namespace
 }  // namespace ps1x::interp::tiled

@@ -261,7 +261,11 @@ struct CubeTap {
 // (llvmpipe's lp_build_cube_new_coords; Vulkan "Cube Map Edge Handling"). `edge` is 0 for
 // x < 0, 1 for x > max, 2 for y < 0, 3 for y > max; `x` and `y` are the tap's coordinates
 // (for an x edge `y` is within [0, max], for a y edge `x` is).
+// Coordinates reach here as llvmpipe computes them, in 32-bit integers that wrap (a
+// coordinate too large to convert is INT32_MIN, and the tap next to it INT32_MIN + 1, which
+// is not flagged as off the face); the differences below wrap as they do, without overflow.
 CubeTap AcrossEdge(int face, int edge, int x, int y, int max) {
+  auto minus = [](int a, int b) { return int(uint32_t(a) - uint32_t(b)); };
   // Faces 0..5: +X, -X, +Y, -Y, +Z, -Z.
   static constexpr int kNext[6][4] = {
       {4, 5, 2, 3}, {5, 4, 2, 3}, {1, 0, 5, 4}, {1, 0, 4, 5}, {1, 0, 2, 3}, {0, 1, 2, 3},
@@ -273,8 +277,8 @@ CubeTap AcrossEdge(int face, int edge, int x, int y, int max) {
     case 0:    // x < 0
     case 1: {  // x > max
       const bool yface = f == 2 || f == 3;
-      int nx1 = yface ? (f == 2 ? max - y : y) : 0;  // the x > max column
-      tap.x = edge == 1 ? nx1 : max - nx1;
+      int nx1 = yface ? (f == 2 ? minus(max, y) : y) : 0;  // the x > max column
+      tap.x = edge == 1 ? nx1 : minus(max, nx1);
       tap.y = yface ? (f == 2 ? 0 : max) : y;
       break;
     }
@@ -282,10 +286,10 @@ CubeTap AcrossEdge(int face, int edge, int x, int y, int max) {
     case 3: {  // y > max
       const bool odd = (f & 1) != 0;
       const bool yface = f == 2 || f == 3;
-      const int nx3 = f > 1 ? (odd ? max - x : x) : (odd ? 0 : max);
-      const int ny3 = f > 1 ? (odd ? max : 0) : (odd ? max - x : x);
-      tap.x = edge == 3 ? nx3 : (yface ? max - nx3 : nx3);
-      tap.y = edge == 3 ? ny3 : (yface ? ny3 : max - ny3);
+      const int nx3 = f > 1 ? (odd ? minus(max, x) : x) : (odd ? 0 : max);
+      const int ny3 = f > 1 ? (odd ? max : 0) : (odd ? minus(max, x) : x);
+      tap.x = edge == 3 ? nx3 : (yface ? minus(max, nx3) : nx3);
+      tap.y = edge == 3 ? ny3 : (yface ? ny3 : minus(max, ny3));
       break;
     }
   }

@@ -210,10 +210,7 @@ sem::DrawFacts FactsOf(const CompileOptions& options, const NumericModel& model)
   for (size_t s = 0; s < facts.fetch.size(); ++s) {
     const std::optional<KnownStage>& k = options.known_stages[s];
     if (!k) continue;
-    tex::SamplerState sampler;
-    sampler.filter = k->filter == Filter::kLinear ? tex::Filter::kLinear : tex::Filter::kPoint;
-    for (size_t a = 0; a < 3; ++a) sampler.address[a] = tex::AddressMode(k->address[a]);
-    sampler.border = k->border;
+    const tex::SamplerState sampler = api::ToSampler(k->filter, k->address, k->border);
     const auto format = tex::TexelFormat(k->format);
     facts.fetch[s] = tex::FetchRange(&format, sampler, model);
   }

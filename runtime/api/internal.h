@@ -53,6 +53,16 @@ class Device {
 
 namespace api {
 
+/// The sampler state of a public filter, address modes and border colour.
+inline tex::SamplerState ToSampler(Filter filter, const std::array<AddressMode, 3>& address,
+                                   const Float4& border) {
+  tex::SamplerState s;
+  s.filter = filter == Filter::kLinear ? tex::Filter::kLinear : tex::Filter::kPoint;
+  for (size_t a = 0; a < 3; ++a) s.address[a] = tex::AddressMode(address[a]);
+  s.border = border;
+  return s;
+}
+
 /// What stopped a guarded call: an allocation failure, or another exception (one thrown by an
 /// include callback, or an internal error).
 struct Failure {

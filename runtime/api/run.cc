@@ -269,9 +269,7 @@ bool MakeStages(const Shader& shader, const DrawInputs& inputs, tex::StageArray*
     const StageBinding& b = inputs.stages[size_t(s)];
     tex::StageState& st = (*stages)[size_t(s)];
     st = {};
-    st.sampler.filter = b.filter == Filter::kLinear ? tex::Filter::kLinear : tex::Filter::kPoint;
-    for (size_t a = 0; a < 3; ++a) st.sampler.address[a] = tex::AddressMode(b.address[a]);
-    st.sampler.border = b.border;
+    st.sampler = ToSampler(b.filter, b.address, b.border);
     st.bumpenv = b.bumpenv;
     st.lscale = b.lscale;
     st.loffset = b.loffset;
